@@ -27,6 +27,7 @@ find_package(embree 3.13 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(hwy REQUIRED)
 # Optional: OMPL's own planners (ompl_*) for validation, experiments/ompl_bridge.cpp. Debian's
 # libompl-dev exposes OMPL_INCLUDE_DIRS / OMPL_LIBRARIES (no imported target).
 find_package(ompl QUIET)

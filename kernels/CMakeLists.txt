@@ -4,6 +4,11 @@ add_library(ritstar_kernels STATIC
   quadrature.cpp
   interpolation.cpp
   kde.cpp
-  hyperspheroid.cpp)
+  hyperspheroid.cpp
+  simd_dispatch.cpp
+  simd_distances.cpp)
 target_include_directories(ritstar_kernels PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ritstar_kernels PUBLIC cxx_std_20)
+# Google Highway: run-time dispatch over x86-64 targets (third_party_notes/highway.md). PRIVATE:
+# no public header of ours includes it.
+target_link_libraries(ritstar_kernels PRIVATE hwy::hwy)

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake git pkg-config
   libeigen3-dev libtbb-dev libembree-dev libnanoflann-dev libyaml-cpp-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libhwy-dev
   liburdfdom-dev liborocos-kdl-dev
   libompl-dev ompl-demos
   python3 python3-matplotlib
