@@ -8,6 +8,15 @@
 
 namespace ritstar {
 
+const char* carm_scale_mode_name(CarmScaleMode mode) noexcept {
+  switch (mode) {
+    case CarmScaleMode::kAutomatic: return "auto";
+    case CarmScaleMode::kInterpolated: return "interpolated";
+    case CarmScaleMode::kExact: return "exact";
+  }
+  return "auto";
+}
+
 CollisionAdaptiveMetric::CollisionAdaptiveMetric(int dim, const CarmSettings& settings)
     : dim_(dim), settings_(settings), inv_two_sigma_sq_(1.0 / (2.0 * settings.sigma * settings.sigma)) {}
 
@@ -24,54 +33,75 @@ double CollisionAdaptiveMetric::update(const kernels::RegularGrid& grid) {
     grid_lower_.assign(grid.lower, grid.lower + grid.dim);
     grid_upper_.assign(grid.upper, grid.upper + grid.dim);
     grid_res_ = grid.res;
-    node_sum_.assign(nodes, 0.0);
-    if (settings_.exact_scale) {
+    exact_ = settings_.scale == CarmScaleMode::kExact;
+    if (settings_.scale == CarmScaleMode::kAutomatic) {
+      for (int k = 0; k < dim_; ++k)
+        exact_ |= (grid.upper[k] - grid.lower[k]) / (grid.res - 1) > settings_.sigma;
+    }
+    if (exact_) {
       cell_sum_lower_.assign(cells, 0.0);
       cell_sum_upper_.assign(cells, 0.0);
+    } else {
+      node_sum_.assign(nodes, 0.0);
     }
   }
-  // Eq. (13) is a plain sum over collision points, so the unnormalised node sums grow by the
-  // points recorded since the last update; only the 1/N normalisation is redone.
+  // Eq. (13) is a plain sum over collision points, so the unnormalised sums grow by the points
+  // recorded since the last update; only the 1/N normalisation is redone.
   const std::size_t n = recorded();
-  const std::size_t fresh = n - accumulated_;
-  std::vector<double> soa(fresh * static_cast<std::size_t>(dim_));
+  const std::size_t old = accumulated_;
+  const std::size_t fresh = n - old;
+  const auto d = static_cast<std::size_t>(dim_);
+  std::vector<double> soa(fresh * d);
   for (std::size_t i = 0; i < fresh; ++i)
-    for (int k = 0; k < dim_; ++k)
-      soa[static_cast<std::size_t>(k) * fresh + i] = points_[(accumulated_ + i) * static_cast<std::size_t>(dim_) + static_cast<std::size_t>(k)];
+    for (std::size_t k = 0; k < d; ++k) soa[k * fresh + i] = points_[(old + i) * d + k];
   const kernels::RegularGrid grid_ = this->grid();
   scratch_.resize(kernels::kde_grid_scratch_size(grid_, fresh));
-  kernels::kde_accumulate_on_grid(grid_, soa.data(), fresh, fresh, inv_two_sigma_sq_, node_sum_.data(),
-                                  settings_.exact_scale ? cell_sum_lower_.data() : nullptr,
-                                  settings_.exact_scale ? cell_sum_upper_.data() : nullptr, scratch_.data());
+  kernels::kde_accumulate_on_grid(grid_, soa.data(), fresh, fresh, inv_two_sigma_sq_,
+                                  exact_ ? nullptr : node_sum_.data(), exact_ ? cell_sum_lower_.data() : nullptr,
+                                  exact_ ? cell_sum_upper_.data() : nullptr, scratch_.data());
   accumulated_ = n;
   centre_count_ = n;
-  centres_soa_.assign(n * static_cast<std::size_t>(dim_), 0.0);
+  centres_soa_.assign(n * d, 0.0);
   for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < dim_; ++k)
-      centres_soa_[static_cast<std::size_t>(k) * n + i] = points_[i * static_cast<std::size_t>(dim_) + static_cast<std::size_t>(k)];
+    for (std::size_t k = 0; k < d; ++k) centres_soa_[k * n + i] = points_[i * d + k];
 
   const double inv_n = 1.0 / static_cast<double>(n);
+  const double inv_n_before = old == 0 ? 0.0 : 1.0 / static_cast<double>(old);
   double change = 0.0;
-  node_scale_.resize(nodes);
-  node_density_.resize(nodes, 0.0);  // zero before the first update
-  for (std::size_t j = 0; j < nodes; ++j) {
-    const double density = node_sum_[j] * inv_n;
-    change = std::max(change, std::abs(density - node_density_[j]));
-    node_density_[j] = density;
-    node_scale_[j] = 1.0 + settings_.alpha * density;
-  }
   cell_lower_.assign(cells, 0.0);
   cell_upper_.assign(cells, 0.0);
-  if (settings_.exact_scale) {
+  if (exact_) {
+    // The freeze rule over the centres: S_t(c) = S_{t-1}(c) + (the fresh points' kernels at c),
+    // where S_{t-1}(c) of a fresh centre is its sum over the old points.
+    centre_sum_.resize(n, 0.0);
+    std::vector<double> x(d);
+    for (std::size_t j = 0; j < n; ++j) {
+      for (std::size_t k = 0; k < d; ++k) x[k] = centres_soa_[k * n + j];
+      const double from_fresh =
+          kernels::kde_sum_skipping_negligible(soa.data(), fresh, fresh, dim_, x.data(), inv_two_sigma_sq_);
+      double before = centre_sum_[j];
+      if (j >= old)
+        before = kernels::kde_sum_skipping_negligible(centres_soa_.data(), n, old, dim_, x.data(), inv_two_sigma_sq_);
+      centre_sum_[j] = before + from_fresh;
+      change = std::max(change, std::abs(centre_sum_[j] * inv_n - before * inv_n_before));
+    }
     // Bounds of the exact sum over each closed cell.
     for (std::size_t c = 0; c < cells; ++c) {
       cell_lower_[c] = 1.0 + settings_.alpha * cell_sum_lower_[c] * inv_n;
       cell_upper_[c] = 1.0 + settings_.alpha * cell_sum_upper_[c] * inv_n;
     }
   } else {
+    node_scale_.resize(nodes);
+    node_density_.resize(nodes, 0.0);  // zero before the first update
+    for (std::size_t j = 0; j < nodes; ++j) {
+      const double density = node_sum_[j] * inv_n;
+      change = std::max(change, std::abs(density - node_density_[j]));
+      node_density_[j] = density;
+      node_scale_[j] = 1.0 + settings_.alpha * density;
+    }
     // The interpolated field is a convex combination of its cell's corner values.
-    std::vector<int> cell(static_cast<std::size_t>(dim_), 0);
-    std::vector<std::size_t> stride(static_cast<std::size_t>(dim_));
+    std::vector<int> cell(d, 0);
+    std::vector<std::size_t> stride(d);
     std::size_t st = 1;
     for (int k = dim_ - 1; k >= 0; --k) {
       stride[static_cast<std::size_t>(k)] = st;
@@ -103,12 +133,14 @@ double CollisionAdaptiveMetric::update(const kernels::RegularGrid& grid) {
 
 double CollisionAdaptiveMetric::density(const double* x) const noexcept {
   if (centre_count_ == 0) return 0.0;
-  return kernels::kde_sum(centres_soa_.data(), centre_count_, centre_count_, dim_, x, inv_two_sigma_sq_) /
+  return kernels::kde_sum_skipping_negligible(centres_soa_.data(), centre_count_, centre_count_, dim_, x,
+                                              inv_two_sigma_sq_) /
          static_cast<double>(centre_count_);
 }
 
 double CollisionAdaptiveMetric::interpolated_scale(const double* x) const noexcept {
   if (updates_ == 0) return 1.0;
+  if (exact_) return scale(x);
   constexpr int kMaxCorners = 1 << 16;
   thread_local std::vector<std::size_t> nodes(kMaxCorners);
   thread_local std::vector<double> weights(kMaxCorners);
@@ -116,6 +148,19 @@ double CollisionAdaptiveMetric::interpolated_scale(const double* x) const noexce
   double s = 0.0;
   for (int c = 0; c < corners; ++c) s += weights[static_cast<std::size_t>(c)] * node_scale_[nodes[static_cast<std::size_t>(c)]];
   return s;
+}
+
+void CollisionAdaptiveMetric::l3_scales(const double* points, int m, const double* ball_centre, double ball_radius,
+                                        double* out) const noexcept {
+  if (!exact_ || centre_count_ == 0) {
+    for (int p = 0; p < m; ++p) out[p] = l3_scale(points + static_cast<std::size_t>(p) * static_cast<std::size_t>(dim_));
+    return;
+  }
+  kernels::kde_sums_in_ball(centres_soa_.data(), centre_count_, centre_count_, dim_, points, m, ball_centre, ball_radius,
+                            inv_two_sigma_sq_, out);
+  // The same arithmetic as scale(): 1 + alpha * (sum / N).
+  const auto n = static_cast<double>(centre_count_);
+  for (int p = 0; p < m; ++p) out[p] = 1.0 + settings_.alpha * (out[p] / n);
 }
 
 double CollisionAdaptiveMetric::scale(const double* x) const noexcept {

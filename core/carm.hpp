@@ -8,19 +8,32 @@
 
 namespace ritstar {
 
+// How L3 (and, through the cache, L1/L2) evaluates s(x).
+enum class CarmScaleMode {
+  // Interpolated where the cache grid resolves the kernel (node spacing <= sigma on every axis),
+  // exact elsewhere. At res = 3 in 6-D/14-D (Sec. VI-A) the nodes lie ~1-3 rad apart against
+  // sigma = 0.1, so the interpolant of eq. (13) is ~0 away from the nodes: it would silently
+  // switch CARM off, and it would cost 2^d corners per lookup.
+  kAutomatic,
+  // s from the grid nodes by multilinear interpolation: O(2^d) per lookup, and the cascade's
+  // cell bounds are the corner extremes.
+  kInterpolated,
+  // The sum of eq. (13) over every collision point, as the paper's L3 "re-samples G on the fly".
+  kExact,
+};
+const char* carm_scale_mode_name(CarmScaleMode mode) noexcept;
+
 struct CarmSettings {
   bool enabled = true;
   double sigma = 0.1;              // kernel bandwidth (Sec. IV-E)
   double alpha = 10.0;             // inflation strength (Sec. IV-E)
   int update_every = 15;           // K_c, batches between updates (Algorithm 1)
   double freeze_tolerance = 1e-3;  // eps_0 of Corollary 1
-  // How L3 evaluates s(x). The paper evaluates G_CARM "exactly" at L3; the exact KDE costs O(N)
-  // per quadrature node and N reaches tens of thousands of collision points, which made one 3-D
-  // run take minutes. By default L3 therefore reads s from the metric-cache grid by multilinear
-  // interpolation (the base metric G is still evaluated exactly); the cascade's cell bounds
-  // cover the interpolated field, so no improving edge is rejected either way. true: the exact
-  // sum of eq. (13) at every L3 node.
-  bool exact_scale = false;
+  // The paper evaluates G_CARM exactly at L3; the exact KDE costs O(N) per quadrature node and N
+  // reaches tens of thousands of collision points in 3-D, so where the cache grid resolves the
+  // kernel L3 reads s by interpolation (the base metric G is still evaluated exactly; the
+  // cascade's cell bounds cover the interpolated field, so no improving edge is rejected).
+  CarmScaleMode scale = CarmScaleMode::kAutomatic;
 };
 
 class CollisionAdaptiveMetric {
@@ -30,10 +43,16 @@ class CollisionAdaptiveMetric {
   void record_collision(const double* point);
   std::size_t recorded() const noexcept { return points_.size() / static_cast<std::size_t>(dim_); }
 
-  // Algorithm 2, lines 1-3: the KDE over every collision point recorded so far, evaluated on the
-  // grid nodes (and bounded per cell). Returns ||f_t - f_{t-1}||_inf over the nodes; when it is
-  // below eps_0 the field is frozen (Corollary 1) and later calls do nothing.
+  // Algorithm 2, lines 1-3: the KDE over every collision point recorded so far, bounded per grid
+  // cell (and, when s is interpolated, evaluated at the grid nodes). Returns ||f_t - f_{t-1}||_inf
+  // over the points where the field is represented: the grid nodes when s is interpolated from
+  // them, the collision points (the KDE's centres, where its modes are) when s is exact, since
+  // at the nodes of a grid that does not resolve sigma f is ~0 and would freeze at once. When it
+  // is below eps_0 the field is frozen (Corollary 1) and later calls do nothing.
   double update(const kernels::RegularGrid& grid);
+
+  // The mode in use: settings().scale with kAutomatic resolved for the grid of the first update.
+  bool exact() const noexcept { return exact_; }
 
   bool active() const noexcept { return updates_ > 0; }
   bool frozen() const noexcept { return frozen_; }
@@ -42,13 +61,19 @@ class CollisionAdaptiveMetric {
 
   // s(x) = 1 + alpha f(x), evaluated exactly from the KDE of the last update (1 before any).
   double scale(const double* x) const noexcept;
-  // s at x by multilinear interpolation of its grid-node values (1 before any update).
+  // s at x by multilinear interpolation of its grid-node values (1 before any update; in exact
+  // mode there are no node values and this is scale(x)).
   double interpolated_scale(const double* x) const noexcept;
-  // The one L3 uses, as settings().exact_scale says.
-  double l3_scale(const double* x) const noexcept { return settings_.exact_scale ? scale(x) : interpolated_scale(x); }
+  // The one L3 uses, as exact() says.
+  double l3_scale(const double* x) const noexcept { return exact_ ? scale(x) : interpolated_scale(x); }
+  // l3_scale at m points (row-major, m x d) all within ball_radius of ball_centre (an edge's
+  // quadrature nodes around its midpoint): the same values, computed with one pass over the
+  // collision points instead of m (kernels::kde_sums_in_ball).
+  void l3_scales(const double* points, int m, const double* ball_centre, double ball_radius, double* out) const noexcept;
   // f(x) itself.
   double density(const double* x) const noexcept;
-  // s at the grid nodes, and lower/upper bounds of s over each grid cell.
+  // s at the grid nodes (interpolated mode only; empty when exact), and lower/upper bounds of s
+  // over each grid cell.
   const std::vector<double>& node_scale() const noexcept { return node_scale_; }
   const std::vector<double>& cell_scale_lower() const noexcept { return cell_lower_; }
   const std::vector<double>& cell_scale_upper() const noexcept { return cell_upper_; }
@@ -62,7 +87,7 @@ class CollisionAdaptiveMetric {
   std::vector<double> centres_soa_;   // KDE centres of the last update, coordinate-major
   std::size_t centre_count_ = 0;
   std::vector<double> node_sum_;        // unnormalised eq. (13) sums at the grid nodes
-  std::vector<double> cell_sum_lower_;  // bounds of the sums over cells (exact_scale only)
+  std::vector<double> cell_sum_lower_;  // bounds of the sums over cells (exact mode only)
   std::vector<double> cell_sum_upper_;
   std::size_t accumulated_ = 0;         // points already in the sums
   std::vector<double> node_scale_;
@@ -72,7 +97,9 @@ class CollisionAdaptiveMetric {
   std::vector<double> grid_lower_, grid_upper_;
   int grid_res_ = 0;
   kernels::RegularGrid grid() const noexcept { return {dim_, grid_res_, grid_lower_.data(), grid_upper_.data()}; }
-  std::vector<double> node_density_;  // f at the grid nodes, for the freeze rule
+  std::vector<double> node_density_;  // f at the grid nodes, for the freeze rule (interpolated)
+  std::vector<double> centre_sum_;    // unnormalised eq. (13) at each centre (exact mode)
+  bool exact_ = false;
   int updates_ = 0;
   bool frozen_ = false;
 };

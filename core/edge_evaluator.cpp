@@ -1,7 +1,9 @@
 #include "core/edge_evaluator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "kernels/quadrature.hpp"
 
@@ -20,26 +22,72 @@ EdgeEvaluator::EdgeEvaluator(const MetricField& base, const ValidityChecker& val
       dim_(base.dim()) {}
 
 double EdgeEvaluator::exact_cost(const double* u, const double* v, Counters& counters) const noexcept {
+  return l3_cost(u, v, std::numeric_limits<double>::infinity(), counters).cost;
+}
+
+EdgeEvaluator::L3Cost EdgeEvaluator::l3_cost(const double* u, const double* v, double threshold,
+                                             Counters& counters) const noexcept {
   const auto start = std::chrono::steady_clock::now();
   constexpr int kMaxDim = 32;
+  constexpr int kMaxNodes = 256;  // the largest GL order the settings accept
+  constexpr int kBlock = 32;      // quadrature nodes whose CARM scales are computed together
   double delta[kMaxDim];
-  double point[kMaxDim];
+  double q[kMaxNodes];
+  double points[kBlock * kMaxDim];
   for (int i = 0; i < dim_; ++i) delta[i] = v[i] - u[i];
   const bool scaled = carm_ != nullptr && carm_->active();
-  double cost = 0.0;
+  L3Cost result;
   if (base_.is_constant() && !scaled) {
-    cost = kernels::midpoint_estimate(base_.quadratic_form(u, delta));  // eq. (9) is exact here
-  } else {
-    const int n = static_cast<int>(rule_.nodes.size());
-    for (int k = 0; k < n; ++k) {
-      for (int i = 0; i < dim_; ++i) point[i] = u[i] + rule_.nodes[k] * delta[i];
-      double q = base_.quadratic_form(point, delta);
-      if (scaled) q *= carm_->l3_scale(point);
-      cost += rule_.weights[k] * std::sqrt(q > 0.0 ? q : 0.0);
+    result.cost = kernels::midpoint_estimate(base_.quadratic_form(u, delta));  // eq. (9) is exact here
+    counters.time_metric_s += seconds_since(start);
+    return result;
+  }
+  const int n = static_cast<int>(rule_.nodes.size());
+  const auto d = static_cast<std::size_t>(dim_);
+  double base_cost = 0.0;
+  for (int k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < d; ++i) points[i] = u[i] + rule_.nodes[static_cast<std::size_t>(k)] * delta[i];
+    q[k] = base_.quadratic_form(points, delta);
+    base_cost += rule_.weights[static_cast<std::size_t>(k)] * std::sqrt(q[k] > 0.0 ? q[k] : 0.0);
+  }
+  if (!scaled) {
+    result.cost = base_cost;
+    counters.time_metric_s += seconds_since(start);
+    return result;
+  }
+  // s >= 1 (eq. 14), so the cost under G alone is a lower bound of the cost under G_CARM: an
+  // edge it already rejects is rejected without the O(N) sums of eq. (13).
+  if (base_cost >= threshold) {
+    result.cost = base_cost;
+    result.lower_bound = true;
+    counters.time_metric_s += seconds_since(start);
+    return result;
+  }
+  // Every node lies within |delta| / 2 of the midpoint: one pass over the collision points finds
+  // those that matter to any of them (CollisionAdaptiveMetric::l3_scales).
+  double mid[kMaxDim];
+  double half_length = 0.0;
+  for (std::size_t i = 0; i < d; ++i) {
+    mid[i] = u[i] + 0.5 * delta[i];
+    half_length += delta[i] * delta[i];
+  }
+  half_length = 0.5 * std::sqrt(half_length);
+  double scales[kBlock];
+  double cost = 0.0;
+  for (int begin = 0; begin < n; begin += kBlock) {
+    const int count = std::min(kBlock, n - begin);
+    for (int k = 0; k < count; ++k)
+      for (std::size_t i = 0; i < d; ++i)
+        points[static_cast<std::size_t>(k) * d + i] = u[i] + rule_.nodes[static_cast<std::size_t>(begin + k)] * delta[i];
+    carm_->l3_scales(points, count, mid, half_length, scales);
+    for (int k = 0; k < count; ++k) {
+      const double qs = q[begin + k] * scales[k];
+      cost += rule_.weights[static_cast<std::size_t>(begin + k)] * std::sqrt(qs > 0.0 ? qs : 0.0);
     }
   }
+  result.cost = cost;
   counters.time_metric_s += seconds_since(start);
-  return cost;
+  return result;
 }
 
 EdgeEvaluation EdgeEvaluator::evaluate(const double* u, const double* v, double threshold, bool use_cascade,
@@ -56,7 +104,33 @@ EdgeEvaluation EdgeEvaluator::evaluate(const double* u, const double* v, double 
       mid[i] = 0.5 * (u[i] + v[i]);
     }
     const double eta = cache_->deflation(u, v);
-    const double q_mid = cache_->quadratic_form(mid, delta);
+    double q_start = 0.0, q_mid = 0.0, q_end = 0.0;
+    if (cache_->scale_is_exact()) {
+      // s >= 1: the unscaled midpoint value already bounds L1 from below, so an edge it rejects
+      // is rejected at L1 without summing eq. (13). Otherwise the three scales come from one pass.
+      const double q_mid_unscaled = cache_->unscaled_quadratic_form(mid, delta);
+      if (kernels::midpoint_estimate(q_mid_unscaled) / eta >= threshold) {
+        counters.time_metric_s += seconds_since(start);
+        ++counters.rejected_l1;
+        result.outcome = EdgeOutcome::kRejectedL1;
+        return result;
+      }
+      double points[3 * kMaxDim];
+      double scales[3];
+      double half_length = 0.0;
+      for (int i = 0; i < dim_; ++i) {
+        points[i] = u[i];
+        points[dim_ + i] = mid[i];
+        points[2 * dim_ + i] = v[i];
+        half_length += delta[i] * delta[i];
+      }
+      cache_->carm()->l3_scales(points, 3, mid, 0.5 * std::sqrt(half_length), scales);
+      q_mid = scales[1] * q_mid_unscaled;
+      q_start = scales[0] * cache_->unscaled_quadratic_form(u, delta);
+      q_end = scales[2] * cache_->unscaled_quadratic_form(v, delta);
+    } else {
+      q_mid = cache_->quadratic_form(mid, delta);
+    }
     const double l1 = kernels::midpoint_estimate(q_mid);  // eq. (9')
     if (l1 / eta >= threshold) {
       counters.time_metric_s += seconds_since(start);
@@ -64,8 +138,11 @@ EdgeEvaluation EdgeEvaluator::evaluate(const double* u, const double* v, double 
       result.outcome = EdgeOutcome::kRejectedL1;
       return result;
     }
-    const double l2 = kernels::simpson_estimate(cache_->quadratic_form(u, delta), q_mid,
-                                                cache_->quadratic_form(v, delta));  // eq. (10)
+    if (!cache_->scale_is_exact()) {
+      q_start = cache_->quadratic_form(u, delta);
+      q_end = cache_->quadratic_form(v, delta);
+    }
+    const double l2 = kernels::simpson_estimate(q_start, q_mid, q_end);  // eq. (10)
     counters.time_metric_s += seconds_since(start);
     if (l2 / eta >= threshold) {
       ++counters.rejected_l2;
@@ -73,7 +150,9 @@ EdgeEvaluation EdgeEvaluator::evaluate(const double* u, const double* v, double 
       return result;
     }
   }
-  result.cost = exact_cost(u, v, counters);
+  const L3Cost l3 = l3_cost(u, v, threshold, counters);
+  result.cost = l3.cost;
+  result.cost_is_lower_bound = l3.lower_bound;
   if (result.cost >= threshold) {
     ++counters.rejected_l3;
     result.outcome = EdgeOutcome::kRejectedL3;

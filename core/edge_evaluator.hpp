@@ -17,6 +17,9 @@ enum class EdgeOutcome { kRejectedL1, kRejectedL2, kRejectedL3, kInCollision, kA
 struct EdgeEvaluation {
   EdgeOutcome outcome = EdgeOutcome::kAccepted;
   double cost = 0.0;     // the L3 cost when it was computed
+  // Rejected at L3 by the cost under the base metric G alone, a lower bound of the cost under
+  // G_CARM = s G (s >= 1): cost is then that lower bound, not the L3 cost.
+  bool cost_is_lower_bound = false;
   bool has_hit = false;  // a first collision point was written
 };
 
@@ -43,6 +46,14 @@ class EdgeEvaluator {
   const MotionCheckSettings& motion_settings() const noexcept { return motion_; }
 
  private:
+  struct L3Cost {
+    double cost = 0.0;
+    bool lower_bound = false;
+  };
+  // Eq. (9) under G_eff; with CARM active, stops at the base-metric cost when that alone reaches
+  // threshold.
+  L3Cost l3_cost(const double* u, const double* v, double threshold, Counters& counters) const noexcept;
+
   const MetricField& base_;
   const ValidityChecker& validity_;
   MotionCheckSettings motion_;

@@ -220,7 +220,7 @@ void RrtSearch::choose_parent(std::uint32_t nearest, double nearest_edge) {
         break;
       case EdgeOutcome::kRejectedL3:
         lower_[i] = e.cost;
-        exact_[i] = 1;
+        exact_[i] = e.cost_is_lower_bound ? 0 : 1;
         break;
       default:  // L1/L2: eta^{-1} c_hat >= threshold, a certified lower bound on the cost
         lower_[i] = std::max(lower_[i], threshold);

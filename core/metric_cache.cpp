@@ -75,7 +75,8 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
   for (std::size_t node = 0; !factored_ && node < nodes; ++node) {
     for (int i = 0; i < dim_; ++i) x[static_cast<std::size_t>(i)] = lower_[i] + cell_size_[static_cast<std::size_t>(i)] * index[static_cast<std::size_t>(i)];
     base.evaluate(x.data(), matrix.data());
-    const double s = scaled ? carm->node_scale()[node] : 1.0;
+    // With an exact CARM scale there are no node values of s: quadratic_form multiplies by s(x).
+    const double s = scaled && !carm->exact() ? carm->node_scale()[node] : 1.0;
     double* out = node_values_.data() + node * static_cast<std::size_t>(values_per_node_);
     if (diagonal_) {
       for (int i = 0; i < dim_; ++i) out[i] = s * matrix[static_cast<std::size_t>(i * dim_ + i)];
@@ -117,6 +118,13 @@ std::size_t MetricCache::stored_values() const noexcept {
 }
 
 double MetricCache::quadratic_form(const double* x, const double* delta) const noexcept {
+  const double q = unscaled_quadratic_form(x, delta);
+  // In the interpolated mode the node values of a full grid already carry s.
+  const bool scale_now = carm_ != nullptr && (factored_ || carm_->exact());
+  return scale_now ? carm_->l3_scale(x) * q : q;
+}
+
+double MetricCache::unscaled_quadratic_form(const double* x, const double* delta) const noexcept {
   if (factored_) {
     constexpr int kMaxDim = 32;
     int cell[kMaxDim];
@@ -147,7 +155,7 @@ double MetricCache::quadratic_form(const double* x, const double* delta) const n
       }
       sum += g * delta[i] * delta[i];
     }
-    return carm_ != nullptr ? carm_->l3_scale(x) * sum : sum;
+    return sum;
   }
   constexpr int kMaxCorners = 1 << 16;
   thread_local std::vector<std::size_t> nodes(kMaxCorners);

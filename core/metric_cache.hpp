@@ -23,6 +23,13 @@ class MetricCache {
   // delta^T G~(x) delta with G~ the multilinear interpolation of the node values.
   double quadratic_form(const double* x, const double* delta) const noexcept;
 
+  // With an exact CARM scale, quadratic_form(x, delta) = s(x) * unscaled_quadratic_form(x,
+  // delta): the cascade bounds with the unscaled value first (s >= 1) and computes the scales of
+  // an edge's three points in one pass (CollisionAdaptiveMetric::l3_scales).
+  bool scale_is_exact() const noexcept { return carm_ != nullptr && carm_->exact(); }
+  double unscaled_quadratic_form(const double* x, const double* delta) const noexcept;
+  const CollisionAdaptiveMetric* carm() const noexcept { return carm_; }
+
   // eta_e = sqrt(B_max / B_min) over the cells the segment u-v crosses, where [B_min, B_max]
   // bound the integrand scale in each cell: for G = phi G0 (conformal to a constant, which
   // covers constant metrics and CARM on them) B is the conformal factor times s, so every
@@ -52,7 +59,7 @@ class MetricCache {
   // the res^|S_i| grid of S_i. Multilinear interpolation of a function that ignores an axis is
   // the interpolation over the other axes (the weights along that axis sum to one), so this is
   // exactly the full grid's interpolant of G; under CARM the estimate is s(x) G~(x) with s the
-  // scale L3 uses (interpolated, or exact with carm.exact_scale), whose values still lie in each
+  // scale L3 uses (interpolated, or exact: CarmScaleMode), whose values still lie in each
   // cell's [B_min, B_max]: G~ is a convex combination of node values within the cell's eigenvalue
   // bounds, and CARM's cell bounds cover the s of its mode.
   bool factored_ = false;

@@ -105,8 +105,14 @@ const std::vector<SettingEntry>& entries() {
       number("carm.alpha", "inflation strength alpha, eq. (14)", RITSTAR_FIELD(carm.alpha)),
       integer("carm.update_every", "K_c, batches between CARM updates", RITSTAR_FIELD(carm.update_every)),
       number("carm.freeze_tolerance", "eps_0 of the freeze rule (Corollary 1)", RITSTAR_FIELD(carm.freeze_tolerance)),
-      boolean("carm.exact_scale", "L3 sums the KDE exactly; false: s from the cache grid (O(1) per node)",
-              RITSTAR_FIELD(carm.exact_scale)),
+      {"carm.scale", "s(x) at L3: auto (interpolated where the cache grid spacing <= sigma, else exact), interpolated, exact", {},
+       [](const PlannerSettings& s) { return std::string(carm_scale_mode_name(s.carm.scale)); },
+       [](PlannerSettings& s, const std::string& k, const std::string& v) {
+         if (v == "auto") s.carm.scale = CarmScaleMode::kAutomatic;
+         else if (v == "interpolated") s.carm.scale = CarmScaleMode::kInterpolated;
+         else if (v == "exact") s.carm.scale = CarmScaleMode::kExact;
+         else throw InputError("--set " + k, "expected auto, interpolated or exact, got '" + v + "'");
+       }},
       {"collision.mode", "continuous (exact segment query) or discrete (Table III's n_c and l_max)", {},
        [](const PlannerSettings& s) {
          return std::string(s.motion.mode == CollisionMode::kContinuous ? "continuous" : "discrete");

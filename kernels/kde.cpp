@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernels/simd_distances.hpp"
+
 namespace ritstar::kernels {
 
 double kde_sum(const double* centres, std::size_t stride, std::size_t n, int d, const double* x,
@@ -17,6 +19,56 @@ double kde_sum(const double* centres, std::size_t stride, std::size_t n, int d, 
     sum += std::exp(-dist2 * inv_two_sigma_sq);
   }
   return sum;
+}
+
+double kde_sum_skipping_negligible(const double* centres, std::size_t stride, std::size_t n, int d, const double* x,
+                                   double inv_two_sigma_sq) noexcept {
+  // Chunks keep the distances on the stack; the summation order (by centre index) is fixed, so
+  // the result does not depend on the caller or the thread.
+  constexpr std::size_t kChunk = 256;
+  double dist2[kChunk];
+  const double cutoff = kKdeNegligibleExponent / inv_two_sigma_sq;
+  double sum = 0.0;
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t count = std::min(kChunk, n - begin);
+    simd::squared_distances(centres + begin, stride, count, d, x, dist2);
+    for (std::size_t i = 0; i < count; ++i)
+      if (dist2[i] <= cutoff) sum += std::exp(-dist2[i] * inv_two_sigma_sq);
+  }
+  return sum;
+}
+
+void kde_sums_in_ball(const double* centres, std::size_t stride, std::size_t n, int d, const double* points, int m,
+                      const double* ball_centre, double ball_radius, double inv_two_sigma_sq, double* sums) noexcept {
+  constexpr std::size_t kChunk = 256;
+  constexpr int kMaxDim = 32;
+  double dist2[kChunk];
+  double near[kMaxDim * kChunk];  // the chunk's surviving centres, SoA with stride kChunk
+  const double cutoff = kKdeNegligibleExponent / inv_two_sigma_sq;
+  // The 1e-9 margin keeps the triangle-inequality argument valid under rounding.
+  const double reach = (ball_radius + std::sqrt(cutoff)) * (1.0 + 1e-9);
+  const double reach2 = reach * reach;
+  for (int p = 0; p < m; ++p) sums[p] = 0.0;
+  for (std::size_t begin = 0; begin < n; begin += kChunk) {
+    const std::size_t count = std::min(kChunk, n - begin);
+    simd::squared_distances(centres + begin, stride, count, d, ball_centre, dist2);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!(dist2[i] <= reach2)) continue;
+      for (int k = 0; k < d; ++k)
+        near[static_cast<std::size_t>(k) * kChunk + kept] = centres[static_cast<std::size_t>(k) * stride + begin + i];
+      ++kept;
+    }
+    if (kept == 0) continue;
+    for (int p = 0; p < m; ++p) {
+      simd::squared_distances(near, kChunk, kept, d, points + static_cast<std::size_t>(p) * static_cast<std::size_t>(d),
+                              dist2);
+      double sum = sums[p];
+      for (std::size_t i = 0; i < kept; ++i)
+        if (dist2[i] <= cutoff) sum += std::exp(-dist2[i] * inv_two_sigma_sq);
+      sums[p] = sum;
+    }
+  }
 }
 
 namespace {

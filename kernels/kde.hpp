@@ -11,6 +11,25 @@ namespace ritstar::kernels {
 double kde_sum(const double* centres, std::size_t stride, std::size_t n, int d, const double* x,
                double inv_two_sigma_sq) noexcept;
 
+// The same sum with the squared distances computed by the SIMD kernel (kernels/simd_distances.hpp)
+// and the terms whose exponent exceeds kKdeNegligibleExponent skipped: each skipped term is below
+// e^-46 ~ 1e-20, so for s = 1 + alpha f with f = sum / n the skipped mass changes s by less than
+// alpha * 1e-20, far below the rounding of s >= 1 (2.2e-16), for any alpha below 10^3. In high
+// dimension almost every centre is that far from x, so the sum costs little more than the
+// distances.
+constexpr double kKdeNegligibleExponent = 46.0;
+double kde_sum_skipping_negligible(const double* centres, std::size_t stride, std::size_t n, int d, const double* x,
+                                   double inv_two_sigma_sq) noexcept;
+
+// kde_sum_skipping_negligible at m points (row-major, m x d) that all lie within ball_radius of
+// ball_centre, such as the quadrature nodes of one edge around its midpoint: one distance pass
+// from the ball's centre discards every centre farther than ball_radius + the cutoff distance
+// (its terms are skipped at every point), and only the rest is summed per point. The remaining
+// terms are computed and added in the same order as kde_sum_skipping_negligible, so
+// sums[p] equals kde_sum_skipping_negligible(..., points + p * d, ...) bit for bit.
+void kde_sums_in_ball(const double* centres, std::size_t stride, std::size_t n, int d, const double* points, int m,
+                      const double* ball_centre, double ball_radius, double inv_two_sigma_sq, double* sums) noexcept;
+
 // Adds, at every node of a regular grid, the sum over the n centres of exp(-||x - c_i||^2 *
 // inv_two_sigma_sq); and, per grid cell, a lower and an upper bound of that sum over the whole
 // closed cell. The Gaussian kernel factorises over axes, and both the nearest and the farthest

@@ -81,7 +81,7 @@ CarmSettings settings_with(double sigma, double alpha, bool exact, double freeze
   CarmSettings s;
   s.sigma = sigma;
   s.alpha = alpha;
-  s.exact_scale = exact;
+  s.scale = exact ? CarmScaleMode::kExact : CarmScaleMode::kInterpolated;
   s.freeze_tolerance = freeze;
   return s;
 }
@@ -170,11 +170,12 @@ TEST(Carm, InterpolatedScaleEqualsScaleAtGridNodes) {
 }
 
 TEST(Carm, ReturnedChangeIsSupNormOfDensityDifferenceAtNodes) {
+  // Interpolated mode: the sup is over the grid nodes, where s is represented.
   RandomStream rng(8, StreamId::kTesting);
   for (int d : {2, 3}) {
     const auto g = make_grid(d, d == 2 ? 10 : 6);
     const double sigma = 0.25;
-    CollisionAdaptiveMetric carm(d, settings_with(sigma, 7.5, d == 3));
+    CollisionAdaptiveMetric carm(d, settings_with(sigma, 7.5, false));
     std::vector<std::vector<double>> points;
     std::vector<double> previous(g->nodes(), 0.0);
     for (int update = 0; update < 4; ++update) {
@@ -197,6 +198,90 @@ TEST(Carm, ReturnedChangeIsSupNormOfDensityDifferenceAtNodes) {
       EXPECT_EQ(carm.centres(), points.size());
       previous = current;
     }
+  }
+}
+
+TEST(Carm, ExactModeChangeIsSupNormOverTheCollisionPoints) {
+  // Exact mode: the sup is over the centres recorded so far (f_{t-1} = 0 before the first update).
+  RandomStream rng(9, StreamId::kTesting);
+  for (int d : {2, 3, 6}) {
+    const auto g = make_grid(d, d == 6 ? 3 : 6);
+    const double sigma = 0.3;
+    CollisionAdaptiveMetric carm(d, settings_with(sigma, 4.0, true));
+    std::vector<std::vector<double>> points, before;
+    for (int update = 0; update < 4; ++update) {
+      before = points;
+      const int fresh = 1 + static_cast<int>(rng.below(25));
+      for (int p = 0; p < fresh; ++p) {
+        points.push_back(random_point(rng, *g, 0.1));
+        carm.record_collision(points.back().data());
+      }
+      double expected = 0.0;
+      for (const auto& c : points)
+        expected = std::max(expected, std::abs(density_by_hand(points, c, sigma) - density_by_hand(before, c, sigma)));
+      const double change = carm.update(g->grid);
+      EXPECT_NEAR(change, expected, 1e-12) << "d=" << d << " update " << update;
+      EXPECT_TRUE(carm.exact());
+      EXPECT_TRUE(carm.node_scale().empty());  // no res^d node field in exact mode
+    }
+  }
+}
+
+TEST(Carm, AutomaticModeIsExactWhereTheGridDoesNotResolveSigma) {
+  // make_grid(2, 11) has node spacing 0.2 and 0.25: sigma 0.3 is resolved, sigma 0.1 is not.
+  const auto g = make_grid(2, 11);
+  const double x[2] = {0.1, 0.2};
+  CarmSettings resolved = settings_with(0.3, 5.0, false);
+  resolved.scale = CarmScaleMode::kAutomatic;
+  CarmSettings coarse = resolved;
+  coarse.sigma = 0.1;
+  CollisionAdaptiveMetric fine_carm(2, resolved), coarse_carm(2, coarse);
+  fine_carm.record_collision(x);
+  coarse_carm.record_collision(x);
+  fine_carm.update(g->grid);
+  coarse_carm.update(g->grid);
+  EXPECT_FALSE(fine_carm.exact());
+  EXPECT_TRUE(coarse_carm.exact());
+  // Between nodes, far from every node, the coarse grid's interpolant would nearly vanish; the
+  // exact scale is what L3 reads.
+  EXPECT_DOUBLE_EQ(coarse_carm.l3_scale(x), 1.0 + 5.0);
+  EXPECT_LT(fine_carm.l3_scale(x), 1.0 + 5.0);
+}
+
+TEST(Carm, FourteenDimensionalUpdateKeepsCellBoundsValidWithoutANodeGrid) {
+  // The 14-D benchmark's cache grid (res = 3): 3^14 nodes would be 38 MB per field and 2^14
+  // corners per lookup; in exact mode only the 2^14 cell bounds are kept.
+  const int d = 14;
+  const auto g = make_grid(d, 3);
+  RandomStream rng(10, StreamId::kTesting);
+  CarmSettings settings = settings_with(0.1, 10.0, false);
+  settings.scale = CarmScaleMode::kAutomatic;
+  CollisionAdaptiveMetric carm(d, settings);
+  std::vector<std::vector<double>> points;
+  for (int p = 0; p < 300; ++p) {
+    points.push_back(random_point(rng, *g, 0.0));
+    carm.record_collision(points.back().data());
+  }
+  carm.update(g->grid);
+  ASSERT_TRUE(carm.exact());
+  EXPECT_TRUE(carm.node_scale().empty());
+  ASSERT_EQ(carm.cell_scale_lower().size(), g->cells());
+  std::vector<int> cell(d);
+  std::vector<double> local(d);
+  for (int p = 0; p < 300; ++p) {
+    // Random points and points next to collision points, where s is far from 1.
+    std::vector<double> x = random_point(rng, *g, 0.0);
+    if (p % 2 == 0) {
+      x = points[static_cast<std::size_t>(p)];
+      for (double& v : x) v += 0.05 * (rng.uniform01() - 0.5);
+    }
+    for (int k = 0; k < d; ++k) x[k] = std::clamp(x[k], g->lower[k], g->upper[k]);
+    kernels::grid_locate(g->grid, x.data(), cell.data(), local.data());
+    const std::size_t c = kernels::grid_cell_index(g->grid, cell.data());
+    const double s = carm.l3_scale(x.data());
+    EXPECT_NEAR(s, 1.0 + 10.0 * density_by_hand(points, x, 0.1), 1e-12);
+    EXPECT_LE(carm.cell_scale_lower()[c], s * (1 + 1e-12));
+    EXPECT_GE(carm.cell_scale_upper()[c] * (1 + 1e-12), s);
   }
 }
 
@@ -300,12 +385,6 @@ TEST_P(CarmCellBounds, CellBoundsBoundTheScaleL3Uses) {
         EXPECT_LE(lower, s * (1 + 1e-12)) << "cell " << c;
         EXPECT_GE(upper * (1 + 1e-12), s) << "cell " << c;
         EXPECT_EQ(carm.l3_scale(x.data()), s);
-        if (exact) {
-          // The cache also interpolates node values inside the cell: those are covered too.
-          const double si = carm.interpolated_scale(x.data());
-          EXPECT_LE(lower, si * (1 + 1e-12)) << "cell " << c;
-          EXPECT_GE(upper * (1 + 1e-12), si) << "cell " << c;
-        }
       }
     }
     EXPECT_GT(non_trivial, 0);
@@ -315,7 +394,7 @@ TEST_P(CarmCellBounds, CellBoundsBoundTheScaleL3Uses) {
 INSTANTIATE_TEST_SUITE_P(DimsAndModes, CarmCellBounds, ::testing::Combine(::testing::Values(2, 3), ::testing::Bool()));
 
 TEST(Carm, InterpolatedCellBoundsAreTheCornerExtremes) {
-  // exact_scale = false: the bounds of a cell are exactly the min and max of its corner values.
+  // Interpolated mode: the bounds of a cell are exactly the min and max of its corner values.
   RandomStream rng(11, StreamId::kTesting);
   const auto g = make_grid(2, 6);
   CollisionAdaptiveMetric carm(2, settings_with(0.3, 10.0, false));

@@ -429,6 +429,67 @@ TEST(Kde, SumMatchesDirectLoop) {
   EXPECT_EQ(kernels::kde_sum(nullptr, 0, 0, 2, x, 1.0), 0.0);
 }
 
+TEST(Kde, SkippingNegligibleTermsChangesTheSumByLessThanTheBound) {
+  // Terms below e^-46 are skipped: the absolute change of the sum is at most n e^-46.
+  RandomStream rng(32, StreamId::kTesting);
+  for (int d : {1, 2, 3, 6, 14}) {
+    const GridStorage g = random_grid(rng, d, 3);
+    for (std::size_t n : {std::size_t{1}, std::size_t{9}, std::size_t{300}, std::size_t{700}}) {
+      const std::size_t stride = n + 5;
+      const auto soa = random_centres(rng, g, n, stride, 0.3);
+      const double sigma = rng.uniform(0.05, 0.5);
+      const double inv = 1.0 / (2.0 * sigma * sigma);
+      for (int p = 0; p < 20; ++p) {
+        std::vector<double> x(static_cast<std::size_t>(d));
+        for (int k = 0; k < d; ++k) x[static_cast<std::size_t>(k)] = rng.uniform(g.lower[static_cast<std::size_t>(k)], g.upper[static_cast<std::size_t>(k)]);
+        if (p % 2 == 0)  // next to a centre, where the sum is not negligible
+          for (int k = 0; k < d; ++k) x[static_cast<std::size_t>(k)] = soa[static_cast<std::size_t>(k) * stride + static_cast<std::size_t>(p) % n] + 0.3 * sigma;
+        const double expected = direct_kde(soa, stride, n, d, x.data(), inv);
+        const double got = kernels::kde_sum_skipping_negligible(soa.data(), stride, n, d, x.data(), inv);
+        EXPECT_NEAR(got, expected, 1e-13 * expected + static_cast<double>(n) * std::exp(-kernels::kKdeNegligibleExponent))
+            << "d=" << d << " n=" << n;
+        EXPECT_LE(got, expected * (1 + 1e-13));
+      }
+    }
+  }
+}
+
+TEST(Kde, SumsInABallEqualThePerPointSumsBitForBit) {
+  // The points of an edge around its midpoint, as EdgeEvaluator passes them.
+  RandomStream rng(33, StreamId::kTesting);
+  for (int d : {2, 3, 6, 14}) {
+    const GridStorage g = random_grid(rng, d, 3);
+    for (std::size_t n : {std::size_t{0}, std::size_t{5}, std::size_t{257}, std::size_t{1100}}) {
+      const std::size_t stride = n + 1;
+      const auto soa = random_centres(rng, g, n, stride, 0.2);
+      const double sigma = rng.uniform(0.05, 0.4);
+      const double inv = 1.0 / (2.0 * sigma * sigma);
+      std::vector<double> u(static_cast<std::size_t>(d)), v(static_cast<std::size_t>(d)), mid(static_cast<std::size_t>(d));
+      double length = 0.0;
+      for (int k = 0; k < d; ++k) {
+        const auto kk = static_cast<std::size_t>(k);
+        u[kk] = rng.uniform(g.lower[kk], g.upper[kk]);
+        v[kk] = u[kk] + rng.uniform(-0.5, 0.5);
+        mid[kk] = 0.5 * (u[kk] + v[kk]);
+        length += (v[kk] - u[kk]) * (v[kk] - u[kk]);
+      }
+      const int m = 11;
+      std::vector<double> points(static_cast<std::size_t>(m * d)), sums(static_cast<std::size_t>(m));
+      for (int p = 0; p < m; ++p)
+        for (int k = 0; k < d; ++k) {
+          const auto kk = static_cast<std::size_t>(k);
+          points[static_cast<std::size_t>(p * d) + kk] = u[kk] + (p / (m - 1.0)) * (v[kk] - u[kk]);
+        }
+      kernels::kde_sums_in_ball(soa.data(), stride, n, d, points.data(), m, mid.data(), 0.5 * std::sqrt(length), inv,
+                                sums.data());
+      for (int p = 0; p < m; ++p)
+        EXPECT_EQ(sums[static_cast<std::size_t>(p)],
+                  kernels::kde_sum_skipping_negligible(soa.data(), stride, n, d, points.data() + p * d, inv))
+            << "d=" << d << " n=" << n << " point " << p;
+    }
+  }
+}
+
 struct GridSums {
   std::vector<double> nodes, lower, upper;
 };

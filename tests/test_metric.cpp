@@ -489,7 +489,7 @@ std::unique_ptr<Scenario> random_scenario(RandomStream& rng, CarmMode mode, Metr
     settings.sigma = rng.uniform(0.03, 0.4) * mean_span;
     settings.alpha = rng.uniform(0.0, 30.0);
     settings.freeze_tolerance = 0.0;
-    settings.exact_scale = mode == CarmMode::kExact;
+    settings.scale = mode == CarmMode::kExact ? CarmScaleMode::kExact : CarmScaleMode::kInterpolated;
     s->carm = std::make_unique<CollisionAdaptiveMetric>(d, settings);
     const int updates = 1 + static_cast<int>(rng.below(3));
     // Collision points: some clustered around a few obstacles, some scattered, a few outside.
@@ -516,7 +516,7 @@ std::unique_ptr<Scenario> random_scenario(RandomStream& rng, CarmMode mode, Metr
       s->carm->update(s->cache->grid());
       s->cache->build(*s->base, s->carm.get(), s->bounds, s->res);
     }
-    s->description += std::string(" carm ") + (settings.exact_scale ? "exact" : "interpolated") +
+    s->description += std::string(" carm ") + carm_scale_mode_name(settings.scale) +
                       " sigma=" + std::to_string(settings.sigma) + " alpha=" + std::to_string(settings.alpha) +
                       " points=" + std::to_string(s->carm->recorded());
   }
@@ -948,7 +948,13 @@ void run_cascade_property(CarmMode mode, MetricKind kind, std::uint64_t seed, in
               << ", eta " << eta << ")";
         } else if (r.outcome == EdgeOutcome::kRejectedL3) {
           EXPECT_GE(r.cost, threshold);
-          EXPECT_EQ(r.cost, exact);
+          if (r.cost_is_lower_bound) {
+            // Rejected by the base-metric cost alone: a lower bound of the cost under s G.
+            EXPECT_LE(r.cost, exact * (1 + 1e-12));
+            EXPECT_TRUE(s->carm != nullptr);
+          } else {
+            EXPECT_EQ(r.cost, exact);
+          }
         } else {
           EXPECT_EQ(r.outcome, EdgeOutcome::kAccepted);
           EXPECT_LT(r.cost, threshold);
