@@ -6,7 +6,10 @@ add_library(ritstar_kernels STATIC
   kde.cpp
   hyperspheroid.cpp
   simd_dispatch.cpp
-  simd_distances.cpp)
+  simd_distances.cpp
+  simd_quadrature.cpp
+  simd_kde.cpp
+  simd_transforms.cpp)
 target_include_directories(ritstar_kernels PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ritstar_kernels PUBLIC cxx_std_20)
 # Google Highway: run-time dispatch over x86-64 targets (third_party_notes/highway.md). PRIVATE:

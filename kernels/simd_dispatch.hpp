@@ -8,6 +8,10 @@
 
 namespace ritstar::kernels {
 
+// The largest dimension the batch kernels (kernels/simd_*.hpp) take: the planners' own limit.
+// A kernel called with a larger d writes nothing.
+constexpr int kMaxBatchDim = 32;
+
 // The instruction set the dispatched kernels run with on this CPU (for example "AVX3" for
 // AVX-512, "AVX2"), recorded in every result's metadata.
 std::string simd_target_name();

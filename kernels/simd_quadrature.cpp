@@ -1,0 +1,433 @@
+// Highway's foreach_target re-includes this file once per target; the scalar references and the
+// dispatch table are compiled once (HWY_ONCE).
+#include "kernels/simd_quadrature.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "kernels/quadrature.hpp"
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "kernels/simd_quadrature.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+#include "hwy/highway.h"
+#include "kernels/simd_batch-inl.h"
+
+#ifndef RITSTAR_KERNELS_SIMD_QUADRATURE_ONCE_
+#define RITSTAR_KERNELS_SIMD_QUADRATURE_ONCE_
+namespace ritstar::kernels::detail {
+
+constexpr int kMaxEdgeDim = kMaxBatchDim;
+
+// What the vectorised interpolation needs of a RegularGrid, computed once per call rather than
+// per point: per axis the lower bound, span and node stride (in doubles of the value array),
+// and for each of the 2^d cell corners its offset from the lowest corner. Corner c has axis 0
+// as its most significant bit, as in multilinear_stencil.
+struct DiagonalGridSetup {
+  int dim = 0;
+  double cells = 0.0;
+  double lower[kMaxDiagonalGridDim] = {};
+  double span[kMaxDiagonalGridDim] = {};
+  double value_stride[kMaxDiagonalGridDim] = {};
+  std::size_t corner_offset[std::size_t{1} << kMaxDiagonalGridDim] = {};
+};
+
+inline void setup_diagonal_grid(const RegularGrid& grid, DiagonalGridSetup& setup) noexcept {
+  const int d = grid.dim;
+  setup.dim = d;
+  setup.cells = grid.res - 1;
+  std::size_t stride = static_cast<std::size_t>(d);  // d values per node
+  for (int a = d - 1; a >= 0; --a) {
+    setup.lower[a] = grid.lower[a];
+    setup.span[a] = grid.upper[a] - grid.lower[a];
+    setup.value_stride[a] = static_cast<double>(stride);
+    stride *= static_cast<std::size_t>(grid.res);
+  }
+  for (int c = 0; c < 1 << d; ++c) {
+    std::size_t offset = 0;
+    for (int a = 0; a < d; ++a) {
+      if ((c >> (d - 1 - a)) & 1) offset += static_cast<std::size_t>(setup.value_stride[a]);
+    }
+    setup.corner_offset[c] = offset;
+  }
+}
+
+inline bool valid_diagonal_grid(const RegularGrid& grid) noexcept {
+  return grid.dim >= 1 && grid.dim <= kMaxDiagonalGridDim && grid.res >= 2;
+}
+
+inline void fill_nan(double* out, std::size_t n) noexcept {
+  for (std::size_t i = 0; i < n; ++i) out[i] = std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace ritstar::kernels::detail
+#endif  // RITSTAR_KERNELS_SIMD_QUADRATURE_ONCE_
+
+HWY_BEFORE_NAMESPACE();
+namespace ritstar::kernels::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+using detail::DiagonalGridSetup;
+using detail::kMaxEdgeDim;
+
+using DTag = hn::ScalableTag<double>;
+using V = hn::Vec<DTag>;
+
+// Delta^T G Delta for a constant row-major G, one edge per lane.
+HWY_INLINE V ConstantForm(DTag tag, const double* matrix, const V* delta, int d) {
+  V sum = hn::Zero(tag);
+  for (int r = 0; r < d; ++r) {
+    V row = hn::Zero(tag);
+    for (int c = 0; c < d; ++c) row = hn::MulAdd(hn::Set(tag, matrix[r * d + c]), delta[c], row);
+    sum = hn::MulAdd(delta[r], row, sum);
+  }
+  return sum;
+}
+
+// Per-target bodies are not noexcept (Highway's dispatch table holds plain function pointers);
+// the public wrappers are.
+void ConstantMetricEdgeCosts(const double* matrix, const double* delta, std::size_t stride, std::size_t n,
+                             int d, double* out) {
+  if (d < 1 || d > kMaxEdgeDim) return;
+  const DTag tag;
+  ForEachBlock(n, {InRows{delta, d}}, stride, {OutRows{out, 1}}, 0,
+               [&](const double* const* in, std::size_t s, double* const* o, std::size_t, std::size_t, std::size_t) {
+                 V dl[kMaxEdgeDim];
+                 for (int a = 0; a < d; ++a) dl[a] = hn::LoadU(tag, in[0] + static_cast<std::size_t>(a) * s);
+                 hn::StoreU(hn::Sqrt(ClampNonNegative(ConstantForm(tag, matrix, dl, d))), tag, o[0]);
+               });
+}
+
+void ConstantDiagonalEdgeCosts(const double* diagonal, const double* delta, std::size_t stride, std::size_t n,
+                               int d, double* out) {
+  if (d < 1 || d > kMaxEdgeDim) return;
+  const DTag tag;
+  ForEachBlock(n, {InRows{delta, d}}, stride, {OutRows{out, 1}}, 0,
+               [&](const double* const* in, std::size_t s, double* const* o, std::size_t, std::size_t, std::size_t) {
+                 V q = hn::Zero(tag);
+                 for (int a = 0; a < d; ++a) {
+                   const V dl = hn::LoadU(tag, in[0] + static_cast<std::size_t>(a) * s);
+                   q = hn::MulAdd(hn::Mul(hn::Set(tag, diagonal[a]), dl), dl, q);
+                 }
+                 hn::StoreU(hn::Sqrt(ClampNonNegative(q)), tag, o[0]);
+               });
+}
+
+// Delta^T G~(x) Delta with G~ the multilinear interpolation of the diagonal node values, one
+// point per lane; dd[a] = Delta_a^2. The cell location is grid_locate's arithmetic (including
+// its clamping, which also keeps every gather index inside the value array, NaN included);
+// the 2^d corner values are gathered, each corner's form weighted by its multilinear weight.
+HWY_INLINE V InterpolatedForm(DTag tag, const DiagonalGridSetup& g, const double* values, const V* x,
+                              const V* dd) {
+  const hn::RebindToSigned<DTag> itag;
+  const V zero = hn::Zero(tag);
+  const V one = hn::Set(tag, 1.0);
+  const V cells = hn::Set(tag, g.cells);
+  const V last_cell = hn::Set(tag, g.cells - 1.0);
+  V high[kMaxDiagonalGridDim];
+  V low[kMaxDiagonalGridDim];
+  V base = zero;  // offset of the lowest corner's values, exact in a double (< 2^52)
+  for (int a = 0; a < g.dim; ++a) {
+    V s = hn::Mul(hn::Div(hn::Sub(x[a], hn::Set(tag, g.lower[a])), hn::Set(tag, g.span[a])), cells);
+    s = hn::IfThenElseZero(hn::Ge(s, zero), s);  // also catches NaN
+    s = hn::Min(s, cells);
+    const V c = hn::Min(hn::Floor(s), last_cell);
+    high[a] = hn::Sub(s, c);
+    low[a] = hn::Sub(one, high[a]);
+    base = hn::MulAdd(c, hn::Set(tag, g.value_stride[a]), base);
+  }
+  // Non-negative integer doubles below 2^52 plus 2^52 carry the integer in their mantissa bits:
+  // one add and one subtract instead of an emulated double -> int64 conversion on AVX2.
+  const V magic = hn::Set(tag, 4503599627370496.0);  // 2^52
+  const auto index = hn::Sub(hn::BitCast(itag, hn::Add(base, magic)), hn::BitCast(itag, magic));
+  V q = zero;
+  const int corners = 1 << g.dim;
+  for (int c = 0; c < corners; ++c) {
+    V w = ((c >> (g.dim - 1)) & 1) ? high[0] : low[0];
+    for (int a = 1; a < g.dim; ++a) w = hn::Mul(w, ((c >> (g.dim - 1 - a)) & 1) ? high[a] : low[a]);
+    const double* node = values + g.corner_offset[c];
+    V form = hn::Mul(dd[0], hn::GatherIndex(tag, node, index));
+    for (int a = 1; a < g.dim; ++a) form = hn::MulAdd(dd[a], hn::GatherIndex(tag, node + a, index), form);
+    q = hn::MulAdd(w, form, q);
+  }
+  return q;
+}
+
+void DiagonalGridQuadraticForms(const RegularGrid& grid, const double* values, const double* points,
+                                const double* delta, std::size_t stride, std::size_t n, double* out) {
+  DiagonalGridSetup g;
+  detail::setup_diagonal_grid(grid, g);
+  const int d = grid.dim;
+  const DTag tag;
+  ForEachBlock(n, {InRows{points, d}, InRows{delta, d}}, stride, {OutRows{out, 1}}, 0,
+               [&](const double* const* in, std::size_t s, double* const* o, std::size_t, std::size_t, std::size_t) {
+                 V x[kMaxDiagonalGridDim];
+                 V dd[kMaxDiagonalGridDim];
+                 for (int a = 0; a < d; ++a) {
+                   x[a] = hn::LoadU(tag, in[0] + static_cast<std::size_t>(a) * s);
+                   const V dl = hn::LoadU(tag, in[1] + static_cast<std::size_t>(a) * s);
+                   dd[a] = hn::Mul(dl, dl);
+                 }
+                 hn::StoreU(InterpolatedForm(tag, g, values, x, dd), tag, o[0]);
+               });
+}
+
+void DiagonalGridEdgeCosts(const RegularGrid& grid, const double* values, const double* start,
+                           const double* delta, std::size_t stride, std::size_t n, const double* nodes,
+                           const double* weights, int count, double* out) {
+  DiagonalGridSetup g;
+  detail::setup_diagonal_grid(grid, g);
+  const int d = grid.dim;
+  const DTag tag;
+  ForEachBlock(n, {InRows{start, d}, InRows{delta, d}}, stride, {OutRows{out, 1}}, 0,
+               [&](const double* const* in, std::size_t s, double* const* o, std::size_t, std::size_t, std::size_t) {
+                 V u[kMaxDiagonalGridDim];
+                 V dl[kMaxDiagonalGridDim];
+                 V dd[kMaxDiagonalGridDim];
+                 V x[kMaxDiagonalGridDim];
+                 for (int a = 0; a < d; ++a) {
+                   u[a] = hn::LoadU(tag, in[0] + static_cast<std::size_t>(a) * s);
+                   dl[a] = hn::LoadU(tag, in[1] + static_cast<std::size_t>(a) * s);
+                   dd[a] = hn::Mul(dl[a], dl[a]);
+                 }
+                 V cost = hn::Zero(tag);
+                 for (int k = 0; k < count; ++k) {  // eq. (9): sum_k w_k sqrt(q(u + t_k Delta))
+                   const V t = hn::Set(tag, nodes[k]);
+                   for (int a = 0; a < d; ++a) x[a] = hn::MulAdd(t, dl[a], u[a]);
+                   const V q = InterpolatedForm(tag, g, values, x, dd);
+                   cost = hn::MulAdd(hn::Set(tag, weights[k]), hn::Sqrt(ClampNonNegative(q)), cost);
+                 }
+                 hn::StoreU(cost, tag, o[0]);
+               });
+}
+
+void FieldEdgeCosts(BatchQuadraticForms fn, void* context, const double* start, const double* delta,
+                    std::size_t stride, std::size_t n, int d, const double* nodes, const double* weights, int count,
+                    double* scratch, double* out) {
+  if (d < 1 || d > kMaxEdgeDim) return;
+  const DTag tag;
+  double* points = scratch;  // d rows of n
+  double* q = scratch + static_cast<std::size_t>(d) * n;
+  for (std::size_t i = 0; i < n; ++i) out[i] = 0.0;
+  for (int k = 0; k < count; ++k) {
+    const V t = hn::Set(tag, nodes[k]);
+    ForEachBlock(n, {InRows{start, d}, InRows{delta, d}}, stride, {OutRows{points, d}}, n,
+                 [&](const double* const* in, std::size_t s, double* const* o, std::size_t os, std::size_t,
+                     std::size_t) {
+                   for (int a = 0; a < d; ++a) {
+                     const std::size_t row = static_cast<std::size_t>(a);
+                     hn::StoreU(hn::MulAdd(t, hn::LoadU(tag, in[1] + row * s), hn::LoadU(tag, in[0] + row * s)), tag,
+                                o[0] + row * os);
+                   }
+                 });
+    fn(context, points, n, delta, stride, n, d, q);
+    const V w = hn::Set(tag, weights[k]);
+    ForEachBlock(n, {InRows{q, 1}, InRows{out, 1}}, 0, {OutRows{out, 1}}, 0,
+                 [&](const double* const* in, std::size_t, double* const* o, std::size_t, std::size_t, std::size_t) {
+                   const V sum = hn::MulAdd(w, hn::Sqrt(ClampNonNegative(hn::LoadU(tag, in[0]))), hn::LoadU(tag, in[1]));
+                   hn::StoreU(sum, tag, o[0]);
+                 });
+  }
+}
+
+void CascadeL1L2(const double* q_start, const double* q_mid, const double* q_end, const double* eta,
+                 const double* threshold, std::size_t n, double* l1, double* l2, CascadeOutcome* outcome) {
+  const DTag tag;
+  const V four = hn::Set(tag, 4.0);
+  const V six = hn::Set(tag, 6.0);
+  const V passed = hn::Set(tag, static_cast<double>(CascadeOutcome::kPassed));
+  const V at_l1 = hn::Set(tag, static_cast<double>(CascadeOutcome::kRejectedL1));
+  const V at_l2 = hn::Set(tag, static_cast<double>(CascadeOutcome::kRejectedL2));
+  ForEachBlock(n, {InRows{q_start, 1}, InRows{q_mid, 1}, InRows{q_end, 1}, InRows{eta, 1}, InRows{threshold, 1}}, 0,
+               {OutRows{l1, 1}, OutRows{l2, 1}}, 0,
+               [&](const double* const* in, std::size_t, double* const* o, std::size_t, std::size_t first,
+                   std::size_t count) {
+                 // midpoint_estimate and simpson_estimate of kernels/quadrature.cpp, operation
+                 // for operation: the estimates, and so the decisions, are bit-identical.
+                 const V mid = hn::Sqrt(ClampNonNegative(hn::LoadU(tag, in[1])));
+                 const V simpson =
+                     hn::Div(hn::Add(hn::Add(hn::Sqrt(ClampNonNegative(hn::LoadU(tag, in[0]))), hn::Mul(four, mid)),
+                                     hn::Sqrt(ClampNonNegative(hn::LoadU(tag, in[2])))),
+                             six);
+                 const V e = hn::LoadU(tag, in[3]);
+                 const V limit = hn::LoadU(tag, in[4]);
+                 const V code = hn::IfThenElse(hn::Ge(hn::Div(mid, e), limit), at_l1,
+                                               hn::IfThenElse(hn::Ge(hn::Div(simpson, e), limit), at_l2, passed));
+                 hn::StoreU(mid, tag, o[0]);
+                 hn::StoreU(simpson, tag, o[1]);
+                 HWY_ALIGN double codes[kBatchMaxLanes] = {};  // GCC cannot see count <= lanes
+                 hn::Store(code, tag, codes);
+                 for (std::size_t j = 0; j < count; ++j) outcome[first + j] = static_cast<CascadeOutcome>(codes[j]);
+               });
+}
+
+}  // namespace ritstar::kernels::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace ritstar::kernels {
+
+HWY_EXPORT(ConstantMetricEdgeCosts);
+HWY_EXPORT(ConstantDiagonalEdgeCosts);
+HWY_EXPORT(DiagonalGridQuadraticForms);
+HWY_EXPORT(DiagonalGridEdgeCosts);
+HWY_EXPORT(FieldEdgeCosts);
+HWY_EXPORT(CascadeL1L2);
+
+std::size_t field_edge_costs_scratch_size(std::size_t n, int d) noexcept {
+  return n * static_cast<std::size_t>(d + 1);
+}
+
+namespace simd {
+
+void constant_metric_edge_costs(const double* matrix, const double* delta, std::size_t stride, std::size_t n,
+                                int d, double* out) noexcept {
+  HWY_DYNAMIC_DISPATCH(ConstantMetricEdgeCosts)(matrix, delta, stride, n, d, out);
+}
+
+void constant_diagonal_edge_costs(const double* diagonal, const double* delta, std::size_t stride,
+                                  std::size_t n, int d, double* out) noexcept {
+  HWY_DYNAMIC_DISPATCH(ConstantDiagonalEdgeCosts)(diagonal, delta, stride, n, d, out);
+}
+
+void diagonal_grid_quadratic_forms(const RegularGrid& grid, const double* values, const double* points,
+                                   const double* delta, std::size_t stride, std::size_t n, double* out) noexcept {
+  if (!detail::valid_diagonal_grid(grid)) return detail::fill_nan(out, n);
+  HWY_DYNAMIC_DISPATCH(DiagonalGridQuadraticForms)(grid, values, points, delta, stride, n, out);
+}
+
+void diagonal_grid_edge_costs(const RegularGrid& grid, const double* values, const double* start,
+                              const double* delta, std::size_t stride, std::size_t n, const QuadratureRule& rule,
+                              double* out) noexcept {
+  if (!detail::valid_diagonal_grid(grid)) return detail::fill_nan(out, n);
+  HWY_DYNAMIC_DISPATCH(DiagonalGridEdgeCosts)(grid, values, start, delta, stride, n, rule.nodes.data(),
+                                              rule.weights.data(), static_cast<int>(rule.nodes.size()), out);
+}
+
+void field_edge_costs(BatchQuadraticForms fn, void* context, const double* start, const double* delta,
+                      std::size_t stride, std::size_t n, int d, const QuadratureRule& rule, double* scratch,
+                      double* out) noexcept {
+  HWY_DYNAMIC_DISPATCH(FieldEdgeCosts)(fn, context, start, delta, stride, n, d, rule.nodes.data(),
+                                       rule.weights.data(), static_cast<int>(rule.nodes.size()), scratch, out);
+}
+
+void cascade_l1_l2(const double* q_start, const double* q_mid, const double* q_end, const double* eta,
+                   const double* threshold, std::size_t n, double* l1, double* l2,
+                   CascadeOutcome* outcome) noexcept {
+  HWY_DYNAMIC_DISPATCH(CascadeL1L2)(q_start, q_mid, q_end, eta, threshold, n, l1, l2, outcome);
+}
+
+}  // namespace simd
+
+namespace scalar {
+namespace {
+
+constexpr int kMaxEdgeDim = detail::kMaxEdgeDim;
+
+// Item i of a structure-of-arrays batch into a contiguous vector.
+void gather_item(const double* soa, std::size_t stride, std::size_t i, int d, double* item) noexcept {
+  for (int a = 0; a < d; ++a) item[a] = soa[static_cast<std::size_t>(a) * stride + i];
+}
+
+// What MetricCache::quadratic_form computes for a full diagonal grid.
+double interpolated_form(const RegularGrid& grid, const double* values, const double* x,
+                         const double* delta) noexcept {
+  constexpr std::size_t kCorners = std::size_t{1} << kMaxDiagonalGridDim;
+  std::size_t nodes[kCorners];
+  double weights[kCorners];
+  const int corners = multilinear_stencil(grid, x, nodes, weights);
+  double q = 0.0;
+  for (int c = 0; c < corners; ++c) {
+    q += weights[c] * quadratic_form_diagonal(values + nodes[c] * static_cast<std::size_t>(grid.dim), delta, grid.dim);
+  }
+  return q;
+}
+
+}  // namespace
+
+void constant_metric_edge_costs(const double* matrix, const double* delta, std::size_t stride, std::size_t n,
+                                int d, double* out) noexcept {
+  if (d < 1 || d > kMaxEdgeDim) return;
+  double dl[kMaxEdgeDim];
+  for (std::size_t i = 0; i < n; ++i) {
+    gather_item(delta, stride, i, d, dl);
+    out[i] = midpoint_estimate(quadratic_form(matrix, dl, d));
+  }
+}
+
+void constant_diagonal_edge_costs(const double* diagonal, const double* delta, std::size_t stride,
+                                  std::size_t n, int d, double* out) noexcept {
+  if (d < 1 || d > kMaxEdgeDim) return;
+  double dl[kMaxEdgeDim];
+  for (std::size_t i = 0; i < n; ++i) {
+    gather_item(delta, stride, i, d, dl);
+    out[i] = midpoint_estimate(quadratic_form_diagonal(diagonal, dl, d));
+  }
+}
+
+void diagonal_grid_quadratic_forms(const RegularGrid& grid, const double* values, const double* points,
+                                   const double* delta, std::size_t stride, std::size_t n, double* out) noexcept {
+  if (!detail::valid_diagonal_grid(grid)) return detail::fill_nan(out, n);
+  double x[kMaxDiagonalGridDim], dl[kMaxDiagonalGridDim];
+  for (std::size_t i = 0; i < n; ++i) {
+    gather_item(points, stride, i, grid.dim, x);
+    gather_item(delta, stride, i, grid.dim, dl);
+    out[i] = interpolated_form(grid, values, x, dl);
+  }
+}
+
+void diagonal_grid_edge_costs(const RegularGrid& grid, const double* values, const double* start,
+                              const double* delta, std::size_t stride, std::size_t n, const QuadratureRule& rule,
+                              double* out) noexcept {
+  if (!detail::valid_diagonal_grid(grid)) return detail::fill_nan(out, n);
+  const int d = grid.dim;
+  const int count = static_cast<int>(rule.nodes.size());
+  double u[kMaxDiagonalGridDim], dl[kMaxDiagonalGridDim], x[kMaxDiagonalGridDim];
+  double q[256];  // gauss_legendre_rule's largest n
+  for (std::size_t i = 0; i < n; ++i) {
+    gather_item(start, stride, i, d, u);
+    gather_item(delta, stride, i, d, dl);
+    for (int k = 0; k < count && k < 256; ++k) {
+      edge_points(u, dl, d, rule.nodes.data() + k, 1, x);
+      q[k] = interpolated_form(grid, values, x, dl);
+    }
+    out[i] = gauss_legendre_sum(rule.weights.data(), q, count < 256 ? count : 256);  // eq. (9)
+  }
+}
+
+void field_edge_costs(BatchQuadraticForms fn, void* context, const double* start, const double* delta,
+                      std::size_t stride, std::size_t n, int d, const QuadratureRule& rule, double* scratch,
+                      double* out) noexcept {
+  if (d < 1 || d > kMaxEdgeDim) return;
+  double* points = scratch;
+  double* q = scratch + static_cast<std::size_t>(d) * n;
+  for (std::size_t i = 0; i < n; ++i) out[i] = 0.0;
+  for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
+    const double t = rule.nodes[k];
+    for (int a = 0; a < d; ++a) {
+      const double* u = start + static_cast<std::size_t>(a) * stride;
+      const double* dl = delta + static_cast<std::size_t>(a) * stride;
+      double* x = points + static_cast<std::size_t>(a) * n;
+      for (std::size_t i = 0; i < n; ++i) x[i] = u[i] + t * dl[i];
+    }
+    fn(context, points, n, delta, stride, n, d, q);
+    for (std::size_t i = 0; i < n; ++i) out[i] += rule.weights[k] * std::sqrt(std::fmax(q[i], 0.0));
+  }
+}
+
+void cascade_l1_l2(const double* q_start, const double* q_mid, const double* q_end, const double* eta,
+                   const double* threshold, std::size_t n, double* l1, double* l2,
+                   CascadeOutcome* outcome) noexcept {
+  // EdgeEvaluator::evaluate's arithmetic, edge by edge.
+  for (std::size_t i = 0; i < n; ++i) {
+    l1[i] = midpoint_estimate(q_mid[i]);                          // eq. (9')
+    l2[i] = simpson_estimate(q_start[i], q_mid[i], q_end[i]);    // eq. (10)
+    outcome[i] = l1[i] / eta[i] >= threshold[i]   ? CascadeOutcome::kRejectedL1
+                 : l2[i] / eta[i] >= threshold[i] ? CascadeOutcome::kRejectedL2
+                                                  : CascadeOutcome::kPassed;
+  }
+}
+
+}  // namespace scalar
+
+}  // namespace ritstar::kernels
+#endif  // HWY_ONCE
