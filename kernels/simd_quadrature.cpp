@@ -30,6 +30,8 @@ struct DiagonalGridSetup {
   double span[kMaxDiagonalGridDim] = {};
   double value_stride[kMaxDiagonalGridDim] = {};
   std::size_t corner_offset[std::size_t{1} << kMaxDiagonalGridDim] = {};
+  std::size_t max_corner_offset = 0;  // the highest corner's
+  std::size_t value_count = 0;        // doubles in the value array: d per node
 };
 
 inline void setup_diagonal_grid(const RegularGrid& grid, DiagonalGridSetup& setup) noexcept {
@@ -50,6 +52,8 @@ inline void setup_diagonal_grid(const RegularGrid& grid, DiagonalGridSetup& setu
     }
     setup.corner_offset[c] = offset;
   }
+  setup.max_corner_offset = setup.corner_offset[(1 << d) - 1];
+  setup.value_count = stride;
 }
 
 inline bool valid_diagonal_grid(const RegularGrid& grid) noexcept {
@@ -112,44 +116,174 @@ void ConstantDiagonalEdgeCosts(const double* diagonal, const double* delta, std:
                });
 }
 
-// Delta^T G~(x) Delta with G~ the multilinear interpolation of the diagonal node values, one
-// point per lane; dd[a] = Delta_a^2. The cell location is grid_locate's arithmetic (including
-// its clamping, which also keeps every gather index inside the value array, NaN included);
-// the 2^d corner values are gathered, each corner's form weighted by its multilinear weight.
-HWY_INLINE V InterpolatedForm(DTag tag, const DiagonalGridSetup& g, const double* values, const V* x,
-                              const V* dd) {
-  const hn::RebindToSigned<DTag> itag;
+// Where the points of one vector of lanes lie on the grid: grid_locate's arithmetic (including
+// its clamping, which also keeps every value index inside the array, NaN included), giving per
+// axis the multilinear weights low = 1 - t and high = t, and per lane the offset of the lowest
+// corner's values.
+struct Located {
+  V high[kMaxDiagonalGridDim];
+  V low[kMaxDiagonalGridDim];
+  V base;  // exact in a double: below 2^52
+};
+
+HWY_INLINE void Locate(DTag tag, const DiagonalGridSetup& g, const V* x, Located& at) {
   const V zero = hn::Zero(tag);
   const V one = hn::Set(tag, 1.0);
   const V cells = hn::Set(tag, g.cells);
   const V last_cell = hn::Set(tag, g.cells - 1.0);
-  V high[kMaxDiagonalGridDim];
-  V low[kMaxDiagonalGridDim];
-  V base = zero;  // offset of the lowest corner's values, exact in a double (< 2^52)
+  at.base = zero;
   for (int a = 0; a < g.dim; ++a) {
     V s = hn::Mul(hn::Div(hn::Sub(x[a], hn::Set(tag, g.lower[a])), hn::Set(tag, g.span[a])), cells);
     s = hn::IfThenElseZero(hn::Ge(s, zero), s);  // also catches NaN
     s = hn::Min(s, cells);
     const V c = hn::Min(hn::Floor(s), last_cell);
-    high[a] = hn::Sub(s, c);
-    low[a] = hn::Sub(one, high[a]);
-    base = hn::MulAdd(c, hn::Set(tag, g.value_stride[a]), base);
+    at.high[a] = hn::Sub(s, c);
+    at.low[a] = hn::Sub(one, at.high[a]);
+    at.base = hn::MulAdd(c, hn::Set(tag, g.value_stride[a]), at.base);
   }
-  // Non-negative integer doubles below 2^52 plus 2^52 carry the integer in their mantissa bits:
-  // one add and one subtract instead of an emulated double -> int64 conversion on AVX2.
+}
+
+// Non-negative integer doubles below 2^52 plus 2^52 carry the integer in their mantissa bits:
+// one add and one subtract instead of an emulated double -> int64 conversion on AVX2.
+HWY_INLINE hn::Vec<hn::RebindToSigned<DTag>> ToIndex(DTag tag, V integer) {
+  const hn::RebindToSigned<DTag> itag;
   const V magic = hn::Set(tag, 4503599627370496.0);  // 2^52
-  const auto index = hn::Sub(hn::BitCast(itag, hn::Add(base, magic)), hn::BitCast(itag, magic));
-  V q = zero;
-  const int corners = 1 << g.dim;
-  for (int c = 0; c < corners; ++c) {
-    V w = ((c >> (g.dim - 1)) & 1) ? high[0] : low[0];
-    for (int a = 1; a < g.dim; ++a) w = hn::Mul(w, ((c >> (g.dim - 1 - a)) & 1) ? high[a] : low[a]);
+  return hn::Sub(hn::BitCast(itag, hn::Add(integer, magic)), hn::BitCast(itag, magic));
+}
+
+// Delta^T G~(x) Delta with G~ the multilinear interpolation of the diagonal node values, one
+// lane per point, SIMD across the batch: the d values of each of the 2^d corners are gathered,
+// each corner's form weighted by its multilinear weight. dd[a] = Delta_a^2 per lane.
+HWY_INLINE V GatheredForm(DTag tag, const DiagonalGridSetup& g, const double* values, const Located& at,
+                          const V* dd) {
+  const auto index = ToIndex(tag, at.base);
+  V q = hn::Zero(tag);
+  for (int c = 0; c < 1 << g.dim; ++c) {
+    V w = ((c >> (g.dim - 1)) & 1) ? at.high[0] : at.low[0];
+    for (int a = 1; a < g.dim; ++a) w = hn::Mul(w, ((c >> (g.dim - 1 - a)) & 1) ? at.high[a] : at.low[a]);
     const double* node = values + g.corner_offset[c];
     V form = hn::Mul(dd[0], hn::GatherIndex(tag, node, index));
     for (int a = 1; a < g.dim; ++a) form = hn::MulAdd(dd[a], hn::GatherIndex(tag, node + a, index), form);
     q = hn::MulAdd(w, form, q);
   }
   return q;
+}
+
+// Entries of Delta^2 per lane laid out along the axes, zero-padded to whole axis vectors.
+constexpr std::size_t kAxisPad = 16;
+// The corner-weight table of AxisVectorForm holds 2^d vectors.
+constexpr int kMaxTableDim = 7;
+
+// The same form with the corners' values read as axis vectors: once the lanes are located
+// (SIMD across the batch), each lane's 2^d corner weights are tabulated and every corner's d
+// contiguous values are read with one unaligned load (SIMD across the axes) instead of d gathers.
+// Gathers cost about one load per element on this hardware, so for d >= 3 this reads ~d times
+// fewer words; the lanes' forms are reduced at the end. dd_lane[j * kAxisPad + a] = Delta_a^2.
+template <class ATag>
+HWY_INLINE V AxisVectorForm(DTag tag, const DiagonalGridSetup& g, const double* values, const Located& at,
+                            const double* dd_lane) {
+  const std::size_t lanes = hn::Lanes(tag);
+  const int d = g.dim;
+  const int corners = 1 << d;
+  // Corner weights, doubled axis by axis: w[c * lanes + j], corner c with axis 0 as its most
+  // significant bit; each weight is the same product, in the same order, as multilinear_stencil's.
+  HWY_ALIGN double w[(std::size_t{1} << kMaxTableDim) * kBatchMaxLanes];
+  hn::Store(at.low[0], tag, w);
+  hn::Store(at.high[0], tag, w + lanes);
+  for (int a = 1, m = 2; a < d; ++a, m *= 2) {
+    for (int c = m - 1; c >= 0; --c) {
+      const V wc = hn::Load(tag, w + static_cast<std::size_t>(c) * lanes);
+      hn::Store(hn::Mul(wc, at.high[a]), tag, w + static_cast<std::size_t>(2 * c + 1) * lanes);
+      hn::Store(hn::Mul(wc, at.low[a]), tag, w + static_cast<std::size_t>(2 * c) * lanes);
+    }
+  }
+  HWY_ALIGN std::int64_t base[kBatchMaxLanes];
+  hn::Store(ToIndex(tag, at.base), hn::RebindToSigned<DTag>(), base);
+
+  const ATag atag;
+  using VA = hn::Vec<ATag>;
+  const std::size_t width = hn::Lanes(atag);
+  const int chunks = static_cast<int>((static_cast<std::size_t>(d) + width - 1) / width);
+  const auto last_mask = hn::FirstN(atag, static_cast<std::size_t>(d) - static_cast<std::size_t>(chunks - 1) * width);
+  HWY_ALIGN double q[kBatchMaxLanes];
+  for (std::size_t j = 0; j < lanes; ++j) {
+    VA acc[kAxisPad];
+    for (int ch = 0; ch < chunks; ++ch) acc[ch] = hn::Zero(atag);
+    const std::size_t first = static_cast<std::size_t>(base[j]);
+    // The last chunk of the highest corner may read past the node's d values: into the next
+    // node's (harmless, masked below) or, at the very end of the array, past it, which only
+    // a padded copy may do.
+    if (first + g.max_corner_offset + static_cast<std::size_t>(chunks) * width <= g.value_count) {
+      for (int c = 0; c < corners; ++c) {
+        const VA wc = hn::Set(atag, w[static_cast<std::size_t>(c) * lanes + j]);
+        const double* node = values + first + g.corner_offset[c];
+        for (int ch = 0; ch < chunks; ++ch) {
+          acc[ch] = hn::MulAdd(wc, hn::LoadU(atag, node + static_cast<std::size_t>(ch) * width), acc[ch]);
+        }
+      }
+    } else {
+      HWY_ALIGN double padded[kAxisPad] = {};
+      for (int c = 0; c < corners; ++c) {
+        const VA wc = hn::Set(atag, w[static_cast<std::size_t>(c) * lanes + j]);
+        const double* node = values + first + g.corner_offset[c];
+        for (int a = 0; a < d; ++a) padded[a] = node[a];
+        for (int ch = 0; ch < chunks; ++ch) {
+          acc[ch] = hn::MulAdd(wc, hn::LoadU(atag, padded + static_cast<std::size_t>(ch) * width), acc[ch]);
+        }
+      }
+    }
+    acc[chunks - 1] = hn::IfThenElseZero(last_mask, acc[chunks - 1]);
+    VA form = hn::Zero(atag);
+    for (int ch = 0; ch < chunks; ++ch) {
+      form = hn::MulAdd(acc[ch], hn::LoadU(atag, dd_lane + j * kAxisPad + static_cast<std::size_t>(ch) * width), form);
+    }
+    q[j] = hn::GetLane(hn::SumOfLanes(atag, form));
+  }
+  return hn::Load(tag, q);
+}
+
+// The interpolated form for one vector of lanes whose deltas are fixed (an edge's Delta at all
+// its quadrature nodes): picks, by dimension, the faster of the two ways of reading the corners.
+class DiagonalGridInterpolator {
+ public:
+  DiagonalGridInterpolator(DTag tag, const DiagonalGridSetup& g, const double* values, const V* delta)
+      : tag_(tag), g_(g), values_(values) {
+    const std::size_t lanes = hn::Lanes(tag);
+    for (int a = 0; a < g.dim; ++a) dd_[a] = hn::Mul(delta[a], delta[a]);
+    if (!axis_vectors()) return;
+    HWY_ALIGN double row[kBatchMaxLanes];
+    for (std::size_t j = 0; j < lanes; ++j) {
+      for (std::size_t a = 0; a < kAxisPad; ++a) dd_lane_[j * kAxisPad + a] = 0.0;
+    }
+    for (int a = 0; a < g.dim; ++a) {
+      hn::Store(dd_[a], tag, row);
+      for (std::size_t j = 0; j < lanes; ++j) dd_lane_[j * kAxisPad + static_cast<std::size_t>(a)] = row[j];
+    }
+  }
+
+  V Form(const V* x) const {
+    Located at;
+    Locate(tag_, g_, x, at);
+    if (!axis_vectors()) return GatheredForm(tag_, g_, values_, at, dd_);
+    if (g_.dim <= 2) return AxisVectorForm<hn::CappedTag<double, 2>>(tag_, g_, values_, at, dd_lane_);
+    if (g_.dim <= 4) return AxisVectorForm<hn::CappedTag<double, 4>>(tag_, g_, values_, at, dd_lane_);
+    return AxisVectorForm<hn::CappedTag<double, 8>>(tag_, g_, values_, at, dd_lane_);
+  }
+
+ private:
+  bool axis_vectors() const { return g_.dim >= kAxisVectorMinDim && g_.dim <= kMaxTableDim; }
+
+  static constexpr int kAxisVectorMinDim = 3;
+  DTag tag_;
+  const DiagonalGridSetup& g_;
+  const double* values_;
+  V dd_[kMaxDiagonalGridDim];
+  HWY_ALIGN double dd_lane_[kBatchMaxLanes * kAxisPad];
+};
+
+// Loads a block's d rows of a SoA operand.
+HWY_INLINE void LoadRows(DTag tag, const double* rows, std::size_t stride, int d, V* out) {
+  for (int a = 0; a < d; ++a) out[a] = hn::LoadU(tag, rows + static_cast<std::size_t>(a) * stride);
 }
 
 void DiagonalGridQuadraticForms(const RegularGrid& grid, const double* values, const double* points,
@@ -161,13 +295,10 @@ void DiagonalGridQuadraticForms(const RegularGrid& grid, const double* values, c
   ForEachBlock(n, {InRows{points, d}, InRows{delta, d}}, stride, {OutRows{out, 1}}, 0,
                [&](const double* const* in, std::size_t s, double* const* o, std::size_t, std::size_t, std::size_t) {
                  V x[kMaxDiagonalGridDim];
-                 V dd[kMaxDiagonalGridDim];
-                 for (int a = 0; a < d; ++a) {
-                   x[a] = hn::LoadU(tag, in[0] + static_cast<std::size_t>(a) * s);
-                   const V dl = hn::LoadU(tag, in[1] + static_cast<std::size_t>(a) * s);
-                   dd[a] = hn::Mul(dl, dl);
-                 }
-                 hn::StoreU(InterpolatedForm(tag, g, values, x, dd), tag, o[0]);
+                 V dl[kMaxDiagonalGridDim];
+                 LoadRows(tag, in[0], s, d, x);
+                 LoadRows(tag, in[1], s, d, dl);
+                 hn::StoreU(DiagonalGridInterpolator(tag, g, values, dl).Form(x), tag, o[0]);
                });
 }
 
@@ -182,19 +313,15 @@ void DiagonalGridEdgeCosts(const RegularGrid& grid, const double* values, const 
                [&](const double* const* in, std::size_t s, double* const* o, std::size_t, std::size_t, std::size_t) {
                  V u[kMaxDiagonalGridDim];
                  V dl[kMaxDiagonalGridDim];
-                 V dd[kMaxDiagonalGridDim];
                  V x[kMaxDiagonalGridDim];
-                 for (int a = 0; a < d; ++a) {
-                   u[a] = hn::LoadU(tag, in[0] + static_cast<std::size_t>(a) * s);
-                   dl[a] = hn::LoadU(tag, in[1] + static_cast<std::size_t>(a) * s);
-                   dd[a] = hn::Mul(dl[a], dl[a]);
-                 }
+                 LoadRows(tag, in[0], s, d, u);
+                 LoadRows(tag, in[1], s, d, dl);
+                 const DiagonalGridInterpolator interpolator(tag, g, values, dl);
                  V cost = hn::Zero(tag);
                  for (int k = 0; k < count; ++k) {  // eq. (9): sum_k w_k sqrt(q(u + t_k Delta))
                    const V t = hn::Set(tag, nodes[k]);
                    for (int a = 0; a < d; ++a) x[a] = hn::MulAdd(t, dl[a], u[a]);
-                   const V q = InterpolatedForm(tag, g, values, x, dd);
-                   cost = hn::MulAdd(hn::Set(tag, weights[k]), hn::Sqrt(ClampNonNegative(q)), cost);
+                   cost = hn::MulAdd(hn::Set(tag, weights[k]), hn::Sqrt(ClampNonNegative(interpolator.Form(x))), cost);
                  }
                  hn::StoreU(cost, tag, o[0]);
                });
