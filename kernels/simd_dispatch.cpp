@@ -17,4 +17,16 @@ std::vector<std::string> simd_compiled_targets() {
   return names;
 }
 
+bool simd_select_target_for_testing(const std::string& name) {
+  hwy::SetSupportedTargetsForTest(0);  // back to what the CPU supports
+  if (name.empty()) return true;
+  for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    if (name == hwy::TargetName(target)) {
+      hwy::SetSupportedTargetsForTest(target);
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace ritstar::kernels

@@ -16,7 +16,13 @@ constexpr int kMaxBatchDim = 32;
 // AVX-512, "AVX2"), recorded in every result's metadata.
 std::string simd_target_name();
 
-// Every target compiled into this binary, best first.
+// Every target compiled into this binary that this CPU supports, best first.
 std::vector<std::string> simd_compiled_targets();
+
+// Makes the dispatched kernels use the named target (one of simd_compiled_targets()) until the
+// next call; an empty name restores the CPU's best. For tests and benchmarks, so that one
+// machine exercises and measures every code path (AVX2 and SSE4 on an AVX-512 CPU). Not thread
+// safe: call it while no kernel runs. Any other name restores the best and returns false.
+bool simd_select_target_for_testing(const std::string& name);
 
 }  // namespace ritstar::kernels
