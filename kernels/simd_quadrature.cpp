@@ -273,7 +273,10 @@ class DiagonalGridInterpolator {
  private:
   bool axis_vectors() const { return g_.dim >= kAxisVectorMinDim && g_.dim <= kMaxTableDim; }
 
-  static constexpr int kAxisVectorMinDim = 3;
+  // Measured at d = 2 (BM_GlDiagonalGrid, 1024 edges): AVX-512's 8-wide gathers match the axis
+  // vectors (54 vs 55 us), AVX2's 4-wide gathers lose to them (75 vs 60 us), and SSE4 has no
+  // gather instruction at all. From d = 3 the axis vectors win on every target.
+  static constexpr int kAxisVectorMinDim = HWY_TARGET <= HWY_AVX3 ? 3 : 2;
   DTag tag_;
   const DiagonalGridSetup& g_;
   const double* values_;
