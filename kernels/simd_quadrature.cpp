@@ -340,15 +340,17 @@ void FieldEdgeCosts(BatchQuadraticForms fn, void* context, const double* start, 
   for (std::size_t i = 0; i < n; ++i) out[i] = 0.0;
   for (int k = 0; k < count; ++k) {
     const V t = hn::Set(tag, nodes[k]);
-    ForEachBlock(n, {InRows{start, d}, InRows{delta, d}}, stride, {OutRows{points, d}}, n,
-                 [&](const double* const* in, std::size_t s, double* const* o, std::size_t os, std::size_t,
-                     std::size_t) {
-                   for (int a = 0; a < d; ++a) {
-                     const std::size_t row = static_cast<std::size_t>(a);
-                     hn::StoreU(hn::MulAdd(t, hn::LoadU(tag, in[1] + row * s), hn::LoadU(tag, in[0] + row * s)), tag,
-                                o[0] + row * os);
-                   }
-                 });
+    // Row by row rather than all d rows per block: with n a multiple of 512 the rows are 4 KiB
+    // apart and interleaved loads and stores across them alias (measured 1.7x slower than the
+    // scalar reference at d = 14 before this).
+    for (int a = 0; a < d; ++a) {
+      const std::size_t row = static_cast<std::size_t>(a);
+      ForEachBlock(n, {InRows{start + row * stride, 1}, InRows{delta + row * stride, 1}}, 0,
+                   {OutRows{points + row * n, 1}}, 0,
+                   [&](const double* const* in, std::size_t, double* const* o, std::size_t, std::size_t, std::size_t) {
+                     hn::StoreU(hn::MulAdd(t, hn::LoadU(tag, in[1]), hn::LoadU(tag, in[0])), tag, o[0]);
+                   });
+    }
     fn(context, points, n, delta, stride, n, d, q);
     const V w = hn::Set(tag, weights[k]);
     ForEachBlock(n, {InRows{q, 1}, InRows{out, 1}}, 0, {OutRows{out, 1}}, 0,
