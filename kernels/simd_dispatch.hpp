@@ -1,8 +1,9 @@
 #pragma once
 // Run-time SIMD dispatch (Google Highway, third_party_notes/highway.md). Each kernels/simd_*.cpp
-// compiles its kernels once per x86-64 target (SSE2 ... AVX-512) and picks the best one the CPU
-// supports on first call, so the default build runs on any x86-64 without -march flags. Highway
-// is included only in those translation units and in simd_dispatch.cpp; public headers are plain.
+// compiles its kernels once per x86-64 target (SSSE3, SSE4, AVX2, AVX-512, and SCALAR for CPUs
+// without SSSE3: Highway 1.0.3 has no SSE2 target) and picks the best one the CPU supports on
+// first call, so the default build runs on any x86-64 without -march flags. Highway is included
+// only in those translation units and in simd_dispatch.cpp; public headers are plain.
 #include <string>
 #include <vector>
 
