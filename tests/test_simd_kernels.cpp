@@ -148,9 +148,12 @@ struct DiagonalGrid {
 TEST(SimdQuadrature, DiagonalGridMatchesScalarReference) {
   for_each_target([&] {
     const auto rule = kernels::gauss_legendre_rule(10);
-    for (const int d : kDims) {
-      const DiagonalGrid field(d, d <= 3 ? 7 : 3, 70 + static_cast<std::uint64_t>(d));
+    // 8 exceeds the corner-weight table of the axis-vector path (kMaxTableDim = 7), so the
+    // gather path is checked at a high dimension too; 14 has no full grid.
+    for (const int d : {1, 2, 3, 6, 8, 14}) {
+      const DiagonalGrid field(d, d <= 3 ? 7 : (d <= 6 ? 3 : 2), 70 + static_cast<std::uint64_t>(d));
       for (const std::size_t n : kAwkwardSizes) {
+        if (d == 8 && n > 65) continue;  // 256 corners a point: keep the sanitizer pass quick
         // Start points partly outside the grid exercise the clamping of grid_locate.
         const EdgeBatch batch(n, d, 80 + n);
         std::vector<double> simd_out(n + 1, kGuard), scalar_out(n + 1, kGuard);
