@@ -289,45 +289,52 @@ HWY_INLINE void LoadRows(DTag tag, const double* rows, std::size_t stride, int d
   for (int a = 0; a < d; ++a) out[a] = hn::LoadU(tag, rows + static_cast<std::size_t>(a) * stride);
 }
 
-void DiagonalGridQuadraticForms(const RegularGrid& grid, const double* values, const double* points,
-                                const double* delta, std::size_t stride, std::size_t n, double* out) {
+// The frame both cached-diagonal kernels share: per vector of lanes, the d rows of `rows` (the
+// points, or the edges' start points) and of delta are loaded, an interpolator is set up for the
+// lanes' deltas, and body(rows, delta, interpolator) gives the lanes' results.
+template <class Body>
+HWY_INLINE void ForEachGridBlock(const RegularGrid& grid, const double* values, const double* rows,
+                                 const double* delta, std::size_t stride, std::size_t n, double* out,
+                                 const Body& body) {
   DiagonalGridSetup g;
   detail::setup_diagonal_grid(grid, g);
   const int d = grid.dim;
   const DTag tag;
-  ForEachBlock(n, {InRows{points, d}, InRows{delta, d}}, stride, {OutRows{out, 1}}, 0,
+  ForEachBlock(n, {InRows{rows, d}, InRows{delta, d}}, stride, {OutRows{out, 1}}, 0,
                [&](const double* const* in, std::size_t s, double* const* o, std::size_t, std::size_t, std::size_t) {
-                 V x[kMaxDiagonalGridDim];
+                 V r[kMaxDiagonalGridDim];
                  V dl[kMaxDiagonalGridDim];
-                 LoadRows(tag, in[0], s, d, x);
+                 LoadRows(tag, in[0], s, d, r);
                  LoadRows(tag, in[1], s, d, dl);
-                 hn::StoreU(DiagonalGridInterpolator(tag, g, values, dl).Form(x), tag, o[0]);
+                 hn::StoreU(body(r, dl, DiagonalGridInterpolator(tag, g, values, dl)), tag, o[0]);
                });
+}
+
+void DiagonalGridQuadraticForms(const RegularGrid& grid, const double* values, const double* points,
+                                const double* delta, std::size_t stride, std::size_t n, double* out) {
+  ForEachGridBlock(grid, values, points, delta, stride, n, out,
+                   [](const V* x, const V*, const DiagonalGridInterpolator& interpolator) {
+                     return interpolator.Form(x);
+                   });
 }
 
 void DiagonalGridEdgeCosts(const RegularGrid& grid, const double* values, const double* start,
                            const double* delta, std::size_t stride, std::size_t n, const double* nodes,
                            const double* weights, int count, double* out) {
-  DiagonalGridSetup g;
-  detail::setup_diagonal_grid(grid, g);
   const int d = grid.dim;
   const DTag tag;
-  ForEachBlock(n, {InRows{start, d}, InRows{delta, d}}, stride, {OutRows{out, 1}}, 0,
-               [&](const double* const* in, std::size_t s, double* const* o, std::size_t, std::size_t, std::size_t) {
-                 V u[kMaxDiagonalGridDim];
-                 V dl[kMaxDiagonalGridDim];
-                 V x[kMaxDiagonalGridDim];
-                 LoadRows(tag, in[0], s, d, u);
-                 LoadRows(tag, in[1], s, d, dl);
-                 const DiagonalGridInterpolator interpolator(tag, g, values, dl);
-                 V cost = hn::Zero(tag);
-                 for (int k = 0; k < count; ++k) {  // eq. (9): sum_k w_k sqrt(q(u + t_k Delta))
-                   const V t = hn::Set(tag, nodes[k]);
-                   for (int a = 0; a < d; ++a) x[a] = hn::MulAdd(t, dl[a], u[a]);
-                   cost = hn::MulAdd(hn::Set(tag, weights[k]), hn::Sqrt(ClampNonNegative(interpolator.Form(x))), cost);
-                 }
-                 hn::StoreU(cost, tag, o[0]);
-               });
+  ForEachGridBlock(grid, values, start, delta, stride, n, out,
+                   [&](const V* u, const V* dl, const DiagonalGridInterpolator& interpolator) {
+                     V x[kMaxDiagonalGridDim];
+                     V cost = hn::Zero(tag);
+                     for (int k = 0; k < count; ++k) {  // eq. (9): sum_k w_k sqrt(q(u + t_k Delta))
+                       const V t = hn::Set(tag, nodes[k]);
+                       for (int a = 0; a < d; ++a) x[a] = hn::MulAdd(t, dl[a], u[a]);
+                       cost = hn::MulAdd(hn::Set(tag, weights[k]), hn::Sqrt(ClampNonNegative(interpolator.Form(x))),
+                                         cost);
+                     }
+                     return cost;
+                   });
 }
 
 void FieldEdgeCosts(BatchQuadraticForms fn, void* context, const double* start, const double* delta,
