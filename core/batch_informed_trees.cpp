@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <queue>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/metric_cache.hpp"
 #include "core/neighbours.hpp"
+#include "core/parallel.hpp"
 #include "core/planning_support.hpp"
 #include "core/tree.hpp"
 #include "core/rng.hpp"
@@ -36,6 +38,7 @@ void validate_settings(const PlannerSettings& s) {
   if (s.report.quadrature_nodes < 1 || s.report.quadrature_nodes > 256)
     throw InputError("report.quadrature_nodes", "must be in [1, 256]");
   if (s.report.subdivisions < 1) throw InputError("report.subdivisions", "must be at least 1");
+  if (s.threads < 0) throw InputError("threads", "must be 0 (all cores) or positive, got " + std::to_string(s.threads));
 }
 
 namespace {
@@ -85,7 +88,8 @@ class Search {
         carm_(problem.dim(), settings.carm),
         tree_(problem.dim()),
         solutions_(problem, settings.report, on_improvement),
-        policy_(policy) {}
+        policy_(policy),
+        workers_(settings.threads) {}
 
   PlanResult run();
 
@@ -99,6 +103,13 @@ class Search {
   void prune();
   void expand(std::uint32_t v);
   void process_batch();
+  EdgeEvaluation evaluate_edge(const EdgeEntry& edge, double threshold);
+  double edge_threshold(std::uint32_t u, std::uint32_t v) const noexcept {
+    // An edge is only useful if it improves both the solution (through v's admissible
+    // cost-to-go) and v's cost-to-come.
+    return std::min(c_best_ - tree_.cost_to_come(u) - h_hat_[v], tree_.cost_to_come(v) - tree_.cost_to_come(u));
+  }
+  void discard_speculation();
   void connect(std::uint32_t parent, std::uint32_t child, double edge_cost);
   void carm_update();
   void check_improvement();
@@ -149,6 +160,19 @@ class Search {
   std::priority_queue<EdgeEntry, std::vector<EdgeEntry>, EdgeOrder> edge_queue_;
   std::vector<std::uint32_t> neighbours_;
   std::vector<double> hit_;
+
+  // Edges prepared ahead of their turn, in parallel (EdgeEvaluator::prepare): the queue is
+  // still processed one edge at a time and decide() reproduces evaluate() exactly, so results
+  // are the same at any thread count. Keyed by directed (source, target).
+  ParallelWorkers workers_;
+  struct Speculated {
+    std::uint32_t generation;
+    PreparedEdge prepared;
+  };
+  std::unordered_map<std::uint64_t, Speculated> speculated_;
+  std::vector<EdgeEntry> lookahead_, popped_;
+  std::vector<double> lookahead_thresholds_;
+  std::vector<PreparedEdge> prepared_;
 
   double c_best_ = kInf;         // internal best cost (current metric)
   double c_pruned_ = kInf;       // c_best at the last prune
@@ -354,7 +378,66 @@ bool Search::time_up() {
   return stopped_;
 }
 
+void Search::discard_speculation() {
+  // Work done ahead that was never needed still took time.
+  for (const auto& [key, spec] : speculated_) {
+    counters_.time_metric_s += spec.prepared.metric_seconds;
+    counters_.time_collision_s += spec.prepared.collision_seconds;
+  }
+  speculated_.clear();
+}
+
+EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
+  const std::uint32_t u = edge.source;
+  const std::uint32_t v = edge.target;
+  const std::uint64_t directed = (static_cast<std::uint64_t>(u) << 32) | v;
+  const auto found = speculated_.find(directed);
+  if (found != speculated_.end()) {
+    const Speculated spec = found->second;
+    speculated_.erase(found);
+    // Within a live entry c_best and g(v) only fall, but g(u) can fall with an ancestor's
+    // rewiring, so the threshold is checked rather than assumed.
+    if (spec.generation == edge.generation && threshold <= spec.prepared.threshold)
+      return evaluator_.decide(spec.prepared, threshold, hit_.data(), counters_);
+    counters_.time_metric_s += spec.prepared.metric_seconds;
+    counters_.time_collision_s += spec.prepared.collision_seconds;
+  }
+  if (workers_.threads() <= 1) return evaluator_.evaluate(x(u), x(v), threshold, s_.cascade, hit_.data(), counters_);
+  // Prepare this edge together with the next ones the queue would process, as far as they pass
+  // the same cheap tests now; the entries go back into the queue unchanged (EdgeOrder is a total
+  // order, so the processing order is unaffected).
+  const std::size_t lookahead = 8 * static_cast<std::size_t>(workers_.threads());
+  lookahead_.assign(1, edge);
+  lookahead_thresholds_.assign(1, threshold);
+  popped_.clear();
+  while (lookahead_.size() < lookahead && !edge_queue_.empty()) {
+    const EdgeEntry next = edge_queue_.top();
+    edge_queue_.pop();
+    popped_.push_back(next);
+    if (!(next.key < c_best_)) break;  // the batch ends there
+    const std::uint32_t a = next.source, b = next.target;
+    if (next.generation != generation_[a] || !is(a, Status::kVertex)) continue;
+    if (is(b, Status::kDead) || !(next.key_cost < tree_.cost_to_come(b))) continue;
+    if (invalid_edges_.count(edge_key(a, b))) continue;
+    if (speculated_.count((static_cast<std::uint64_t>(a) << 32) | b)) continue;
+    lookahead_.push_back(next);
+    lookahead_thresholds_.push_back(edge_threshold(a, b));
+  }
+  for (const EdgeEntry& e : popped_) edge_queue_.push(e);
+  prepared_.resize(lookahead_.size());
+  workers_.for_each_index(lookahead_.size(), [&](std::size_t i) {
+    evaluator_.prepare(x(lookahead_[i].source), x(lookahead_[i].target), lookahead_thresholds_[i], s_.cascade,
+                       prepared_[i]);
+  });
+  for (std::size_t i = 1; i < lookahead_.size(); ++i) {
+    const EdgeEntry& e = lookahead_[i];
+    speculated_[(static_cast<std::uint64_t>(e.source) << 32) | e.target] = Speculated{e.generation, prepared_[i]};
+  }
+  return evaluator_.decide(prepared_[0], threshold, hit_.data(), counters_);
+}
+
 void Search::process_batch() {
+  discard_speculation();
   vertex_queue_ = {};
   edge_queue_ = {};
   for (std::uint32_t v = 0; v < tree_.size(); ++v) {
@@ -391,14 +474,11 @@ void Search::process_batch() {
       vertex_queue_ = {};
       return;
     }
-    const double g_u = tree_.cost_to_come(u);
     const double g_v = tree_.cost_to_come(v);
     if (is(v, Status::kDead) || !(edge.key_cost < g_v)) continue;
     if (invalid_edges_.count(edge_key(u, v))) continue;
-    // Algorithm 1, line 12: the cascade. An edge is only useful if it improves both the
-    // solution (through v's admissible cost-to-go) and v's cost-to-come.
-    const double threshold = std::min(c_best_ - g_u - h_hat_[v], g_v - g_u);
-    const EdgeEvaluation eval = evaluator_.evaluate(x(u), x(v), threshold, s_.cascade, hit_.data(), counters_);
+    // Algorithm 1, line 12: the cascade.
+    const EdgeEvaluation eval = evaluate_edge(edge, edge_threshold(u, v));
     if (eval.outcome == EdgeOutcome::kInCollision) {
       invalid_edges_.insert(edge_key(u, v));
       if (s_.carm.enabled && eval.has_hit) {  // Algorithm 1, line 15
@@ -418,7 +498,7 @@ void Search::carm_update() {
   // the whitening) and the tree follow: every tree edge is re-costed exactly under G_CARM so that
   // c_best, pruning and new edges refer to one metric, and the next batch prunes.
   ScopedTimer timer(counters_.time_carm_s);
-  carm_.update(cache_.grid());
+  carm_.update(cache_.grid(), &workers_);
   ++counters_.carm_updates;
   cache_.build(*problem_.metric, &carm_, problem_.bounds, s_.cache_resolution);
   configure_geometry();
@@ -462,6 +542,7 @@ PlanResult Search::run() {
       carm_update();  // line 16
     }
   }
+  discard_speculation();
   for (std::uint32_t i = 0; i < tree_.size(); ++i) counters_.vertices += is(i, Status::kVertex);
   PlanResult result = solutions_.finish(counters_, clock_.elapsed());
   result.final_internal_cost = final_internal_cost_;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/parallel.hpp"
 #include "kernels/kde.hpp"
 
 namespace ritstar {
@@ -24,7 +25,7 @@ void CollisionAdaptiveMetric::record_collision(const double* point) {
   points_.insert(points_.end(), point, point + dim_);
 }
 
-double CollisionAdaptiveMetric::update(const kernels::RegularGrid& grid) {
+double CollisionAdaptiveMetric::update(const kernels::RegularGrid& grid, ParallelWorkers* workers) {
   // Without collision points there is nothing to learn: the metric stays the base metric.
   if (frozen_ || recorded() == 0) return 0.0;
   const std::size_t nodes = kernels::grid_node_count(grid);
@@ -74,17 +75,29 @@ double CollisionAdaptiveMetric::update(const kernels::RegularGrid& grid) {
     // The freeze rule over the centres: S_t(c) = S_{t-1}(c) + (the fresh points' kernels at c),
     // where S_{t-1}(c) of a fresh centre is its sum over the old points.
     centre_sum_.resize(n, 0.0);
-    std::vector<double> x(d);
-    for (std::size_t j = 0; j < n; ++j) {
+    std::vector<double> before(n);
+    const auto per_centre = [&](std::size_t j) {
+      double x[32];
       for (std::size_t k = 0; k < d; ++k) x[k] = centres_soa_[k * n + j];
       const double from_fresh =
-          kernels::kde_sum_skipping_negligible(soa.data(), fresh, fresh, dim_, x.data(), inv_two_sigma_sq_);
-      double before = centre_sum_[j];
-      if (j >= old)
-        before = kernels::kde_sum_skipping_negligible(centres_soa_.data(), n, old, dim_, x.data(), inv_two_sigma_sq_);
-      centre_sum_[j] = before + from_fresh;
-      change = std::max(change, std::abs(centre_sum_[j] * inv_n - before * inv_n_before));
+          kernels::kde_sum_skipping_negligible(soa.data(), fresh, fresh, dim_, x, inv_two_sigma_sq_);
+      before[j] = j >= old ? kernels::kde_sum_skipping_negligible(centres_soa_.data(), n, old, dim_, x, inv_two_sigma_sq_)
+                           : centre_sum_[j];
+      centre_sum_[j] = before[j] + from_fresh;
+    };
+    // Fixed chunks of centres, each written by one call: the same sums at any thread count.
+    constexpr std::size_t kChunk = 64;
+    const std::size_t chunks = (n + kChunk - 1) / kChunk;
+    const auto chunk_body = [&](std::size_t c) {
+      for (std::size_t j = c * kChunk; j < std::min(n, (c + 1) * kChunk); ++j) per_centre(j);
+    };
+    if (workers != nullptr) {
+      workers->for_each_index(chunks, chunk_body);
+    } else {
+      for (std::size_t c = 0; c < chunks; ++c) chunk_body(c);
     }
+    for (std::size_t j = 0; j < n; ++j)
+      change = std::max(change, std::abs(centre_sum_[j] * inv_n - before[j] * inv_n_before));
     // Bounds of the exact sum over each closed cell.
     for (std::size_t c = 0; c < cells; ++c) {
       cell_lower_[c] = 1.0 + settings_.alpha * cell_sum_lower_[c] * inv_n;

@@ -8,6 +8,8 @@
 
 namespace ritstar {
 
+class ParallelWorkers;
+
 // How L3 (and, through the cache, L1/L2) evaluates s(x).
 enum class CarmScaleMode {
   // Interpolated where the cache grid resolves the kernel (node spacing <= sigma on every axis),
@@ -49,7 +51,8 @@ class CollisionAdaptiveMetric {
   // them, the collision points (the KDE's centres, where its modes are) when s is exact, since
   // at the nodes of a grid that does not resolve sigma f is ~0 and would freeze at once. When it
   // is below eps_0 the field is frozen (Corollary 1) and later calls do nothing.
-  double update(const kernels::RegularGrid& grid);
+  // The per-centre sums of the exact mode are split by index over workers (null: serial).
+  double update(const kernels::RegularGrid& grid, ParallelWorkers* workers = nullptr);
 
   // The mode in use: settings().scale with kAutomatic resolved for the grid of the first update.
   bool exact() const noexcept { return exact_; }

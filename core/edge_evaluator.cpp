@@ -57,6 +57,8 @@ EdgeEvaluator::L3Cost EdgeEvaluator::l3_cost(const double* u, const double* v, d
   }
   // s >= 1 (eq. 14), so the cost under G alone is a lower bound of the cost under G_CARM: an
   // edge it already rejects is rejected without the O(N) sums of eq. (13).
+  result.scaled = true;
+  result.base_cost = base_cost;
   if (base_cost >= threshold) {
     result.cost = base_cost;
     result.lower_bound = true;
@@ -92,9 +94,20 @@ EdgeEvaluator::L3Cost EdgeEvaluator::l3_cost(const double* u, const double* v, d
 
 EdgeEvaluation EdgeEvaluator::evaluate(const double* u, const double* v, double threshold, bool use_cascade,
                                        double* hit, Counters& counters) const noexcept {
-  ++counters.edges_considered;
-  EdgeEvaluation result;
+  PreparedEdge prepared;
+  prepare(u, v, threshold, use_cascade, prepared);
+  return decide(prepared, threshold, hit, counters);
+}
+
+void EdgeEvaluator::prepare(const double* u, const double* v, double threshold, bool use_cascade,
+                            PreparedEdge& out) const noexcept {
+  // Each stage is computed only when the previous one passes at `threshold`; decide() at any
+  // threshold t <= `threshold` reaches a stage only if it passed at t, hence also here.
+  out = PreparedEdge{};
+  out.threshold = threshold;
+  Counters timing;  // only its time fields are read
   if (use_cascade && cache_ != nullptr) {
+    out.cascade = true;
     const auto start = std::chrono::steady_clock::now();
     constexpr int kMaxDim = 32;
     double delta[kMaxDim];
@@ -105,67 +118,97 @@ EdgeEvaluation EdgeEvaluator::evaluate(const double* u, const double* v, double 
     }
     const double eta = cache_->deflation(u, v);
     double q_start = 0.0, q_mid = 0.0, q_end = 0.0;
+    bool rejected = false;
     if (cache_->scale_is_exact()) {
       // s >= 1: the unscaled midpoint value already bounds L1 from below, so an edge it rejects
       // is rejected at L1 without summing eq. (13). Otherwise the three scales come from one pass.
       const double q_mid_unscaled = cache_->unscaled_quadratic_form(mid, delta);
-      if (kernels::midpoint_estimate(q_mid_unscaled) / eta >= threshold) {
-        counters.time_metric_s += seconds_since(start);
-        ++counters.rejected_l1;
-        result.outcome = EdgeOutcome::kRejectedL1;
-        return result;
+      out.l1_bound = kernels::midpoint_estimate(q_mid_unscaled) / eta;
+      rejected = out.l1_bound >= threshold;
+      if (!rejected) {
+        double points[3 * kMaxDim];
+        double scales[3];
+        double half_length = 0.0;
+        for (int i = 0; i < dim_; ++i) {
+          points[i] = u[i];
+          points[dim_ + i] = mid[i];
+          points[2 * dim_ + i] = v[i];
+          half_length += delta[i] * delta[i];
+        }
+        cache_->carm()->l3_scales(points, 3, mid, 0.5 * std::sqrt(half_length), scales);
+        q_mid = scales[1] * q_mid_unscaled;
+        q_start = scales[0] * cache_->unscaled_quadratic_form(u, delta);
+        q_end = scales[2] * cache_->unscaled_quadratic_form(v, delta);
       }
-      double points[3 * kMaxDim];
-      double scales[3];
-      double half_length = 0.0;
-      for (int i = 0; i < dim_; ++i) {
-        points[i] = u[i];
-        points[dim_ + i] = mid[i];
-        points[2 * dim_ + i] = v[i];
-        half_length += delta[i] * delta[i];
-      }
-      cache_->carm()->l3_scales(points, 3, mid, 0.5 * std::sqrt(half_length), scales);
-      q_mid = scales[1] * q_mid_unscaled;
-      q_start = scales[0] * cache_->unscaled_quadratic_form(u, delta);
-      q_end = scales[2] * cache_->unscaled_quadratic_form(v, delta);
     } else {
       q_mid = cache_->quadratic_form(mid, delta);
     }
-    const double l1 = kernels::midpoint_estimate(q_mid);  // eq. (9')
-    if (l1 / eta >= threshold) {
-      counters.time_metric_s += seconds_since(start);
+    if (!rejected) {
+      out.l1_bound = kernels::midpoint_estimate(q_mid) / eta;  // eq. (9')
+      rejected = out.l1_bound >= threshold;
+    }
+    if (!rejected) {
+      if (!cache_->scale_is_exact()) {
+        q_start = cache_->quadratic_form(u, delta);
+        q_end = cache_->quadratic_form(v, delta);
+      }
+      out.l2_bound = kernels::simpson_estimate(q_start, q_mid, q_end) / eta;  // eq. (10)
+      rejected = out.l2_bound >= threshold;
+    }
+    out.metric_seconds = seconds_since(start);
+    if (rejected) return;
+  }
+  const L3Cost l3 = l3_cost(u, v, threshold, timing);
+  out.metric_seconds += timing.time_metric_s;
+  out.l3_known = true;
+  out.cost = l3.cost;
+  out.cost_is_lower_bound = l3.lower_bound;
+  out.scaled = l3.scaled;
+  out.base_cost = l3.base_cost;
+  if (l3.cost >= threshold) return;
+  const auto start = std::chrono::steady_clock::now();
+  out.check = validity_.check_motion(u, v, motion_, out.hit.data());
+  out.collision_seconds = seconds_since(start);
+  out.collision_known = true;
+}
+
+EdgeEvaluation EdgeEvaluator::decide(const PreparedEdge& prepared, double threshold, double* hit,
+                                     Counters& counters) const noexcept {
+  // The same sequence of tests as the stages of prepare(), now at `threshold`.
+  ++counters.edges_considered;
+  counters.time_metric_s += prepared.metric_seconds;
+  counters.time_collision_s += prepared.collision_seconds;
+  EdgeEvaluation result;
+  if (prepared.cascade) {
+    if (prepared.l1_bound >= threshold) {
       ++counters.rejected_l1;
       result.outcome = EdgeOutcome::kRejectedL1;
       return result;
     }
-    if (!cache_->scale_is_exact()) {
-      q_start = cache_->quadratic_form(u, delta);
-      q_end = cache_->quadratic_form(v, delta);
-    }
-    const double l2 = kernels::simpson_estimate(q_start, q_mid, q_end);  // eq. (10)
-    counters.time_metric_s += seconds_since(start);
-    if (l2 / eta >= threshold) {
+    if (prepared.l2_bound >= threshold) {
       ++counters.rejected_l2;
       result.outcome = EdgeOutcome::kRejectedL2;
       return result;
     }
   }
-  const L3Cost l3 = l3_cost(u, v, threshold, counters);
-  result.cost = l3.cost;
-  result.cost_is_lower_bound = l3.lower_bound;
+  result.cost = prepared.cost;
+  result.cost_is_lower_bound = prepared.cost_is_lower_bound;
+  if (prepared.scaled && prepared.base_cost >= threshold) {
+    result.cost = prepared.base_cost;  // what L3's early stop at this threshold reports
+    result.cost_is_lower_bound = true;
+  }
   if (result.cost >= threshold) {
     ++counters.rejected_l3;
     result.outcome = EdgeOutcome::kRejectedL3;
     return result;
   }
-  const auto start = std::chrono::steady_clock::now();
-  const MotionCheck check = validity_.check_motion(u, v, motion_, hit);
-  counters.time_collision_s += seconds_since(start);
-  counters.collision_checks += check.checks;
-  if (!check.valid) {
+  counters.collision_checks += prepared.check.checks;
+  if (!prepared.check.valid) {
     ++counters.rejected_collision;
     result.outcome = EdgeOutcome::kInCollision;
-    result.has_hit = check.has_hit;
+    result.has_hit = prepared.check.has_hit;
+    if (result.has_hit)
+      for (int i = 0; i < dim_; ++i) hit[i] = prepared.hit[static_cast<std::size_t>(i)];
     return result;
   }
   result.outcome = EdgeOutcome::kAccepted;

@@ -1,6 +1,8 @@
 #pragma once
 // One edge evaluator for every planner: the cascade of Sec. IV-C (L1 midpoint, L2 Simpson, L3
 // GL-n) followed by the collision check, under the current metric G_eff = s G.
+#include <array>
+#include <limits>
 #include <vector>
 
 #include "core/carm.hpp"
@@ -23,6 +25,30 @@ struct EdgeEvaluation {
   bool has_hit = false;  // a first collision point was written
 };
 
+// What evaluate() learns about an edge, gathered ahead of the decision for a threshold that can
+// only fall before the edge is decided (BIT*'s queue: c_best and g(v) only fall, and a live
+// entry's g(u) is checked against the one it was prepared with). decide() at any threshold t <=
+// `threshold` then returns exactly what evaluate(t) would, counters included, so edges can be
+// prepared in parallel without changing a single result.
+struct PreparedEdge {
+  double threshold = 0.0;  // the threshold prepare() ran with
+  bool cascade = false;    // L1/L2 ran
+  // l1 / eta and l2 / eta (eq. 9', 10): a stage rejects at t when its bound is >= t. A stage that
+  // was not reached keeps -inf (it is never consulted at t <= threshold).
+  double l1_bound = -std::numeric_limits<double>::infinity();
+  double l2_bound = -std::numeric_limits<double>::infinity();
+  bool l3_known = false;
+  double cost = -std::numeric_limits<double>::infinity();
+  bool cost_is_lower_bound = false;
+  bool scaled = false;  // CARM active: base_cost (under G alone) is tested first, as in L3
+  double base_cost = -std::numeric_limits<double>::infinity();
+  bool collision_known = false;
+  MotionCheck check;
+  std::array<double, 32> hit{};
+  double metric_seconds = 0.0;
+  double collision_seconds = 0.0;
+};
+
 class EdgeEvaluator {
  public:
   EdgeEvaluator(const MetricField& base, const ValidityChecker& validity, const MotionCheckSettings& motion,
@@ -43,12 +69,22 @@ class EdgeEvaluator {
   EdgeEvaluation evaluate(const double* u, const double* v, double threshold, bool use_cascade, double* hit,
                           Counters& counters) const noexcept;
 
+  // evaluate() in two halves: prepare() does the work (no counters touched: safe to run for
+  // several edges at once), decide() applies the tests and counts. evaluate(t) is prepare(t)
+  // followed by decide(t). decide() requires threshold <= prepared.threshold.
+  void prepare(const double* u, const double* v, double threshold, bool use_cascade,
+               PreparedEdge& out) const noexcept;
+  EdgeEvaluation decide(const PreparedEdge& prepared, double threshold, double* hit,
+                        Counters& counters) const noexcept;
+
   const MotionCheckSettings& motion_settings() const noexcept { return motion_; }
 
  private:
   struct L3Cost {
     double cost = 0.0;
     bool lower_bound = false;
+    double base_cost = 0.0;  // the cost under G alone, when CARM scales the metric
+    bool scaled = false;
   };
   // Eq. (9) under G_eff; with CARM active, stops at the base-metric cost when that alone reaches
   // threshold.

@@ -89,6 +89,11 @@ struct PlannerSettings {
   MotionCheckSettings motion;
   // Reported costs (a posteriori, base metric).
   PathCostSettings report;
+  // Threads inside one run (0: all cores). RIT*/BIT* prepare the edges the queue will process
+  // next in parallel and decide them one at a time in queue order, and CARM updates split their
+  // sums by index, so every result is the same at any value. Campaigns parallelise over trials
+  // instead, hence the default of 1.
+  int threads = 1;
   // Each baseline's own parameters, with its paper's published defaults.
   InformedRrtSettings rrt;
   AitSettings ait;

@@ -89,6 +89,8 @@ const std::vector<SettingEntry>& entries() {
       integer("batch_size", "B, valid samples per batch (Algorithm 1)", RITSTAR_FIELD(batch_size)),
       integer("max_batches", "T, number of batches (Algorithm 1)", RITSTAR_FIELD(max_batches)),
       number("time_limit", "per-run timeout in seconds (Sec. VI-A)", RITSTAR_FIELD(time_limit_s)),
+      only(integer("threads", "threads inside one run (0: all cores); results are identical at any value",
+                    RITSTAR_FIELD(threads)), {kBatch}),
       only(boolean("riemannian_sampling", "sample the whitened Riemannian informed set (Sec. IV-A); false: Euclidean",
               RITSTAR_FIELD(riemannian_sampling)), {kBatch}),
       only(integer("mean_metric_points", "N_seg, points averaged into G_bar (Sec. IV-A)", RITSTAR_FIELD(mean_metric_points)), {kBatch}),

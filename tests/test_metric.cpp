@@ -935,6 +935,8 @@ void run_cascade_property(CarmMode mode, MetricKind kind, std::uint64_t seed, in
       std::vector<double> thresholds = {l1 / eta, l2 / eta, std::nextafter(l1 / eta, kInf), std::nextafter(l2 / eta, kInf),
                                         exact, std::nextafter(exact, kInf), l1, l2};
       for (int k = 0; k < 4; ++k) thresholds.push_back(exact * rng.uniform(0.2, 1.5));
+      double max_threshold = 0.0;
+      for (const double t : thresholds) max_threshold = std::max(max_threshold, t);
       for (std::size_t k = 0; k < thresholds.size(); ++k) {
         const double threshold = thresholds[k];
         if (!(threshold > 0.0)) continue;
@@ -959,6 +961,29 @@ void run_cascade_property(CarmMode mode, MetricKind kind, std::uint64_t seed, in
           EXPECT_EQ(r.outcome, EdgeOutcome::kAccepted);
           EXPECT_LT(r.cost, threshold);
           EXPECT_EQ(r.cost, exact);
+        }
+        // Prepared at the largest threshold and decided at this one, the edge gets exactly what
+        // evaluate() gave it, counters included (how BIT* evaluates queued edges in parallel).
+        {
+          PreparedEdge prepared;
+          evaluator.prepare(u.data(), v.data(), max_threshold, true, prepared);
+          Counters direct, replayed;
+          std::vector<double> hit_direct(hit.size()), hit_replayed(hit.size());
+          const EdgeEvaluation a = evaluator.evaluate(u.data(), v.data(), threshold, true, hit_direct.data(), direct);
+          const EdgeEvaluation b = evaluator.decide(prepared, threshold, hit_replayed.data(), replayed);
+          EXPECT_EQ(a.outcome, b.outcome);
+          EXPECT_EQ(a.cost, b.cost);
+          EXPECT_EQ(a.cost_is_lower_bound, b.cost_is_lower_bound);
+          EXPECT_EQ(a.has_hit, b.has_hit);
+          if (a.has_hit) {
+            EXPECT_EQ(hit_direct, hit_replayed);
+          }
+          EXPECT_EQ(direct.edges_considered, replayed.edges_considered);
+          EXPECT_EQ(direct.rejected_l1, replayed.rejected_l1);
+          EXPECT_EQ(direct.rejected_l2, replayed.rejected_l2);
+          EXPECT_EQ(direct.rejected_l3, replayed.rejected_l3);
+          EXPECT_EQ(direct.rejected_collision, replayed.rejected_collision);
+          EXPECT_EQ(direct.collision_checks, replayed.collision_checks);
         }
         // The ablation without cascade agrees with the exact cost (checked on a subset: it only
         // repeats L3).

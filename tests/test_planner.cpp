@@ -116,9 +116,12 @@ std::vector<Box2> few_boxes() {
 
 class EveryPlanner : public ::testing::TestWithParam<std::string> {
  protected:
-  PlanResult plan(const Problem& problem, std::uint64_t seed, int batches) {
+  PlanResult plan(const Problem& problem, std::uint64_t seed, int batches, int threads = 1,
+                  CarmScaleMode carm_scale = CarmScaleMode::kAutomatic) {
     PlannerSettings settings = find_planner(GetParam()).defaults;
     settings.max_batches = batches;
+    settings.threads = threads;
+    settings.carm.scale = carm_scale;
     auto planner = make_planner(find_planner(GetParam()), settings);
     return planner->solve(problem, seed);
   }
@@ -203,6 +206,42 @@ TEST_P(EveryPlanner, SameSeedGivesIdenticalResults) {
   EXPECT_EQ(a.counters.edges_considered, b.counters.edges_considered);
   EXPECT_EQ(a.counters.collision_checks, b.counters.collision_checks);
   EXPECT_NE(a.path.waypoints, c.path.waypoints);
+}
+
+void expect_same_counts(const Counters& a, const Counters& b) {
+  EXPECT_EQ(a.batches, b.batches);
+  EXPECT_EQ(a.samples, b.samples);
+  EXPECT_EQ(a.samples_rejected, b.samples_rejected);
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(a.edges_considered, b.edges_considered);
+  EXPECT_EQ(a.rejected_l1, b.rejected_l1);
+  EXPECT_EQ(a.rejected_l2, b.rejected_l2);
+  EXPECT_EQ(a.rejected_l3, b.rejected_l3);
+  EXPECT_EQ(a.rejected_collision, b.rejected_collision);
+  EXPECT_EQ(a.collision_checks, b.collision_checks);
+  EXPECT_EQ(a.neighbour_queries, b.neighbour_queries);
+  EXPECT_EQ(a.rewirings, b.rewirings);
+  EXPECT_EQ(a.carm_updates, b.carm_updates);
+  EXPECT_EQ(a.collision_points, b.collision_points);
+  EXPECT_EQ(a.pruned_vertices, b.pruned_vertices);
+}
+
+// Threads inside one run (settings.threads: RIT*/BIT* prepare queued edges in parallel) change
+// nothing but the timings, with CARM interpolated and exact alike.
+TEST_P(EveryPlanner, SameResultsAtOneAndTwoThreadsInsideARun) {
+  const auto boxes = few_boxes();
+  auto p = make_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2), boxes);
+  for (const CarmScaleMode mode : {CarmScaleMode::kAutomatic, CarmScaleMode::kExact}) {
+    const PlanResult one = plan(p->problem, 7, 40, 1, mode);
+    const PlanResult two = plan(p->problem, 7, 40, 2, mode);
+    ASSERT_TRUE(one.success);
+    EXPECT_EQ(one.final_cost, two.final_cost);
+    EXPECT_EQ(one.initial_cost, two.initial_cost);
+    EXPECT_EQ(one.path.waypoints, two.path.waypoints);
+    ASSERT_EQ(one.progress.size(), two.progress.size());
+    for (std::size_t i = 0; i < one.progress.size(); ++i) EXPECT_EQ(one.progress[i].best_cost, two.progress[i].best_cost);
+    expect_same_counts(one.counters, two.counters);
+  }
 }
 
 // Every planner of ours. OMPL's planners (the ompl_* validation references) have their own
