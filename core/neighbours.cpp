@@ -6,17 +6,34 @@
 #include <stdexcept>
 #include <utility>
 
+#include "kernels/simd_distances.hpp"
+
 namespace ritstar {
 
 namespace {
 
-// The buffer is merged into the kd-tree once it holds max(kMinBuffer, n / kBufferFraction)
+// The kd-tree's buffer is merged into the tree once it holds max(kMinBuffer, n / kBufferFraction)
 // points: geometric rebuilds (each after the point count grew by a fixed fraction) keep the
-// amortised rebuild cost per insertion at O(log n), and the brute-force part of a query at n / 8.
+// amortised rebuild cost per insertion at O(log n), and the scanned part of a query at n / 8.
 constexpr std::size_t kMinBuffer = 32;
 constexpr std::size_t kBufferFraction = 8;
+// Smallest capacity of the structure-of-arrays store: below it, regrowing would copy more often
+// than the points are worth.
+constexpr std::size_t kMinCapacity = 64;
+// The scan computes distances a block at a time into a stack buffer that stays in L1 (2 KiB), a
+// multiple of every x86-64 vector width so that only a query's last block has a tail.
+constexpr std::size_t kScanBlock = 256;
 
-using Match = std::pair<std::uint32_t, double>;  // identifier, squared distance
+// The approximate distances (the SIMD kernel's fused multiply-adds, nanoflann's incremental box
+// distances) and the exact one are sums of d + 1 non-negative rounded terms, so each is within a
+// relative (d + 2) * 2^-53 of the true sum, and within twice that of each other: about 2e-15 at
+// d = 14. A point is offered for the exact test when its approximate distance is within
+// inflate(bound): the relative 1e-9 covers any d below 10^6, the absolute DBL_MIN the absolute
+// errors of subnormal squares. It costs nothing measurable: a handful of extra exact tests.
+constexpr double kRelativeSlack = 1e-9;
+double inflate(double bound) noexcept { return bound + bound * kRelativeSlack + std::numeric_limits<double>::min(); }
+
+using Match = std::pair<std::uint32_t, double>;  // identifier, exact squared distance
 
 // A function object rather than a function, so the heap and sort algorithms inline it.
 struct Closer {
@@ -28,28 +45,33 @@ constexpr Closer closer{};
 
 // The k best matches by (distance, identifier) as a max-heap, so an RRT*'s large k (2^{d+1} e
 // (1 + 1/d) log n, several hundred in 3-D) costs O(log k) per candidate instead of nanoflann's
-// O(k) insertion sort; ties at the k-th distance go to the smaller identifier. Also a nanoflann
-// result set (worstDist, addPoint, full), with kd-tree indices mapped to identifiers.
+// O(k) insertion sort. Also a nanoflann result set (worstDist, addPoint, full), with kd-tree
+// indices mapped to identifiers. worstDist is inflated: nanoflann keeps a leaf point only when
+// its distance is strictly below it and prunes by approximate box distances, so an exact bound
+// would lose ties at the k-th distance (which go to the smaller identifier) and could lose a
+// point to a rounded box distance; offer() then decides exactly.
 class KnnHeap {
  public:
   KnnHeap(std::size_t k, std::vector<Match>& heap, const std::uint32_t* ids) : k_(k), heap_(heap), ids_(ids) {
     heap_.clear();
   }
   double worstDist() const noexcept {
-    return heap_.size() < k_ ? std::numeric_limits<double>::infinity() : heap_.front().second;
+    return heap_.size() < k_ ? std::numeric_limits<double>::infinity() : inflate(heap_.front().second);
   }
   bool full() const noexcept { return heap_.size() == k_; }
-  bool addPoint(double dist_sq, std::uint32_t index) { return offer(Match{ids_[index], dist_sq}); }
-  bool offer(const Match& m) {
+  bool addPoint(double dist_sq, std::uint32_t index) noexcept {
+    offer(Match{ids_[index], dist_sq});
+    return true;  // keep searching
+  }
+  void offer(const Match& m) noexcept {
     if (heap_.size() < k_) {
-      heap_.push_back(m);
+      heap_.push_back(m);  // capacity reserved by the caller: no allocation here
       std::push_heap(heap_.begin(), heap_.end(), closer);
     } else if (closer(m, heap_.front())) {
       std::pop_heap(heap_.begin(), heap_.end(), closer);
       heap_.back() = m;
       std::push_heap(heap_.begin(), heap_.end(), closer);
     }
-    return true;  // keep searching
   }
 
  private:
@@ -58,11 +80,60 @@ class KnnHeap {
   const std::uint32_t* ids_;
 };
 
+// nanoflann result set of a radius query: visits with the inflated bound (see KnnHeap), keeps
+// the points whose exact distance is strictly below radius^2 (nanoflann's own rule).
+class RadiusCollector {
+ public:
+  RadiusCollector(double radius_sq, std::vector<Match>& matches, const std::uint32_t* ids)
+      : radius_sq_(radius_sq), bound_(inflate(radius_sq)), matches_(matches), ids_(ids) {}
+  double worstDist() const noexcept { return bound_; }
+  bool full() const noexcept { return true; }
+  bool addPoint(double dist_sq, std::uint32_t index) {
+    if (dist_sq < radius_sq_) matches_.emplace_back(ids_[index], dist_sq);
+    return true;
+  }
+
+ private:
+  double radius_sq_, bound_;
+  std::vector<Match>& matches_;
+  const std::uint32_t* ids_;
+};
+
 }  // namespace
 
+// Under kAutomatic, the kd-tree is used from kd_tree_min_points(d) points on, the SIMD scan below
+// that. The values are the measured crossovers of radius queries returning about 20 neighbours
+// among uniform points (bench/README.md, "Neighbours: kd-tree vs SIMD scan", CPU time on this
+// machine): the scan's cost grows as n d, the kd-tree's as log n at low d but, since a ball of
+// that radius overlaps most cells in high d, almost as n there, with a much larger constant.
+//   d = 2: scan ahead at 250 points, kd-tree ahead from 500   -> 400
+//   d = 3: scan ahead up to 500 (by 7%), kd-tree from 1000    -> 700
+//   d = 6: scan ahead up to 3000, kd-tree from 5000           -> 4000
+//   d = 10, 14: the scan is ahead at every measured size up to 10^5 (by 1.4x at d = 10, 8x at
+//   d = 14), so the kd-tree is never chosen from d = 10 on.
+// d = 1, 4, 5 and 7..9 are not measured (no environment has them): their values interpolate
+// geometrically between the neighbouring measured crossovers. Queries dominate the choice: a
+// batch planner queries every vertex of an index it built once, and build time (where the scan,
+// a copy, always wins) is within a few queries' time for all sizes measured.
+namespace {
+std::size_t kd_tree_min_points(int d) noexcept {
+  constexpr std::size_t kNever = std::numeric_limits<std::size_t>::max();
+  constexpr std::size_t kCrossover[] = {0, 400, 400, 700, 1200, 2200, 4000, 12000, 35000, 100000};
+  if (d < 1) return kNever;
+  if (d <= 9) return kCrossover[d];
+  return kNever;
+}
+
+}  // namespace
+
+NeighbourBackend NeighbourIndex::automatic_backend(int d, std::size_t n) noexcept {
+  return n >= kd_tree_min_points(d) ? NeighbourBackend::kKdTree : NeighbourBackend::kBruteForce;
+}
+
 struct NeighbourIndex::Impl {
-  // nanoflann dataset adaptor over our row-major copy.
-  struct Dataset {
+  // The kd-tree's row-major copy of the first tree_count points (its leaves touch one cache line
+  // per point instead of d), as a nanoflann dataset.
+  struct Rows {
     std::vector<double> points;
     int dim = 0;
     std::size_t kdtree_get_point_count() const { return dim ? points.size() / static_cast<std::size_t>(dim) : 0; }
@@ -74,32 +145,108 @@ struct NeighbourIndex::Impl {
       return false;
     }
   };
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Dataset>, Dataset, -1,
-                                                   std::uint32_t>;
-  Dataset dataset;
-  std::vector<std::uint32_t> ids;
+  using Tree =
+      nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Rows>, Rows, -1, std::uint32_t>;
+
+  NeighbourBackend requested = NeighbourBackend::kAutomatic;
+  int dim = 0;
+  // Every point, structure-of-arrays: coordinate a of point i at soa[a * stride + i], with
+  // stride = capacity, as the SIMD kernel reads it.
+  std::vector<double> soa;
+  std::size_t stride = 0;
+  std::size_t count = 0;
+  std::vector<std::uint32_t> ids;  // ids[i] of point i
+  // kd-tree backend: the tree over points [0, tree_count); points [tree_count, count) are the
+  // buffer, scanned.
+  bool tree_active = false;
+  Rows rows;
+  std::size_t tree_count = 0;
   std::unique_ptr<Tree> tree;
   mutable std::vector<Match> matches;
-  // Points inserted since the last kd-tree build, scanned brute force.
-  std::vector<double> buffer;
-  std::vector<std::uint32_t> buffer_ids;
 
-  void rebuild_tree() {
-    tree.reset();
-    if (ids.empty()) return;
-    tree = std::make_unique<Tree>(dataset.dim, dataset, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-    tree->buildIndex();
-  }
-  // Squared distance of buffered point i to query, summed in nanoflann's L2_Simple order.
-  double buffer_distance_sq(std::size_t i, const double* query) const noexcept {
-    const double* p = buffer.data() + i * static_cast<std::size_t>(dataset.dim);
+  double coordinate(std::size_t i, int a) const noexcept { return soa[static_cast<std::size_t>(a) * stride + i]; }
+
+  // The one distance every backend compares: nanoflann's L2_Simple order (q - p, axis by axis).
+  double exact_distance_sq(std::size_t i, const double* query) const noexcept {
     double sum = 0.0;
-    for (int a = 0; a < dataset.dim; ++a) {
-      const double diff = query[a] - p[a];
+    for (int a = 0; a < dim; ++a) {
+      const double diff = query[a] - coordinate(i, a);
       sum += diff * diff;
     }
     return sum;
   }
+
+  void reserve(std::size_t capacity) {
+    if (capacity <= stride) return;
+    std::vector<double> grown(capacity * static_cast<std::size_t>(dim));
+    for (int a = 0; a < dim; ++a)
+      std::copy_n(soa.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(a) * stride), count,
+                  grown.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(a) * capacity));
+    soa = std::move(grown);
+    stride = capacity;
+    ids.reserve(capacity);
+  }
+
+  void append(const double* point, std::uint32_t id) {
+    if (count == stride) reserve(std::max(kMinCapacity, 2 * stride));
+    for (int a = 0; a < dim; ++a) soa[static_cast<std::size_t>(a) * stride + count] = point[a];
+    ids.push_back(id);
+    ++count;
+  }
+
+  bool wants_tree() const noexcept {
+    return requested == NeighbourBackend::kKdTree ||
+           (requested == NeighbourBackend::kAutomatic && automatic_backend(dim, count) == NeighbourBackend::kKdTree);
+  }
+
+  // Merges the buffer into the tree's rows and rebuilds the tree over all points.
+  void rebuild_tree() {
+    rows.dim = dim;
+    rows.points.reserve(count * static_cast<std::size_t>(dim));
+    for (std::size_t i = tree_count; i < count; ++i)
+      for (int a = 0; a < dim; ++a) rows.points.push_back(coordinate(i, a));
+    tree_count = count;
+    tree_active = true;
+    tree.reset();
+    if (count == 0) return;
+    tree = std::make_unique<Tree>(dim, rows, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    tree->buildIndex();
+  }
+
+  void drop_tree() noexcept {
+    tree.reset();
+    rows.points = {};
+    tree_count = 0;
+    tree_active = false;
+  }
+
+  // Makes the structure agree with the requested backend and the current size.
+  void reconcile() {
+    if (wants_tree() == tree_active) return;
+    if (tree_active)
+      drop_tree();
+    else
+      rebuild_tree();
+  }
+
+  // Scans points [first, last): the SIMD kernel's distances select, the exact distance decides.
+  // visit(i, exact) is called for every point whose approximate distance is within bound(),
+  // re-read after each visit (a k-nearest heap tightens it).
+  template <class Bound, class Visit>
+  void scan(std::size_t first, std::size_t last, const double* query, Bound bound, Visit visit) const noexcept {
+    double approx[kScanBlock];
+    for (std::size_t block = first; block < last; block += kScanBlock) {
+      const std::size_t len = std::min(kScanBlock, last - block);
+      kernels::simd::squared_distances(soa.data() + block, stride, len, dim, query, approx);
+      double limit = bound();
+      for (std::size_t j = 0; j < len; ++j) {
+        if (!(approx[j] <= limit)) continue;
+        visit(block + j, exact_distance_sq(block + j, query));
+        limit = bound();
+      }
+    }
+  }
+
   // Sorts matches (identifier, squared distance) by distance, then identifier, into out.
   void emit_sorted(std::vector<std::uint32_t>& out) const {
     std::sort(matches.begin(), matches.end(), closer);
@@ -110,30 +257,43 @@ struct NeighbourIndex::Impl {
 };
 
 NeighbourIndex::NeighbourIndex() : impl_(std::make_unique<Impl>()) {}
+NeighbourIndex::NeighbourIndex(NeighbourBackend backend) : impl_(std::make_unique<Impl>()) {
+  impl_->requested = backend;
+}
 NeighbourIndex::~NeighbourIndex() = default;
 NeighbourIndex::NeighbourIndex(NeighbourIndex&&) noexcept = default;
 NeighbourIndex& NeighbourIndex::operator=(NeighbourIndex&&) noexcept = default;
 
 void NeighbourIndex::build(const double* points, const std::uint32_t* ids, std::size_t count, int d) {
-  impl_->dataset.dim = d;
-  impl_->dataset.points.assign(points, points + count * static_cast<std::size_t>(d));
-  impl_->ids.assign(ids, ids + count);
-  impl_->buffer.clear();
-  impl_->buffer_ids.clear();
-  impl_->rebuild_tree();
+  if (d < 1) throw std::invalid_argument("NeighbourIndex::build needs a dimension of at least 1");
+  Impl& m = *impl_;
+  m.drop_tree();
+  m.dim = d;
+  // Exactly count columns: a batch planner builds and only queries; an insert regrows once.
+  m.stride = std::max(count, kMinCapacity);
+  m.soa.assign(m.stride * static_cast<std::size_t>(d), 0.0);
+  for (std::size_t i = 0; i < count; ++i)
+    for (int a = 0; a < d; ++a) m.soa[static_cast<std::size_t>(a) * m.stride + i] = points[i * static_cast<std::size_t>(d) + a];
+  m.ids.assign(ids, ids + count);
+  m.count = count;
+  if (m.wants_tree()) {
+    // The row-major input is the tree's layout already: copy it rather than transpose back.
+    m.rows.dim = d;
+    m.rows.points.assign(points, points + count * static_cast<std::size_t>(d));
+    m.tree_count = count;
+    m.rebuild_tree();
+  }
 }
 
 void NeighbourIndex::insert(const double* point, std::uint32_t id) {
   Impl& m = *impl_;
-  if (m.dataset.dim <= 0) throw std::logic_error("NeighbourIndex::insert before build() set the dimension");
-  m.buffer.insert(m.buffer.end(), point, point + m.dataset.dim);
-  m.buffer_ids.push_back(id);
-  if (m.buffer_ids.size() < std::max(kMinBuffer, m.ids.size() / kBufferFraction)) return;
-  m.dataset.points.insert(m.dataset.points.end(), m.buffer.begin(), m.buffer.end());
-  m.ids.insert(m.ids.end(), m.buffer_ids.begin(), m.buffer_ids.end());
-  m.buffer.clear();
-  m.buffer_ids.clear();
-  m.rebuild_tree();
+  if (m.dim <= 0) throw std::logic_error("NeighbourIndex::insert before build() set the dimension");
+  m.append(point, id);
+  if (!m.tree_active) {
+    if (m.wants_tree()) m.rebuild_tree();  // kAutomatic crossing the size threshold
+    return;
+  }
+  if (m.count - m.tree_count >= std::max(kMinBuffer, m.tree_count / kBufferFraction)) m.rebuild_tree();
 }
 
 void NeighbourIndex::radius_search(const double* query, double radius, std::vector<std::uint32_t>& out) const {
@@ -141,31 +301,43 @@ void NeighbourIndex::radius_search(const double* query, double radius, std::vect
   m.matches.clear();
   const double radius_sq = radius * radius;
   if (m.tree) {
-    nanoflann::SearchParams params(32, 0.0f, false);
-    m.tree->radiusSearch(query, radius_sq, m.matches, params);
-    for (auto& match : m.matches) match.first = m.ids[match.first];
+    RadiusCollector collector(radius_sq, m.matches, m.ids.data());
+    m.tree->findNeighbors(collector, query, nanoflann::SearchParams(32, 0.0f, false));
   }
-  // nanoflann keeps distances strictly below the radius; the buffer follows the same rule.
-  for (std::size_t i = 0; i < m.buffer_ids.size(); ++i) {
-    const double dist_sq = m.buffer_distance_sq(i, query);
-    if (dist_sq < radius_sq) m.matches.emplace_back(m.buffer_ids[i], dist_sq);
-  }
+  const double bound = inflate(radius_sq);
+  m.scan(
+      m.tree_count, m.count, query, [bound] { return bound; },
+      [&m, radius_sq](std::size_t i, double dist_sq) {
+        if (dist_sq < radius_sq) m.matches.emplace_back(m.ids[i], dist_sq);
+      });
   m.emit_sorted(out);
 }
 
 void NeighbourIndex::knn_search(const double* query, std::size_t k, std::vector<std::uint32_t>& out) const {
   const Impl& m = *impl_;
-  KnnHeap best(k, m.matches, m.ids.data());
-  if (k > 0) {
+  const std::size_t kept = std::min(k, m.count);
+  m.matches.reserve(kept);
+  KnnHeap best(kept, m.matches, m.ids.data());
+  if (kept > 0) {
     if (m.tree) m.tree->findNeighbors(best, query, nanoflann::SearchParams());
-    for (std::size_t i = 0; i < m.buffer_ids.size(); ++i) {
-      const double dist_sq = m.buffer_distance_sq(i, query);
-      if (dist_sq <= best.worstDist()) best.offer(Match{m.buffer_ids[i], dist_sq});
-    }
+    m.scan(
+        m.tree_count, m.count, query, [&best] { return best.worstDist(); },
+        [&best, &m](std::size_t i, double dist_sq) { best.offer(Match{m.ids[i], dist_sq}); });
   }
   m.emit_sorted(out);
 }
 
-std::size_t NeighbourIndex::size() const noexcept { return impl_->ids.size() + impl_->buffer_ids.size(); }
+std::size_t NeighbourIndex::size() const noexcept { return impl_->count; }
+
+void NeighbourIndex::set_backend(NeighbourBackend backend) {
+  impl_->requested = backend;
+  if (impl_->dim > 0) impl_->reconcile();
+}
+
+NeighbourBackend NeighbourIndex::backend() const noexcept { return impl_->requested; }
+
+NeighbourBackend NeighbourIndex::active_backend() const noexcept {
+  return impl_->tree_active ? NeighbourBackend::kKdTree : NeighbourBackend::kBruteForce;
+}
 
 }  // namespace ritstar

@@ -1,0 +1,229 @@
+// NeighbourIndex's backends (core/neighbours.hpp): the kd-tree, the SIMD scan and the automatic
+// choice must return the same identifiers in the same order for radius and k-nearest queries,
+// in d = 2, 3, 6, 14, on random points, on lattices full of ties and duplicates, and under
+// incremental insertion (test_informed_rrt.cpp covers the default backend against brute force).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/neighbours.hpp"
+#include "core/rng.hpp"
+
+namespace ritstar {
+namespace {
+
+constexpr NeighbourBackend kBackends[] = {NeighbourBackend::kKdTree, NeighbourBackend::kBruteForce,
+                                          NeighbourBackend::kAutomatic};
+
+std::string name(NeighbourBackend b) {
+  switch (b) {
+    case NeighbourBackend::kKdTree: return "kd-tree";
+    case NeighbourBackend::kBruteForce: return "scan";
+    case NeighbourBackend::kAutomatic: return "automatic";
+  }
+  return "?";
+}
+
+std::vector<double> random_points(std::uint64_t seed, std::size_t count, int d) {
+  RandomStream rng(seed, StreamId::kTesting);
+  std::vector<double> points(count * static_cast<std::size_t>(d));
+  for (auto& p : points) p = rng.uniform01();
+  return points;
+}
+
+// Integer coordinates in [0, side): every distance is exact, so many points tie, and the radius
+// sqrt(r2) of an integer r2 puts points exactly on the boundary. Every point appears twice (two
+// identifiers, one point), so ties between duplicates are certain.
+std::vector<double> lattice_points(std::uint64_t seed, std::size_t count, int d, int side) {
+  RandomStream rng(seed, StreamId::kTesting);
+  std::vector<double> points(count * static_cast<std::size_t>(d));
+  for (std::size_t i = 0; i < count; i += 2)
+    for (int a = 0; a < d; ++a) {
+      const double c = std::floor(rng.uniform01() * side);
+      points[i * d + a] = c;
+      if (i + 1 < count) points[(i + 1) * d + a] = c;
+    }
+  return points;
+}
+
+// Identifiers in an order unrelated to the storage order, so that "ties go to the smaller
+// identifier" cannot pass by accident through insertion order.
+std::vector<std::uint32_t> scrambled_ids(std::size_t count) {
+  std::vector<std::uint32_t> ids(count);
+  for (std::size_t i = 0; i < count; ++i) ids[i] = static_cast<std::uint32_t>((i * 7919 + 13) % (count * 3));
+  return ids;
+}
+
+struct Reference {
+  const std::vector<double>& points;
+  const std::vector<std::uint32_t>& ids;
+  int d;
+  // (exact squared distance, identifier) of the first n points, sorted: what every query returns.
+  std::vector<std::pair<double, std::uint32_t>> sorted(std::size_t n, const double* q) const {
+    std::vector<std::pair<double, std::uint32_t>> all;
+    for (std::size_t i = 0; i < n; ++i) {
+      double sum = 0.0;
+      for (int a = 0; a < d; ++a) {
+        const double diff = q[a] - points[i * d + a];
+        sum += diff * diff;
+      }
+      all.emplace_back(sum, ids[i]);
+    }
+    std::sort(all.begin(), all.end());
+    return all;
+  }
+  std::vector<std::uint32_t> knn(std::size_t n, const double* q, std::size_t k) const {
+    const auto all = sorted(n, q);
+    std::vector<std::uint32_t> out;
+    for (std::size_t i = 0; i < std::min(k, all.size()); ++i) out.push_back(all[i].second);
+    return out;
+  }
+  std::vector<std::uint32_t> radius(std::size_t n, const double* q, double r) const {
+    std::vector<std::uint32_t> out;
+    for (const auto& [dist, id] : sorted(n, q))
+      if (dist < r * r) out.push_back(id);
+    return out;
+  }
+};
+
+// Every backend answers every query exactly as the reference does.
+void expect_all_agree(const std::vector<NeighbourIndex*>& indices, const Reference& ref, std::size_t n,
+                      const std::vector<double>& queries, const std::vector<double>& radii,
+                      const std::vector<std::size_t>& ks, const std::string& where) {
+  std::vector<std::uint32_t> out;
+  const std::size_t query_count = queries.size() / static_cast<std::size_t>(ref.d);
+  for (std::size_t q = 0; q < query_count; ++q) {
+    const double* query = queries.data() + q * ref.d;
+    for (const double r : radii) {
+      const auto expected = ref.radius(n, query, r);
+      for (NeighbourIndex* index : indices) {
+        index->radius_search(query, r, out);
+        ASSERT_EQ(out, expected) << where << " " << name(index->backend()) << " radius " << r << " query " << q;
+      }
+    }
+    for (const std::size_t k : ks) {
+      const auto expected = ref.knn(n, query, k);
+      for (NeighbourIndex* index : indices) {
+        index->knn_search(query, k, out);
+        ASSERT_EQ(out, expected) << where << " " << name(index->backend()) << " k " << k << " query " << q;
+      }
+    }
+  }
+}
+
+// A radius that returns about `wanted` of the n points around the first query (as the
+// planners' radii do): the distance to its wanted-th nearest point.
+double radius_for(const Reference& ref, std::size_t n, const double* query, std::size_t wanted) {
+  return std::sqrt(ref.sorted(n, query)[wanted].first);
+}
+
+// One index per backend (kBackends' order) over the same points.
+std::vector<NeighbourIndex> built_indices(const std::vector<double>& points, const std::vector<std::uint32_t>& ids,
+                                          std::size_t n, int d) {
+  std::vector<NeighbourIndex> indices;
+  for (const auto b : kBackends) {
+    indices.emplace_back(b);
+    indices.back().build(points.data(), ids.data(), n, d);
+  }
+  return indices;
+}
+
+class NeighbourBackends : public ::testing::TestWithParam<int> {};
+
+TEST_P(NeighbourBackends, RandomPointsAgreeForRadiusAndKnn) {
+  const int d = GetParam();
+  constexpr std::size_t n = 2500;
+  const auto points = random_points(11 + d, n, d);
+  const auto ids = scrambled_ids(n);
+  const auto queries = random_points(12 + d, 12, d);
+  const Reference ref{points, ids, d};
+  auto indices = built_indices(points, ids, n, d);
+  EXPECT_EQ(indices[0].active_backend(), NeighbourBackend::kKdTree);
+  EXPECT_EQ(indices[1].active_backend(), NeighbourBackend::kBruteForce);
+  EXPECT_EQ(indices[2].active_backend(), NeighbourIndex::automatic_backend(d, n));
+  const double r20 = radius_for(ref, n, queries.data(), 20);
+  expect_all_agree({&indices[0], &indices[1], &indices[2]}, ref, n, queries, {0.0, r20, 2 * r20, 10.0},
+                   {1, 7, 60, n + 5}, "random d=" + std::to_string(d));
+}
+
+TEST_P(NeighbourBackends, LatticeTiesAndDuplicatesAgree) {
+  const int d = GetParam();
+  constexpr std::size_t n = 1200;
+  const int side = d <= 3 ? 12 : 3;
+  const auto points = lattice_points(21 + d, n, d, side);
+  const auto ids = scrambled_ids(n);
+  // Queries on lattice points too (some coincide with data points: distance 0 ties).
+  const auto queries = lattice_points(22 + d, 16, d, side);
+  const Reference ref{points, ids, d};
+  auto indices = built_indices(points, ids, n, d);
+  // Radii sqrt(integer): points lie exactly on the sphere and must be left out by every backend.
+  std::vector<double> radii;
+  for (const int r2 : {1, 2, 3, 5, 8}) radii.push_back(std::sqrt(static_cast<double>(r2)));
+  expect_all_agree({&indices[0], &indices[1], &indices[2]}, ref, n, queries, radii, {1, 2, 5, 9, 33, 100},
+                   "lattice d=" + std::to_string(d));
+}
+
+TEST_P(NeighbourBackends, IncrementalInsertsAgreeAcrossRebuildsAndSwitches) {
+  const int d = GetParam();
+  constexpr std::size_t total = 3200;
+  // Half random, half lattice-valued (scaled into the unit cube), so inserts create ties too.
+  auto points = random_points(31 + d, total, d);
+  const auto lattice = lattice_points(32 + d, total, d, 4);
+  for (std::size_t i = 1; i < total; i += 2)
+    for (int a = 0; a < d; ++a) points[i * d + a] = lattice[i * d + a] / 4.0;
+  const auto ids = scrambled_ids(total);
+  const auto queries = random_points(33 + d, 6, d);
+  const Reference ref{points, ids, d};
+  std::vector<NeighbourIndex> indices;
+  for (const auto b : kBackends) {
+    indices.emplace_back(b);
+    indices.back().build(nullptr, nullptr, 0, d);  // empty start, as an RRT's
+  }
+  // A fourth index starts from a static build and switches backend while growing.
+  NeighbourIndex switching(NeighbourBackend::kBruteForce);
+  switching.build(points.data(), ids.data(), 100, d);
+  for (std::size_t n = 1; n <= total; ++n) {
+    for (auto& index : indices) index.insert(points.data() + (n - 1) * d, ids[n - 1]);
+    if (n > 100) switching.insert(points.data() + (n - 1) * d, ids[n - 1]);
+    if (n == 700) switching.set_backend(NeighbourBackend::kKdTree);
+    if (n == 1900) switching.set_backend(NeighbourBackend::kAutomatic);
+    if (n != 1 && n != 33 && n % 397 != 0 && n != total) continue;
+    for (auto& index : indices) ASSERT_EQ(index.size(), n);
+    const double r = radius_for(ref, n, queries.data(), std::min<std::size_t>(n - 1, 15));
+    std::vector<NeighbourIndex*> all{&indices[0], &indices[1], &indices[2]};
+    if (n > 100) all.push_back(&switching);
+    expect_all_agree(all, ref, n, queries, {r, 0.25}, {1, 4, 40}, "insert d=" + std::to_string(d) + " n=" + std::to_string(n));
+  }
+  EXPECT_EQ(switching.active_backend(), NeighbourIndex::automatic_backend(d, total));
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, NeighbourBackends, ::testing::Values(2, 3, 6, 14));
+
+TEST(NeighbourIndexAutomatic, FollowsTheSizeWhileGrowing) {
+  // Under kAutomatic, growing by inserts switches to the kd-tree exactly where automatic_backend
+  // says so (the thresholds are monotone in n); forcing overrides it.
+  constexpr int d = 2;
+  const auto points = random_points(41, 20000, d);
+  NeighbourIndex automatic;
+  automatic.build(nullptr, nullptr, 0, d);
+  for (std::size_t n = 1; n <= 20000; ++n) {
+    automatic.insert(points.data() + (n - 1) * d, static_cast<std::uint32_t>(n));
+    ASSERT_EQ(automatic.active_backend(), NeighbourIndex::automatic_backend(d, n)) << n;
+  }
+  EXPECT_EQ(NeighbourIndex::automatic_backend(d, 20000), NeighbourBackend::kKdTree);
+  EXPECT_EQ(NeighbourIndex::automatic_backend(14, 100000), NeighbourBackend::kBruteForce);
+  automatic.set_backend(NeighbourBackend::kBruteForce);
+  EXPECT_EQ(automatic.active_backend(), NeighbourBackend::kBruteForce);
+  EXPECT_EQ(automatic.backend(), NeighbourBackend::kBruteForce);
+  EXPECT_THROW(automatic.build(points.data(), nullptr, 0, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ritstar
