@@ -104,24 +104,27 @@ class RadiusCollector {
 // Under kAutomatic, the kd-tree is used from kd_tree_min_points(d) points on, the SIMD scan below
 // that. The values are the measured crossovers of radius queries returning about 20 neighbours
 // among uniform points (bench/README.md, "Neighbours: kd-tree vs SIMD scan", CPU time on this
-// machine): the scan's cost grows as n d, the kd-tree's as log n at low d but, since a ball of
-// that radius overlaps most cells in high d, almost as n there, with a much larger constant.
-//   d = 2: scan ahead at 250 points, kd-tree ahead from 500   -> 400
-//   d = 3: scan ahead up to 500 (by 7%), kd-tree from 1000    -> 700
-//   d = 6: scan ahead up to 3000, kd-tree from 5000           -> 4000
-//   d = 10, 14: the scan is ahead at every measured size up to 10^5 (by 1.4x at d = 10, 8x at
-//   d = 14), so the kd-tree is never chosen from d = 10 on.
+// machine): the scan costs about n d operations, streamed; the kd-tree about log n node visits in
+// low d, but in high d a ball holding 20 of the points overlaps most cells, so it visits a large
+// share of the leaves, by pointer-chasing, with a much larger cost per point than the scan.
+//   d = 2: about even at 250 points, kd-tree ahead from 500       -> 400
+//   d = 3: scan ahead up to 500 (by 10-35%), even at 1000, kd-tree from 2000 -> 1000
+//   d = 6: scan ahead up to 3000, kd-tree from 5000             -> 4000
+//   d = 10: scan ahead at 10^4 (2x), even at 3 10^4, kd-tree ahead at 10^5 (1.5-1.7x) -> 30000
+//   d = 14: scan ahead at every measured size up to 10^5 (2-4x) -> never the kd-tree
 // d = 1, 4, 5 and 7..9 are not measured (no environment has them): their values interpolate
-// geometrically between the neighbouring measured crossovers. Queries dominate the choice: a
-// batch planner queries every vertex of an index it built once, and build time (where the scan,
-// a copy, always wins) is within a few queries' time for all sizes measured.
+// geometrically between the measured neighbours; from d = 11 on the scan is kept, since at
+// d = 14 its lead does not shrink with n up to 10^5. Only query time is weighed: a kd-tree costs
+// 50-250x the scan's copy to build (bench/README.md), but a batch planner queries each point
+// of an index it built about once, and with that many queries the totals cross over near the
+// same sizes (at d = 6, n = 5000: about 1.5 ms + 5000 x 4.35 us for the kd-tree, 5000 x 5.27 us
+// for the scan).
 namespace {
 std::size_t kd_tree_min_points(int d) noexcept {
   constexpr std::size_t kNever = std::numeric_limits<std::size_t>::max();
-  constexpr std::size_t kCrossover[] = {0, 400, 400, 700, 1200, 2200, 4000, 12000, 35000, 100000};
-  if (d < 1) return kNever;
-  if (d <= 9) return kCrossover[d];
-  return kNever;
+  constexpr std::size_t kCrossover[] = {0, 400, 400, 1000, 1600, 2500, 4000, 6600, 11000, 18000, 30000};
+  if (d < 1 || d > 10) return kNever;
+  return kCrossover[d];
 }
 
 }  // namespace
