@@ -1,6 +1,7 @@
 #pragma once
 // Validity checking as the planners see it. Implementations (geometry/) are immutable and safe to
 // call from several threads at once.
+#include <cstddef>
 #include <cstdint>
 
 namespace ritstar {
@@ -36,6 +37,18 @@ class ValidityChecker {
   virtual MotionCheck check_motion(const double* a, const double* b,
                                    const MotionCheckSettings& settings,
                                    double* first_hit) const noexcept = 0;
+  // Checks count motions a[i] -> b[i] at once: out[i] is what check_motion(a[i], b[i], settings,
+  // hit_i) returns, with hit_i = first_hits + i * dim() (or nullptr when first_hits is nullptr,
+  // the validity alone being wanted); rows of motions found free are left untouched. A batch
+  // lets a checker trace several motions together (the point robot's Embree ray packets); this
+  // default checks them one at a time.
+  virtual void check_motions(const double* const* a, const double* const* b, int count,
+                             const MotionCheckSettings& settings, MotionCheck* out,
+                             double* first_hits) const noexcept {
+    for (int i = 0; i < count; ++i)
+      out[i] = check_motion(a[i], b[i], settings,
+                            first_hits != nullptr ? first_hits + static_cast<std::ptrdiff_t>(i) * dim() : nullptr);
+  }
 };
 
 }  // namespace ritstar

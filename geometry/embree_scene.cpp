@@ -61,6 +61,33 @@ void init_ray(RTCRay& ray, const std::array<double, 3>& origin, const std::array
 
 using Vec3 = std::array<double, 3>;
 
+constexpr int kWidth = EmbreeScene::kPacketWidth;
+
+// Lanes [0, count) of a packet get the segments a[i] -> b[i] exactly as init_ray sets up a single
+// segment (direction b - a in double, then rounded to float; tfar = 1), so a lane and the single
+// query trace the same float ray. The idle lanes are filled with a harmless ray too: Embree
+// masks them out by `valid`, but the SIMD loads still read them.
+void init_packet(RTCRay16& rays, int* valid, const Vec3* a, const Vec3* b, int count) noexcept {
+  for (int i = 0; i < kWidth; ++i) {
+    const bool used = i < count;
+    valid[i] = used ? -1 : 0;
+    const Vec3 origin = used ? a[i] : Vec3{0.0, 0.0, 0.0};
+    const Vec3 direction = used ? Vec3{b[i][0] - a[i][0], b[i][1] - a[i][1], b[i][2] - a[i][2]} : Vec3{1.0, 0.0, 0.0};
+    rays.org_x[i] = static_cast<float>(origin[0]);
+    rays.org_y[i] = static_cast<float>(origin[1]);
+    rays.org_z[i] = static_cast<float>(origin[2]);
+    rays.dir_x[i] = static_cast<float>(direction[0]);
+    rays.dir_y[i] = static_cast<float>(direction[1]);
+    rays.dir_z[i] = static_cast<float>(direction[2]);
+    rays.tnear[i] = 0.0f;
+    rays.tfar[i] = used ? 1.0f : 0.0f;
+    rays.time[i] = 0.0f;
+    rays.mask[i] = 0xFFFFFFFFu;
+    rays.id[i] = 0;
+    rays.flags[i] = 0;
+  }
+}
+
 double dot(const Vec3& a, const Vec3& b) noexcept { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 Vec3 sub(const Vec3& a, const Vec3& b) noexcept { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 
@@ -219,6 +246,55 @@ bool EmbreeScene::segment_blocked(const std::array<double, 3>& a, const std::arr
   init_ray(ray, a, {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, 1.0f);
   rtcOccluded1(impl_->scene, &context, &ray);
   return ray.tfar < 0.0f;
+}
+
+namespace {
+
+// Traces the segments a[i] -> b[i] as packets of kWidth rays: with kFirstHit, intersection
+// packets writing each first-hit parameter (or -1) to out; without, occlusion packets writing
+// whether each segment is blocked.
+template <bool kFirstHit, class Out>
+void trace_packets(RTCScene scene, const Vec3* a, const Vec3* b, int count, Out* out) noexcept {
+  for (int first = 0; first < count; first += kWidth) {
+    const int lanes = std::min(kWidth, count - first);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    alignas(64) int valid[kWidth];
+    if constexpr (kFirstHit) {
+      RTCRayHit16 packet;
+      init_packet(packet.ray, valid, a + first, b + first, lanes);
+      for (int i = 0; i < kWidth; ++i) {
+        packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect16(valid, scene, &context, &packet);
+      for (int i = 0; i < lanes; ++i)
+        out[first + i] = packet.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID ? -1.0 : packet.ray.tfar[i];
+    } else {
+      RTCRay16 packet;
+      init_packet(packet, valid, a + first, b + first, lanes);
+      rtcOccluded16(valid, scene, &context, &packet);
+      for (int i = 0; i < lanes; ++i) out[first + i] = packet.tfar[i] < 0.0f;
+    }
+  }
+}
+
+}  // namespace
+
+void EmbreeScene::first_hits(const std::array<double, 3>* a, const std::array<double, 3>* b, int count,
+                             double* out) const noexcept {
+  if (impl_->geometries == 0)
+    std::fill(out, out + std::max(count, 0), -1.0);
+  else
+    trace_packets<true>(impl_->scene, a, b, count, out);
+}
+
+void EmbreeScene::segments_blocked(const std::array<double, 3>* a, const std::array<double, 3>* b, int count,
+                                   bool* out) const noexcept {
+  if (impl_->geometries == 0)
+    std::fill(out, out + std::max(count, 0), false);
+  else
+    trace_packets<false>(impl_->scene, a, b, count, out);
 }
 
 bool EmbreeScene::sphere_touches(const std::array<double, 3>& centre, double radius) const noexcept {

@@ -25,6 +25,17 @@ class EmbreeScene {
   double first_hit(const std::array<double, 3>& a, const std::array<double, 3>& b) const noexcept;
   // True when some surface crosses the segment a -> b (an occlusion query, cheaper).
   bool segment_blocked(const std::array<double, 3>& a, const std::array<double, 3>& b) const noexcept;
+
+  // Batch forms of first_hit and segment_blocked: out[i] is the single query's answer for the
+  // segment a[i] -> b[i], i < count. Traced kPacketWidth segments at a time as one Embree ray
+  // packet (rtcIntersect16, rtcOccluded16): the rays are set up as the single queries set theirs,
+  // so the answers agree (tests/test_geometry.cpp checks that); whether a packet is faster than
+  // count single rays is measured in bench/README.md, "Collision: single vs packet queries".
+  static constexpr int kPacketWidth = 16;
+  void first_hits(const std::array<double, 3>* a, const std::array<double, 3>* b, int count,
+                  double* out) const noexcept;
+  void segments_blocked(const std::array<double, 3>* a, const std::array<double, 3>* b, int count,
+                        bool* out) const noexcept;
   // True when p lies inside one of the solids: the crossings of a fixed ray with each geometry
   // are counted separately (parity per solid), so overlapping obstacles are handled.
   bool inside(const std::array<double, 3>& p) const noexcept;

@@ -21,11 +21,19 @@ class PointRobotChecker final : public ValidityChecker {
   // state found in collision is the hit.
   MotionCheck check_motion(const double* a, const double* b, const MotionCheckSettings& settings,
                            double* first_hit) const noexcept override;
+  // Continuous mode: the motions go to Embree 16 at a time as ray packets (rtcIntersect16 when
+  // first hits are wanted, rtcOccluded16 otherwise), each answer equal to check_motion's; a
+  // group of fewer than 6 (where a packet is slower) goes one ray at a time. Discrete mode: one
+  // motion at a time (ValidityChecker's loop; its states' inside tests are not packetised).
+  void check_motions(const double* const* a, const double* const* b, int count, const MotionCheckSettings& settings,
+                     MotionCheck* out, double* first_hits) const noexcept override;
 
   const EmbreeScene& scene() const noexcept { return *scene_; }
 
  private:
   std::array<double, 3> lift(const double* x) const noexcept;
+  // The continuous result for a segment whose first hit is at parameter t (negative: free).
+  MotionCheck continuous_result(const double* a, const double* b, double t, double* first_hit) const noexcept;
 
   int dim_;
   Bounds bounds_;

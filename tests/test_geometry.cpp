@@ -468,6 +468,50 @@ TEST(EmbreeScene, FirstHitAndBlockedMatchBruteForce) {
   EXPECT_GT(from_inside, 100);  // segments starting inside a solid hit its surface from within
 }
 
+// Packets answer exactly as single rays do, segment for segment (same float rays, so the same
+// hits), for counts below, at and above the packet width; no segment is skipped as grazing.
+TEST(EmbreeScene, PacketQueriesEqualSingleQueries) {
+  RandomStream rng(3, StreamId::kTesting);
+  int hits = 0, total = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const auto boxes = random_boxes(rng, 10);
+    const auto scene = scene_of(boxes);
+    for (const int count : {1, 5, 15, 16, 17, 40, 64}) {
+      std::vector<Vec3> a(static_cast<std::size_t>(count)), b(static_cast<std::size_t>(count));
+      const Vec3 hub = random_point(rng, -0.2, 1.2);
+      for (int i = 0; i < count; ++i) {
+        // Alternately a fan from one origin (a vertex and its neighbours) and unrelated segments.
+        a[i] = count % 2 == 0 ? hub : random_point(rng, -0.2, 1.2);
+        b[i] = i % 3 == 0 ? lerp(a[i], random_point(rng, -0.2, 1.2), 0.1) : random_point(rng, -0.2, 1.2);
+      }
+      std::vector<double> t(static_cast<std::size_t>(count), 9.0);
+      std::unique_ptr<bool[]> blocked(new bool[static_cast<std::size_t>(count)]);
+      scene->first_hits(a.data(), b.data(), count, t.data());
+      scene->segments_blocked(a.data(), b.data(), count, blocked.get());
+      for (int i = 0; i < count; ++i) {
+        ++total;
+        const double single = scene->first_hit(a[i], b[i]);
+        hits += single >= 0.0;
+        EXPECT_EQ(t[i], single) << "segment " << i << " of " << count;
+        EXPECT_EQ(blocked[i], scene->segment_blocked(a[i], b[i])) << "segment " << i << " of " << count;
+        EXPECT_EQ(blocked[i], single >= 0.0) << "segment " << i << " of " << count;
+      }
+    }
+  }
+  EXPECT_GT(hits, 200);
+  EXPECT_GT(total - hits, 200);
+  EmbreeScene empty;
+  empty.commit();
+  const Vec3 a[2] = {{0, 0, 0}, {1, 1, 1}}, b[2] = {{1, 1, 1}, {0, 0, 0}};
+  double t[2] = {5, 5};
+  bool blocked[2] = {true, true};
+  empty.first_hits(a, b, 2, t);
+  empty.segments_blocked(a, b, 2, blocked);
+  EXPECT_LT(t[0], 0.0);
+  EXPECT_LT(t[1], 0.0);
+  EXPECT_FALSE(blocked[0] || blocked[1]);
+}
+
 // ----------------------------------------------------------------------------------------------
 // PointRobotChecker
 // ----------------------------------------------------------------------------------------------
@@ -573,6 +617,54 @@ TEST_P(PointRobotModes, ContinuousFirstHitIsOnASurfaceAndThePrefixIsFree) {
   }
   EXPECT_GT(collisions, 300);
   EXPECT_GT(free_edges, 300);
+}
+
+// The batch entry gives, motion for motion, what check_motion gives, in both modes, with and
+// without first hits, for batch sizes around the packet width.
+TEST_P(PointRobotModes, CheckMotionsEqualsCheckMotionOneByOne) {
+  const int d = GetParam();
+  RandomStream rng(40 + static_cast<std::uint64_t>(d), StreamId::kTesting);
+  const auto boxes = d == 3 ? random_boxes(rng, 8) : random_rectangles(rng, 6);
+  PointRobotChecker checker(d, unit_bounds(d), scene_of(boxes));
+  int invalid = 0, total = 0;
+  for (const CollisionMode mode : {CollisionMode::kContinuous, CollisionMode::kDiscrete}) {
+    MotionCheckSettings settings;
+    settings.mode = mode;
+    for (const int count : {1, 5, 7, 16, 21, 23, 48}) {
+      std::vector<double> from(static_cast<std::size_t>(count * d)), to(static_cast<std::size_t>(count * d));
+      std::vector<const double*> a, b;
+      for (int k = 0; k < count; ++k) {
+        do {
+          for (int i = 0; i < d; ++i) from[k * d + i] = rng.uniform(0.0, 1.0);
+        } while (!checker.is_state_valid(&from[k * d]));
+        do {
+          for (int i = 0; i < d; ++i) to[k * d + i] = rng.uniform(0.0, 1.0);
+        } while (!checker.is_state_valid(&to[k * d]));
+        a.push_back(&from[k * d]);
+        b.push_back(&to[k * d]);
+      }
+      std::vector<MotionCheck> batch(static_cast<std::size_t>(count)), blind(static_cast<std::size_t>(count));
+      std::vector<double> hits(static_cast<std::size_t>(count * d), -7.0);
+      checker.check_motions(a.data(), b.data(), count, settings, batch.data(), hits.data());
+      checker.check_motions(a.data(), b.data(), count, settings, blind.data(), nullptr);
+      for (int k = 0; k < count; ++k) {
+        ++total;
+        double hit[3] = {-7.0, -7.0, -7.0};
+        const MotionCheck single = checker.check_motion(a[k], b[k], settings, hit);
+        invalid += !single.valid;
+        EXPECT_EQ(batch[k].valid, single.valid) << k;
+        EXPECT_EQ(batch[k].has_hit, single.has_hit) << k;
+        EXPECT_EQ(batch[k].checks, single.checks) << k;
+        for (int i = 0; i < d; ++i) EXPECT_EQ(hits[k * d + i], hit[i]) << k;  // untouched rows stay -7
+        const MotionCheck single_blind = checker.check_motion(a[k], b[k], settings, nullptr);
+        EXPECT_EQ(blind[k].valid, single_blind.valid) << k;
+        EXPECT_FALSE(blind[k].has_hit);
+        EXPECT_EQ(blind[k].checks, single_blind.checks) << k;
+      }
+    }
+  }
+  EXPECT_GT(invalid, 50);
+  EXPECT_GT(total - invalid, 50);
 }
 
 TEST_P(PointRobotModes, DiscreteChecksTheRightStatesAndReportsTheFirstCollidingOne) {
