@@ -1,7 +1,8 @@
 // Neighbour structures (core/neighbours.hpp): kd-tree, SIMD scan and the automatic choice, at
 // d = 2, 3, 6, 14 and 10^3, 10^4, 10^5 uniform points in the unit cube. Radius queries use a
 // radius that returns about 20 neighbours (the median distance to the 20th nearest point over
-// 64 queries), as the planners' connection radii do; build and insert cost the whole index.
+// 64 queries), as the planners' connection radii do; k-nearest queries ask for 20; build and
+// insert cost the whole index.
 // The automatic thresholds in core/neighbours.cpp come from these figures (bench/README.md).
 #include <benchmark/benchmark.h>
 
@@ -83,6 +84,20 @@ void BM_NeighbourRadius(benchmark::State& state, NeighbourBackend backend, int d
   state.SetLabel(index.active_backend() == NeighbourBackend::kKdTree ? "kd-tree" : "scan");
 }
 
+// k-nearest queries with k = kNeighbours, at the same query points.
+void BM_NeighbourKnn(benchmark::State& state, NeighbourBackend backend, int d, std::size_t n) {
+  const Dataset& data = dataset(d, n);
+  NeighbourIndex index(backend);
+  index.build(data.points.data(), data.ids.data(), n, d);
+  std::vector<std::uint32_t> out;
+  std::size_t q = 0;
+  for (auto _ : state) {
+    index.knn_search(data.queries.data() + (q++ % kQueries) * static_cast<std::size_t>(d), kNeighbours, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetLabel(index.active_backend() == NeighbourBackend::kKdTree ? "kd-tree" : "scan");
+}
+
 void BM_NeighbourBuild(benchmark::State& state, NeighbourBackend backend, int d, std::size_t n) {
   const Dataset& data = dataset(d, n);
   for (auto _ : state) {
@@ -114,7 +129,8 @@ double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(
       {NeighbourBackend::kKdTree, "kdtree"}, {NeighbourBackend::kBruteForce, "scan"}, {NeighbourBackend::kAutomatic, "auto"}};
   using Bench = void (*)(benchmark::State&, NeighbourBackend, int, std::size_t);
   const std::pair<Bench, const char*> kinds[] = {
-      {BM_NeighbourRadius, "radius"}, {BM_NeighbourBuild, "build"}, {BM_NeighbourInsert, "insert"}};
+      {BM_NeighbourRadius, "radius"}, {BM_NeighbourKnn, "knn"}, {BM_NeighbourBuild, "build"},
+      {BM_NeighbourInsert, "insert"}};
   for (const auto& [bench, kind] : kinds)
     for (const int d : {2, 3, 6, 14})
       for (const std::size_t n : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}})
@@ -122,7 +138,8 @@ double minimum(const std::vector<double>& v) { return *std::min_element(v.begin(
           const std::string name = std::string("Neighbours/") + kind + "/d:" + std::to_string(d) +
                                    "/n:" + std::to_string(n) + "/" + backend_name;
           benchmark::RegisterBenchmark(name.c_str(), bench, backend, d, n)
-              ->Unit(bench == BM_NeighbourRadius ? benchmark::kMicrosecond : benchmark::kMillisecond)
+              ->Unit(bench == BM_NeighbourRadius || bench == BM_NeighbourKnn ? benchmark::kMicrosecond
+                                                                             : benchmark::kMillisecond)
               ->ComputeStatistics("min", minimum);
         }
   // Where the two structures cross over, for the automatic thresholds: radius queries only,
