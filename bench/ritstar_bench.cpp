@@ -2,6 +2,9 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "core/carm.hpp"
@@ -77,21 +80,53 @@ void BM_KdeGrid(benchmark::State& state) {
 }
 BENCHMARK(BM_KdeGrid)->Args({2, 1000})->Args({3, 1000});
 
-// One whole RIT* run (T = 50 batches) per built-in environment.
-void BM_PlannerRun(benchmark::State& state, const char* env_name) {
+void use_shipped_environments() {
   if (std::getenv("RITSTAR_DATA_DIR") == nullptr) setenv("RITSTAR_DATA_DIR", RITSTAR_DATA_DIR_DEFAULT, 1);
+}
+
+// One whole RIT* run per built-in environment (T = 50 batches; 30 on the manipulators), at
+// settings.threads = state.range(0) threads inside the run. Wall time: the thread-scaling target
+// (2 threads >= 1.4x inside one 14-D run, issue 6) is about elapsed time.
+void BM_PlannerRun(benchmark::State& state, const char* env_name, int batches) {
+  use_shipped_environments();
   auto env = load_environment(env_name, {});
   const PlannerSpec& spec = find_planner("rit");
-  PlannerSettings settings = resolve_settings(spec, *env, {{"max_batches", "50"}});
-  std::uint64_t seed = 60;
+  PlannerSettings settings = resolve_settings(
+      spec, *env, {{"max_batches", std::to_string(batches)}, {"threads", std::to_string(state.range(0))}});
   for (auto _ : state) {
     auto planner = make_planner(spec, settings);
-    benchmark::DoNotOptimize(planner->solve(env->problem, seed++).final_cost);
+    benchmark::DoNotOptimize(planner->solve(env->problem, 60).final_cost);  // the same run each time
   }
 }
-BENCHMARK_CAPTURE(BM_PlannerRun, random_world_2d, "random_world_2d")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PlannerRun, diagonal_3d, "diagonal_3d")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PlannerRun, varying_3d, "varying_3d")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlannerRun, random_world_2d, "random_world_2d", 50)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlannerRun, diagonal_3d, "diagonal_3d", 50)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlannerRun, varying_3d, "varying_3d", 50)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlannerRun, ur10_drill_6d, "ur10_drill_6d", 30)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_PlannerRun, tiago_bimanual_14d, "tiago_bimanual_14d", 30)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// A campaign through the real runner (run_bench: trials in parallel over --threads, per-trial
+// files written atomically): 8 trials of RIT* on diagonal_3d, T = 100, at state.range(0) threads.
+// Target: 2 threads >= 1.8x faster than 1 (issue 6).
+void BM_Campaign(benchmark::State& state) {
+  use_shipped_environments();
+  int run = 0;
+  for (auto _ : state) {
+    RunOptions options;
+    options.envs = {"diagonal_3d"};
+    options.planners = {"rit"};
+    options.trials = 8;
+    options.threads = static_cast<int>(state.range(0));
+    options.max_batches = 100;
+    options.out_dir = "/tmp/ritstar_bench_campaign_" + std::to_string(state.range(0)) + "_" + std::to_string(run++);
+    std::filesystem::remove_all(options.out_dir);
+    std::ostringstream log;
+    benchmark::DoNotOptimize(run_bench(options, log).ran);
+    state.PauseTiming();
+    std::filesystem::remove_all(options.out_dir);
+    state.ResumeTiming();
+  }
+}
+BENCHMARK(BM_Campaign)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 

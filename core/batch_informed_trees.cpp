@@ -173,6 +173,8 @@ class Search {
   std::vector<EdgeEntry> lookahead_, popped_;
   std::vector<double> lookahead_thresholds_;
   std::vector<PreparedEdge> prepared_;
+  std::vector<const double*> check_from_, check_to_;
+  std::vector<PreparedEdge*> check_edges_;
 
   double c_best_ = kInf;         // internal best cost (current metric)
   double c_pruned_ = kInf;       // c_best at the last prune
@@ -426,8 +428,26 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
   for (const EdgeEntry& e : popped_) edge_queue_.push(e);
   prepared_.resize(lookahead_.size());
   workers_.for_each_index(lookahead_.size(), [&](std::size_t i) {
-    evaluator_.prepare(x(lookahead_[i].source), x(lookahead_[i].target), lookahead_thresholds_[i], s_.cascade,
-                       prepared_[i]);
+    evaluator_.prepare_cost(x(lookahead_[i].source), x(lookahead_[i].target), lookahead_thresholds_[i], s_.cascade,
+                            prepared_[i]);
+  });
+  // The edges that passed L3 are collision-checked in groups of 16 (one Embree packet each for
+  // a point robot), the groups split over the workers.
+  check_from_.clear();
+  check_to_.clear();
+  check_edges_.clear();
+  for (std::size_t i = 0; i < lookahead_.size(); ++i) {
+    if (!prepared_[i].needs_collision) continue;
+    check_from_.push_back(x(lookahead_[i].source));
+    check_to_.push_back(x(lookahead_[i].target));
+    check_edges_.push_back(&prepared_[i]);
+  }
+  constexpr std::size_t kPacket = 16;
+  workers_.for_each_index((check_edges_.size() + kPacket - 1) / kPacket, [&](std::size_t group) {
+    const std::size_t begin = group * kPacket;
+    const int count = static_cast<int>(std::min(kPacket, check_edges_.size() - begin));
+    evaluator_.prepare_collisions(check_from_.data() + begin, check_to_.data() + begin, check_edges_.data() + begin,
+                                  count);
   });
   for (std::size_t i = 1; i < lookahead_.size(); ++i) {
     const EdgeEntry& e = lookahead_[i];

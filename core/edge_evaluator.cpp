@@ -101,6 +101,40 @@ EdgeEvaluation EdgeEvaluator::evaluate(const double* u, const double* v, double 
 
 void EdgeEvaluator::prepare(const double* u, const double* v, double threshold, bool use_cascade,
                             PreparedEdge& out) const noexcept {
+  prepare_cost(u, v, threshold, use_cascade, out);
+  if (!out.needs_collision) return;
+  const auto start = std::chrono::steady_clock::now();
+  out.check = validity_.check_motion(u, v, motion_, out.hit.data());
+  out.collision_seconds = seconds_since(start);
+  out.needs_collision = false;
+  out.collision_known = true;
+}
+
+void EdgeEvaluator::prepare_collisions(const double* const* u, const double* const* v, PreparedEdge* const* edges,
+                                       int count) const noexcept {
+  constexpr int kMaxBatch = 64;
+  constexpr int kMaxDim = 32;
+  MotionCheck checks[kMaxBatch];
+  double hits[kMaxBatch * kMaxDim];
+  for (int begin = 0; begin < count; begin += kMaxBatch) {
+    const int n = std::min(kMaxBatch, count - begin);
+    const auto start = std::chrono::steady_clock::now();
+    validity_.check_motions(u + begin, v + begin, n, motion_, checks, hits);
+    const double share = seconds_since(start) / n;
+    for (int i = 0; i < n; ++i) {
+      PreparedEdge& e = *edges[begin + i];
+      e.check = checks[i];
+      if (checks[i].has_hit)
+        for (int k = 0; k < dim_; ++k) e.hit[static_cast<std::size_t>(k)] = hits[i * dim_ + k];
+      e.collision_seconds = share;
+      e.needs_collision = false;
+      e.collision_known = true;
+    }
+  }
+}
+
+void EdgeEvaluator::prepare_cost(const double* u, const double* v, double threshold, bool use_cascade,
+                                 PreparedEdge& out) const noexcept {
   // Each stage is computed only when the previous one passes at `threshold`; decide() at any
   // threshold t <= `threshold` reaches a stage only if it passed at t, hence also here.
   out = PreparedEdge{};
@@ -165,11 +199,7 @@ void EdgeEvaluator::prepare(const double* u, const double* v, double threshold, 
   out.cost_is_lower_bound = l3.lower_bound;
   out.scaled = l3.scaled;
   out.base_cost = l3.base_cost;
-  if (l3.cost >= threshold) return;
-  const auto start = std::chrono::steady_clock::now();
-  out.check = validity_.check_motion(u, v, motion_, out.hit.data());
-  out.collision_seconds = seconds_since(start);
-  out.collision_known = true;
+  out.needs_collision = l3.cost < threshold;
 }
 
 EdgeEvaluation EdgeEvaluator::decide(const PreparedEdge& prepared, double threshold, double* hit,

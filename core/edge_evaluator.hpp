@@ -42,6 +42,7 @@ struct PreparedEdge {
   bool cost_is_lower_bound = false;
   bool scaled = false;  // CARM active: base_cost (under G alone) is tested first, as in L3
   double base_cost = -std::numeric_limits<double>::infinity();
+  bool needs_collision = false;  // prepare_cost() passed every stage: the motion is to be checked
   bool collision_known = false;
   MotionCheck check;
   std::array<double, 32> hit{};
@@ -76,6 +77,14 @@ class EdgeEvaluator {
                PreparedEdge& out) const noexcept;
   EdgeEvaluation decide(const PreparedEdge& prepared, double threshold, double* hit,
                         Counters& counters) const noexcept;
+  // prepare() as two steps, so that several edges' collision checks run as one batch
+  // (ValidityChecker::check_motions: Embree ray packets for a point robot). prepare_cost() stops
+  // before the check and sets needs_collision; prepare_collisions() checks the motions u[i]-v[i]
+  // of edges[i] (each with needs_collision set). The checks' answers equal check_motion's.
+  void prepare_cost(const double* u, const double* v, double threshold, bool use_cascade,
+                    PreparedEdge& out) const noexcept;
+  void prepare_collisions(const double* const* u, const double* const* v, PreparedEdge* const* edges,
+                          int count) const noexcept;
 
   const MotionCheckSettings& motion_settings() const noexcept { return motion_; }
 
