@@ -12,6 +12,7 @@ enum class StreamId : std::uint64_t {
   kPlannerSampling = 1,
   kEnvironmentGeneration = 2,
   kTesting = 3,
+  kVolumeMismatch = 4,  // the Monte Carlo draws of experiments/volume_mismatch.cpp
 };
 
 class RandomStream {

@@ -15,7 +15,8 @@ add_library(ritstar_experiments STATIC
   campaign.cpp
   report.cpp
   ompl_log.cpp
-  runner.cpp)
+  runner.cpp
+  volume_mismatch.cpp)
 target_include_directories(ritstar_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ritstar_experiments PUBLIC ritstar_geometry PRIVATE yaml-cpp)
 target_compile_definitions(ritstar_experiments PRIVATE

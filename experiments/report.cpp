@@ -1,6 +1,7 @@
 #include "experiments/report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -122,6 +123,7 @@ struct Cell {
 // per column (lowest, or highest where higher_is_better) is bold.
 struct Layout {
   std::string title;
+  std::string row_heading = "planner";
   std::vector<std::string> column_names;
   std::vector<bool> higher_is_better;
   std::vector<std::string> row_names;
@@ -130,7 +132,7 @@ struct Layout {
 
 std::string render_markdown(const Layout& l) {
   std::ostringstream out;
-  out << "### " << l.title << "\n\n| planner |";
+  out << "### " << l.title << "\n\n| " << l.row_heading << " |";
   for (const auto& c : l.column_names) out << " " << c << " |";
   out << "\n|---|";
   for (std::size_t i = 0; i < l.column_names.size(); ++i) out << "---:|";
@@ -156,6 +158,10 @@ std::string render_markdown(const Layout& l) {
 std::string latex_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
+    if (c == '^') {
+      out += "\\textasciicircum{}";
+      continue;
+    }
     if (c == '_' || c == '%' || c == '&' || c == '#') out += '\\';
     out += c;
   }
@@ -166,7 +172,9 @@ std::string render_latex(const Layout& l) {
   std::ostringstream out;
   out << "% " << l.title << "\n\\begin{tabular}{@{}l";
   for (std::size_t i = 0; i < l.column_names.size(); ++i) out << "r";
-  out << "@{}}\n\\toprule\nPlanner";
+  std::string heading = l.row_heading;
+  if (!heading.empty()) heading[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(heading[0])));
+  out << "@{}}\n\\toprule\n" << latex_escape(heading);
   for (const auto& c : l.column_names) out << " & " << latex_escape(c);
   out << " \\\\\n\\midrule\n";
   for (std::size_t r = 0; r < l.row_names.size(); ++r) {
@@ -251,10 +259,73 @@ Layout build_layout(const std::string& title, const std::vector<Group>& groups, 
   return l;
 }
 
+std::string general(double v) {
+  if (std::isnan(v)) return "-";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+// Sec. IV-A's volume mismatch: one row per (beta, cost factor) of volume_mismatch.csv, every
+// estimate with its Monte Carlo standard error, the paper's median mismatch beside ours. Nothing
+// is bold: no column has a "best" value.
+Layout volume_mismatch_layout(const Table& t, const PaperValues& paper, const std::string& env) {
+  Layout l;
+  l.title = "Whitening volume mismatch (Sec. IV-A): Monte Carlo volumes (± standard error)";
+  l.row_heading = "metric";
+  l.column_names = {"c",        "vol(L^-T E)",        "closed form",         "vol(I_R)",     "vol(both)",
+                    "mismatch %", "I_R missed by L^-T E %", "L^-T E outside I_R %", "sampler draws outside I_R %",
+                    "vol(I_R): 2K - K segments"};
+  l.higher_is_better.assign(l.column_names.size(), false);
+  const auto col = [&t](const std::string& name) {
+    const int c = t.column(name);
+    if (c < 0) throw InputError("volume_mismatch.csv", "has no column " + name);
+    return static_cast<std::size_t>(c);
+  };
+  for (const auto& row : t.rows) {
+    const auto v = [&](const std::string& name) { return number(row.at(col(name))); };
+    const auto pm = [&](const std::string& value, const std::string& se, double scale) {
+      return Cell{NAN, general(scale * v(value)) + " ± " + general(scale * v(se)), ""};
+    };
+    l.row_names.push_back("beta = " + row.at(col("beta")) + ", c = " + row.at(col("cost_factor")) + " d_R");
+    std::vector<Cell> cells = {Cell{NAN, general(v("c")), ""},
+                               pm("vol_whitened", "se_vol_whitened", 1.0),
+                               Cell{NAN, general(v("vol_whitened_formula")), ""},
+                               pm("vol_true", "se_vol_true", 1.0),
+                               pm("vol_intersection", "se_vol_intersection", 1.0),
+                               pm("mismatch", "se_mismatch", 100.0),
+                               pm("missed_fraction", "se_missed_fraction", 100.0),
+                               pm("outside_fraction", "se_outside_fraction", 100.0),
+                               pm("sampler_outside_fraction", "se_sampler_outside_fraction", 100.0),
+                               pm("refinement_change", "se_refinement_change", 1.0)};
+    const auto it = paper.find(env + "/beta=" + row.at(col("beta")) + "/mismatch_median_pct");
+    if (it != paper.end()) cells[5].paper = fixed(it->second, 1);
+    l.cells.push_back(std::move(cells));
+  }
+  return l;
+}
+
 }  // namespace
 
 std::string write_report(const ReportOptions& options, std::ostream& log) {
   const fs::path dir(options.dir);
+  if (fs::exists(dir / "volume_mismatch.csv") && fs::exists(dir / "campaign.yaml")) {
+    const YamlNode campaign = YamlNode::load_file((dir / "campaign.yaml").string());
+    const Table t = read_csv(dir / "volume_mismatch.csv");
+    if (t.rows.empty()) throw InputError(options.dir + "/volume_mismatch.csv", "has no rows");
+    const Layout l = volume_mismatch_layout(t, read_paper(dir / "campaign.yaml"), campaign["environment"].as_string());
+    const std::string note =
+        "Volumes are Lebesgue measures in configuration space, within the bounds. \"mismatch\" is the paper's "
+        "|vol(L^-T E) - vol(I_R)| / vol(I_R); in brackets the paper's median (for beta = 0 an upper bound, "
+        "\"< 0.5 %\"). The last column is the change of vol(I_R) when the geodesics use twice as many segments "
+        "(same draws): the discretisation error of d_R.\n\n";
+    const std::string markdown = "# Report: " + options.dir + "\n\n" + render_markdown(l) + "\n" + note;
+    fs::create_directories(dir / "report");
+    write_file_atomically((dir / "report" / "report.md").string(), markdown);
+    write_file_atomically((dir / "report" / "tables.tex").string(), render_latex(l));
+    log << markdown << "report written to " << (dir / "report").string() << "\n";
+    return markdown;
+  }
   if (!fs::exists(dir / "trials.csv")) throw InputError(options.dir, "holds no trials.csv (run `ritstar bench --out DIR` first)");
   const Table trials = read_csv(dir / "trials.csv");
   if (trials.rows.empty()) throw InputError(options.dir + "/trials.csv", "has no trials");

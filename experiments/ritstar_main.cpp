@@ -18,6 +18,7 @@
 #include "experiments/robot_environment.hpp"
 #include "geometry/inertia_metric.hpp"
 #include "experiments/runner.hpp"
+#include "experiments/volume_mismatch.hpp"
 
 namespace {
 
@@ -89,7 +90,11 @@ constexpr const char* kBenchHelp =
     "Every finished trial is kept in DIR/trials/ at once (written atomically): the same command\n"
     "re-run after an interrupt (Ctrl-C, kill) keeps them and runs only the missing trials. A\n"
     "directory holding a different campaign is refused. Prints the summary table (the columns of\n"
-    "the paper's Table IV).\n";
+    "the paper's Table IV).\n"
+    "\n"
+    "A config whose `report:` is volume_mismatch (experiments/configs/volume_mismatch.yaml) runs the\n"
+    "whitening volume-mismatch experiment of Sec. IV-A instead: Monte Carlo volumes of the sampler's\n"
+    "whitened informed set and of the true Riemannian informed set per beta, to DIR/volume_mismatch.csv.\n";
 
 constexpr const char* kReportHelp =
     "usage: ritstar report DIR [--no-plots]\n"
@@ -278,9 +283,11 @@ int command_bench(Arguments& args) {
   o.out_dir = "results/bench";
   o.planners = {"rit"};
   o.show_progress = isatty(STDERR_FILENO) != 0;
+  std::vector<std::string> given;
   args.parse(
       "bench",
       [&](const std::string& flag, const std::string& value) {
+        given.push_back(flag);
         if (flag == "--envs") {
           o.envs = split_list(value);
         } else if (flag == "--planners") {
@@ -309,6 +316,15 @@ int command_bench(Arguments& args) {
       {"--no-progress", "--quick"});
   if (o.config.empty() && o.envs.empty()) throw InputError("--envs", "name at least one environment (or give --config FILE)");
   if (o.quick && o.config.empty()) throw InputError("--quick", "goes with --config FILE");
+  if (!o.config.empty() && is_volume_mismatch_config(o.config)) {
+    // Sec. IV-A's volume-mismatch experiment: no planner runs, so the campaign flags do not apply.
+    for (const auto& flag : given)
+      if (flag != "--config" && flag != "--quick" && flag != "--out" && flag != "--no-progress")
+        throw InputError(flag, "does not apply to the volume-mismatch config " + o.config +
+                                   " (it takes --quick and --out; its settings are in the file)");
+    run_volume_mismatch(load_volume_mismatch_config(o.config, o.quick), o.out_dir, std::cout);
+    return 0;
+  }
   run_bench(o, std::cout);
   return 0;
 }
