@@ -14,6 +14,7 @@ add_library(ritstar_core STATIC
   tree.cpp
   problem.cpp
   batch_informed_trees.cpp
+  snapshot_recorder.cpp
   apt_star.cpp
   bidirectional_graph.cpp
   ait_star.cpp

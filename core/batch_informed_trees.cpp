@@ -16,6 +16,7 @@
 #include "core/tree.hpp"
 #include "core/rng.hpp"
 #include "core/sampler.hpp"
+#include "core/snapshot_recorder.hpp"
 
 namespace ritstar {
 
@@ -461,6 +462,8 @@ PlanResult Search::run() {
         !carm_.frozen()) {
       carm_update();  // line 16
     }
+    // Opt-in plot snapshots (off by default); they only read the search.
+    if (s_.snapshots != nullptr) s_.snapshots->record(batch_, c_best_, tree_, carm_, sampler_.whitening(), problem_.bounds);
   }
   for (std::uint32_t i = 0; i < tree_.size(); ++i) counters_.vertices += is(i, Status::kVertex);
   PlanResult result = solutions_.finish(counters_, clock_.elapsed());

@@ -9,6 +9,8 @@
 
 namespace ritstar {
 
+class SnapshotRecorder;
+
 // Informed RRT* (Gammell et al. 2014/2018), fields owned by core/informed_rrt_star.cpp. The
 // defaults are OMPL's InformedRRTstar (its constructor's switches over RRTstar's member defaults).
 struct InformedRrtSettings {
@@ -94,6 +96,10 @@ struct PlannerSettings {
   AitSettings ait;
   EitSettings eit;
   AptSettings apt;
+  // Not a setting of the algorithm and never written to results: when set (`ritstar plan
+  // --snapshots N`), BIT*/RIT* hand this recorder their tree, informed set and CARM field at the
+  // end of each batch (core/snapshot_recorder.hpp). Borrowed; null records nothing.
+  SnapshotRecorder* snapshots = nullptr;
 };
 
 // Throws InputError naming the setting when a value cannot work (B = 0, sigma <= 0, ...).

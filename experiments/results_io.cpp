@@ -45,7 +45,7 @@ const std::vector<std::string>& trial_columns() {
       "samples", "samples_rejected", "vertices", "edges_considered", "rejected_l1", "rejected_l2", "rejected_l3",
       "rejected_collision", "collision_checks", "neighbour_queries", "rewirings", "carm_updates",
       "collision_points", "pruned_vertices", "time_collision_s", "time_neighbours_s", "time_metric_s",
-      "time_carm_s", "c_final_internal", "path_valid_exact", "path_waypoints"};
+      "time_carm_s", "c_final_internal", "path_valid_exact", "path_waypoints", "threads"};
   return columns;
 }
 
@@ -65,7 +65,8 @@ std::vector<std::string> trial_row(const TrialRecord& r) {
           std::to_string(c.neighbour_queries), std::to_string(c.rewirings), std::to_string(c.carm_updates),
           std::to_string(c.collision_points), std::to_string(c.pruned_vertices), format_number(c.time_collision_s),
           format_number(c.time_neighbours_s), format_number(c.time_metric_s), format_number(c.time_carm_s),
-          format_number(p.final_internal_cost), p.path_valid_exact ? "1" : "0", std::to_string(p.path.size())};
+          format_number(p.final_internal_cost), p.path_valid_exact ? "1" : "0", std::to_string(p.path.size()),
+          std::to_string(r.threads)};
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {

@@ -15,6 +15,10 @@ struct TrialRecord {
   int trial = 0;
   std::uint64_t seed = 0;
   PlanResult result;
+  // Threads the planner itself ran on (its `threads` setting where it has one, else 1) -- not the
+  // campaign's trial-level parallelism (`bench --threads`). The last column of trials.csv, read by
+  // the report's speed-up plot.
+  int threads = 1;
 };
 
 // Columns of trials.csv; the timing columns are the ones that may differ between two runs of the

@@ -64,6 +64,9 @@ constexpr const char* kPlanHelp =
     "  --max-batches T     stop after T batches (default: the planner's, 200)\n"
     "  --set key=value     change a setting (repeatable; metric.beta=... etc. change the scene's metric)\n"
     "  --out DIR           where path.csv, trace.csv, trials.csv and metadata.yaml go (default results/plan)\n"
+    "  --snapshots N       also record the tree, the informed set and the CARM field at batch 1 and every\n"
+    "                      N-th batch, to DIR/snapshots/ (rit, bit and the planners built on them; the\n"
+    "                      plots of `ritstar report DIR`). Off by default; it does not change the result\n"
     "\n"
     "Prints the best cost (under the base metric) each time it improves.\n";
 
@@ -267,6 +270,10 @@ int command_plan(Arguments& args) {
                            : value);
     } else if (flag == "--planner") {
       planner = value;
+    } else if (flag == "--snapshots") {
+      const long every = parse_long(flag, value);
+      if (every < 1 || every > 1000000000L) throw InputError(flag, "must be between 1 and 1e9 (a snapshot every N batches)");
+      o.snapshots_every = static_cast<int>(every);
     } else {
       return common_option(o, flag, value);
     }

@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "core/planning_support.hpp"
+#include "core/snapshot_recorder.hpp"
 #include "experiments/planners.hpp"
 
 namespace ritstar {
@@ -71,6 +72,82 @@ std::string file_safe(const std::string& text) {
   for (char& c : out)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
   return out;
+}
+
+// The planner's own thread count: its `threads` setting where it has one, else 1.
+int planner_threads(const PlannerSettings& settings, PlannerFamily family) {
+  for (const auto& [key, value] : settings_to_key_values(settings, family))
+    if (key == "threads") return std::stoi(value);
+  return 1;
+}
+
+std::string csv_row(const std::vector<std::string>& fields) {
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
+  return line + "\n";
+}
+
+// The scene for plots: the bounds, the start and the goal, and the boxes (lower corner, upper
+// corner; a point is written as both).
+std::string scene_csv(const Environment& env) {
+  const Problem& p = env.problem;
+  const int d = p.dim();
+  std::vector<std::string> header = {"kind"};
+  for (const char* corner : {"l", "u"})
+    for (int i = 0; i < d; ++i) header.push_back(corner + std::to_string(i));
+  std::string out = csv_row(header);
+  const auto row = [&](const std::string& kind, const double* lower, const double* upper) {
+    std::vector<std::string> fields = {kind};
+    for (int i = 0; i < d; ++i) fields.push_back(format_number(lower[i]));
+    for (int i = 0; i < d; ++i) fields.push_back(format_number(upper[i]));
+    out += csv_row(fields);
+  };
+  row("bounds", p.bounds.lower.data(), p.bounds.upper.data());
+  row("start", p.start.data(), p.start.data());
+  row("goal", p.goal.data(), p.goal.data());
+  for (const auto& box : env.boxes)
+    if (static_cast<int>(box.lower.size()) == d) row("box", box.lower.data(), box.upper.data());
+  return out;
+}
+
+void write_snapshots(const fs::path& dir, const SnapshotRecorder& recorder, const Environment& env) {
+  const fs::path sub = dir / "snapshots";
+  fs::create_directories(sub);
+  const int d = env.problem.dim();
+  std::vector<std::string> header = {"batch", "c_best", "carm_updates", "field_res"};
+  for (int i = 0; i < d; ++i)
+    for (int j = 0; j < d; ++j) header.push_back("w" + std::to_string(i) + std::to_string(j));
+  std::string index = csv_row(header);
+  for (const SearchSnapshot& s : recorder.snapshots()) {
+    std::vector<std::string> fields = {std::to_string(s.batch), format_number(s.c_best), std::to_string(s.carm_updates),
+                                       std::to_string(s.field_res)};
+    for (int i = 0; i < d; ++i)
+      for (int j = 0; j < d; ++j) fields.push_back(format_number(s.whitening(i, j)));
+    index += csv_row(fields);
+    std::vector<std::string> tree_header = {"id", "status", "parent"};
+    for (int i = 0; i < d; ++i) tree_header.push_back("q" + std::to_string(i));
+    std::string tree = csv_row(tree_header);
+    for (std::size_t v = 0; v < s.parent.size(); ++v) {
+      const char* status = s.status[v] == StateStatus::kVertex ? "vertex" : s.status[v] == StateStatus::kSample ? "sample" : "dead";
+      std::vector<std::string> row = {std::to_string(v), status, std::to_string(s.parent[v])};
+      for (int i = 0; i < d; ++i) row.push_back(format_number(s.states[v * static_cast<std::size_t>(d) + static_cast<std::size_t>(i)]));
+      tree += csv_row(row);
+    }
+    write_file_atomically((sub / ("tree_" + std::to_string(s.batch) + ".csv")).string(), tree);
+    if (s.field_res > 0) {
+      const Bounds& b = env.problem.bounds;
+      std::string field = "x,y,scale\n";
+      for (int j = 0; j < s.field_res; ++j)
+        for (int i = 0; i < s.field_res; ++i) {
+          const double x = b.lower[0] + (b.upper[0] - b.lower[0]) * i / (s.field_res - 1);
+          const double y = b.lower[1] + (b.upper[1] - b.lower[1]) * j / (s.field_res - 1);
+          field += format_number(x) + "," + format_number(y) + "," +
+                   format_number(s.scale[static_cast<std::size_t>(j * s.field_res + i)]) + "\n";
+        }
+      write_file_atomically((sub / ("carm_" + std::to_string(s.batch) + ".csv")).string(), field);
+    }
+  }
+  write_file_atomically((sub / "index.csv").string(), index);
 }
 
 // Everything that decides a campaign's results, as text: two runs (or shards) belong to the same
@@ -294,6 +371,7 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
     record.planner = spec.variants[job.variant].label;
     record.trial = job.trial;
     record.seed = spec.seed + static_cast<std::uint64_t>(job.trial);
+    record.threads = planner_threads(campaign.settings[job.env][job.variant], campaign.planners[job.variant]->family);
     auto planner = make_planner(*campaign.planners[job.variant], campaign.settings[job.env][job.variant]);
     record.result = planner->solve(env.problem, record.seed);
     // One file per finished trial, renamed into place: an interrupt never leaves half a trial.
@@ -366,14 +444,23 @@ TrialRecord run_plan(const RunOptions& options, std::ostream& log) {
   overrides.insert(overrides.end(), budget.begin(), budget.end());
   auto env = load_environment(options.envs[0], metric_overrides(overrides));
   const PlannerSpec& spec = find_planner(options.planners[0]);
-  const PlannerSettings settings = resolve_settings(spec, *env, overrides);
+  PlannerSettings settings = resolve_settings(spec, *env, overrides);
+  std::optional<SnapshotRecorder> recorder;
+  if (options.snapshots_every > 0) {
+    if (spec.family != PlannerFamily::kBatchInformed && spec.family != PlannerFamily::kApt)
+      throw InputError("--snapshots", "only the batch-informed planners (rit, bit, the rit_* ablations, apt) record "
+                                      "snapshots, not " + spec.name);
+    if (options.out_dir.empty()) throw InputError("--snapshots", "needs --out DIR to write them to");
+    recorder.emplace(options.snapshots_every);
+    settings.snapshots = &*recorder;
+  }
   if (!options.out_dir.empty()) {
     std::error_code ec;
     if (fs::exists(options.out_dir, ec) && !fs::is_directory(options.out_dir, ec))
       throw InputError("--out " + options.out_dir, "exists and is not a directory");
   }
   auto planner = make_planner(spec, settings);
-  TrialRecord record{env->name, spec.name, 0, options.seed, {}};
+  TrialRecord record{env->name, spec.name, 0, options.seed, {}, planner_threads(settings, spec.family)};
   ImprovementCallback print;
   if (options.print_improvements) {
     print = [&log](const ProgressPoint& p) {
@@ -401,6 +488,8 @@ TrialRecord run_plan(const RunOptions& options, std::ostream& log) {
     for (const auto& [k, v] : settings_to_key_values(settings, spec.family)) meta << "  " << k << ": " << v << "\n";
     write_file_atomically((dir / "metadata.yaml").string(), meta.str());
     write_file_atomically((dir / "trials.csv").string(), trials_csv({record}));
+    write_file_atomically((dir / "scene.csv").string(), scene_csv(*env));
+    if (recorder) write_snapshots(dir, *recorder, *env);
     log << "results written to " << options.out_dir << "\n";
   }
   return record;

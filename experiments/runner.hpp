@@ -26,6 +26,7 @@ struct RunOptions {
   std::string config;                 // `bench --config FILE`: the campaign comes from the file
   bool quick = false;                 // with config: the file's quick budget
   std::optional<Shard> shard;         // run only this slice of the campaign
+  int snapshots_every = 0;            // `plan --snapshots N`: record the search every N batches
 };
 
 // What a campaign run leaves: every trial row of the campaign (or shard) that is finished, in
@@ -50,7 +51,11 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log);
 // and shards that hold the same trial.
 BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::string>& shard_dirs, std::ostream& log);
 
-// Plans once and writes path.csv, trace.csv and metadata.yaml to out_dir (when not empty).
+// Plans once and writes path.csv, trace.csv and metadata.yaml to out_dir (when not empty). With
+// snapshots_every > 0 (BIT*/RIT* and the planners built on them only) it also writes
+// out_dir/snapshots/: index.csv (batch, internal best cost, CARM updates, the informed set's
+// whitening W), tree_<batch>.csv (every state: id, status, parent, q0..) and, in 2-D,
+// carm_<batch>.csv (the scale s(x) on a grid); and out_dir/scene.csv (bounds, start, goal, boxes).
 TrialRecord run_plan(const RunOptions& options, std::ostream& log);
 
 }  // namespace ritstar
