@@ -15,6 +15,8 @@
 
 #include "core/error.hpp"
 #include "experiments/results_io.hpp"
+#include "experiments/robot_environment.hpp"
+#include "experiments/runner.hpp"
 #include "experiments/yaml_document.hpp"
 
 #ifndef RITSTAR_SOURCE_DIR
@@ -305,6 +307,30 @@ Layout volume_mismatch_layout(const Table& t, const PaperValues& paper, const st
   return l;
 }
 
+// The plots plot_results.py may draw, in the order the report shows them.
+constexpr const char* kPlots[] = {"convergence", "tree", "carm_field", "frames", "scaling"};
+
+// A `ritstar plan` directory of a robot scene (metadata.yaml names its source and path.csv
+// exists): the path as frames of the collision-sphere model, and the scene's boxes, for the
+// frames plot.
+void write_robot_frames(const fs::path& dir) {
+  if (!fs::exists(dir / "path.csv") || !fs::exists(dir / "metadata.yaml")) return;
+  const YamlNode meta = YamlNode::load_file((dir / "metadata.yaml").string());
+  if (!meta.has("source")) return;
+  const auto env = load_environment(meta["source"].as_string(), {});
+  if (!env->robot) return;
+  constexpr int kFrames = 5;
+  write_file_atomically((dir / "report" / "frames_spheres.csv").string(),
+                        sphere_frames_csv(*env, (dir / "path.csv").string(), kFrames));
+  std::string boxes = "lx,ly,lz,ux,uy,uz\n";
+  for (const auto& box : env->boxes) {
+    if (box.lower.size() != 3) continue;
+    for (int i = 0; i < 6; ++i) boxes += (i ? "," : "") + format_number(i < 3 ? box.lower[i] : box.upper[i - 3]);
+    boxes += "\n";
+  }
+  write_file_atomically((dir / "report" / "robot_boxes.csv").string(), boxes);
+}
+
 }  // namespace
 
 std::string write_report(const ReportOptions& options, std::ostream& log) {
@@ -420,14 +446,24 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
     latex += render_latex(l) + "\n";
   }
   fs::create_directories(dir / "report");
-  if (options.plots && fs::exists(dir / "progress.csv")) {
+  if (options.plots) {
+    // Stale plots of an earlier report must not be linked again.
+    for (const char* name : kPlots) {
+      fs::remove(dir / "report" / (std::string(name) + ".svg"));
+      fs::remove(dir / "report" / (std::string(name) + ".png"));
+    }
+    fs::remove(dir / "report" / "frames_spheres.csv");
+    fs::remove(dir / "report" / "robot_boxes.csv");
+    write_robot_frames(dir);
     const std::string script = std::string(RITSTAR_SOURCE_DIR) + "/experiments/plots/plot_results.py";
     const std::string command = options.python + " " + script + " " + dir.string() + " > " + (dir / "report" / "plot.log").string() + " 2>&1";
     const int status = std::system(command.c_str());
     if (status != 0) {
       log << "plots skipped: " << command << " failed (needs python3-matplotlib; see " << (dir / "report" / "plot.log").string() << ")\n";
     } else {
-      markdown += "![convergence](convergence.svg)\n";
+      for (const char* name : kPlots)
+        if (fs::exists(dir / "report" / (std::string(name) + ".svg")))
+          markdown += "![" + std::string(name) + "](" + name + ".svg)\n";
     }
   }
   write_file_atomically((dir / "report" / "report.md").string(), markdown);

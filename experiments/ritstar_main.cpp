@@ -103,10 +103,16 @@ constexpr const char* kReportHelp =
     "usage: ritstar report DIR [--no-plots]\n"
     "\n"
     "Renders DIR/report/report.md and DIR/report/tables.tex in the layout the campaign names\n"
-    "(benchmark, ablation, carm, sweep, profile, convergence): the best value per column in bold and\n"
-    "the paper's number beside ours where the config gives one; and, unless --no-plots, the\n"
-    "convergence plot DIR/report/convergence.svg/.png (success rate and median cost with\n"
-    "interquartile band against time), drawn with /usr/bin/python3 and python3-matplotlib.\n";
+    "(benchmark, ablation, carm, sweep, profile, convergence, volume_mismatch): the best value per\n"
+    "column in bold and the paper's number beside ours where the config gives one; and, unless\n"
+    "--no-plots, every plot whose input DIR holds, as DIR/report/NAME.svg/.png, drawn with\n"
+    "/usr/bin/python3 and python3-matplotlib:\n"
+    "  convergence  success rate and median cost with interquartile band against time (bench)\n"
+    "  tree         the 2-D tree, path and informed sets (plan --snapshots N, 2-D scenes)\n"
+    "  carm_field   the CARM scale s(x) at up to four batch counts (the same snapshots)\n"
+    "  frames       the path as frames of the collision-sphere model (plan on a robot scene)\n"
+    "  scaling      speed-up of the median wall time against the planner's threads (trials.csv\n"
+    "               whose threads column holds two or more thread counts)\n";
 
 constexpr const char* kExportHelp =
     "usage: ritstar export-ompl DIR\n"

@@ -1,5 +1,6 @@
 #include "experiments/robot_environment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -163,6 +164,37 @@ void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyV
   problem.validity = env.validity.get();
 }
 
+namespace {
+
+// The rows of a path.csv written by `ritstar plan` (a header, then one configuration per row).
+std::vector<std::vector<double>> read_joint_path(const std::string& path_csv_file, int dof) {
+  std::ifstream in(path_csv_file);
+  if (!in) throw InputError(path_csv_file, "cannot read the path file");
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  std::getline(in, line);  // header q0..q{d-1}
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::string where = path_csv_file + " (row " + std::to_string(rows.size() + 1) + ")";
+    std::vector<double> q;
+    std::stringstream fields(line);
+    std::string item;
+    while (std::getline(fields, item, ',')) {
+      try {
+        q.push_back(std::stod(item));
+      } catch (const std::exception&) {
+        throw InputError(where, "not a number: '" + item + "'");
+      }
+    }
+    if (static_cast<int>(q.size()) != dof)
+      throw InputError(where, "expected " + std::to_string(dof) + " joint values, got " + std::to_string(q.size()));
+    rows.push_back(std::move(q));
+  }
+  return rows;
+}
+
+}  // namespace
+
 std::string link_positions_csv(const Environment& env, const std::string& path_csv_file, std::vector<std::string> links) {
   if (!env.robot) throw InputError(env.file, "not a robot scene (no `robot:` section)");
   const RobotModel& model = *env.robot_model;
@@ -180,33 +212,53 @@ std::string link_positions_csv(const Environment& env, const std::string& path_c
     if (id < 0 || tree.body_of_link(id) < 0) throw InputError("--link " + name, "no such link in " + model.source);
     ids.push_back(id);
   }
-  std::ifstream in(path_csv_file);
-  if (!in) throw InputError(path_csv_file, "cannot read the path file");
   std::ostringstream out;
   out << std::setprecision(9) << "waypoint,link,x,y,z\n";
-  std::string line;
-  std::getline(in, line);  // header q0..q{d-1}
-  int row = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::vector<double> q;
-    std::stringstream fields(line);
-    std::string item;
-    while (std::getline(fields, item, ',')) {
-      try {
-        q.push_back(std::stod(item));
-      } catch (const std::exception&) {
-        throw InputError(path_csv_file + " (row " + std::to_string(row + 1) + ")", "not a number: '" + item + "'");
-      }
-    }
-    if (static_cast<int>(q.size()) != tree.dof())
-      throw InputError(path_csv_file + " (row " + std::to_string(row + 1) + ")",
-                       "expected " + std::to_string(tree.dof()) + " joint values, got " + std::to_string(q.size()));
+  const std::vector<std::vector<double>> path = read_joint_path(path_csv_file, tree.dof());
+  for (std::size_t row = 0; row < path.size(); ++row) {
     for (std::size_t k = 0; k < ids.size(); ++k) {
-      const Eigen::Vector3d p = tree.link_pose(q.data(), ids[k]).translation();
+      const Eigen::Vector3d p = tree.link_pose(path[row].data(), ids[k]).translation();
       out << row << "," << links[k] << "," << p.x() << "," << p.y() << "," << p.z() << "\n";
     }
-    ++row;
+  }
+  return out.str();
+}
+
+std::string sphere_frames_csv(const Environment& env, const std::string& path_csv_file, int frames) {
+  if (!env.robot) throw InputError(env.file, "not a robot scene (no `robot:` section)");
+  if (frames < 2) throw InputError("frames", "must be at least 2 (the start and the goal)");
+  const KinematicTree& tree = *env.robot;
+  const int dof = tree.dof();
+  const std::vector<std::vector<double>> path = read_joint_path(path_csv_file, dof);
+  if (path.empty()) throw InputError(path_csv_file, "holds no configuration");
+  // Evenly spaced in joint-space arc length along the piecewise-linear path, ends included.
+  std::vector<double> arc(path.size(), 0.0);
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    double sq = 0.0;
+    for (int j = 0; j < dof; ++j) sq += (path[k][j] - path[k - 1][j]) * (path[k][j] - path[k - 1][j]);
+    arc[k] = arc[k - 1] + std::sqrt(sq);
+  }
+  const int spheres = tree.sphere_count();
+  std::vector<double> q(static_cast<std::size_t>(dof)), centres(static_cast<std::size_t>(3 * spheres));
+  std::ostringstream out;
+  out << std::setprecision(9) << "frame,s,sphere,body,x,y,z,r\n";
+  std::size_t segment = 1;
+  for (int f = 0; f < frames; ++f) {
+    const double target = arc.back() * f / (frames - 1);
+    while (segment + 1 < arc.size() && arc[segment] < target) ++segment;
+    if (path.size() == 1) {
+      q = path[0];
+    } else {
+      const double span = arc[segment] - arc[segment - 1];
+      const double t = span > 0.0 ? std::clamp((target - arc[segment - 1]) / span, 0.0, 1.0) : 1.0;
+      for (int j = 0; j < dof; ++j) q[j] = path[segment - 1][j] + t * (path[segment][j] - path[segment - 1][j]);
+    }
+    tree.sphere_centres(q.data(), 1, centres.data());
+    const double s = arc.back() > 0.0 ? target / arc.back() : 0.0;
+    for (int i = 0; i < spheres; ++i)
+      out << f << "," << s << "," << i << "," << tree.sphere_body(i) << "," << centres[static_cast<std::size_t>(i)] << ","
+          << centres[static_cast<std::size_t>(spheres + i)] << "," << centres[static_cast<std::size_t>(2 * spheres + i)] << ","
+          << tree.sphere_radius(i) << "\n";
   }
   return out.str();
 }

@@ -24,4 +24,10 @@ void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyV
 // InputError for a scene without a robot, an unknown link, or a malformed or mis-sized row.
 std::string link_positions_csv(const Environment& env, const std::string& path_csv_file, std::vector<std::string> links);
 
+// For the report's manipulator plot: `frames` configurations evenly spaced in joint-space arc
+// length along the path (start and goal included), each as its collision spheres in world
+// coordinates: CSV rows `frame, s, sphere, body, x, y, z, r` (s in [0, 1], the arc-length
+// fraction). Throws InputError as link_positions_csv does, and for frames < 2.
+std::string sphere_frames_csv(const Environment& env, const std::string& path_csv_file, int frames);
+
 }  // namespace ritstar

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -415,6 +416,91 @@ TEST_F(Cli, MetricBetaOverrideReachesTheScene) {
   auto env = load_builtin_environment("varying_3d", {{"metric.beta", "2"}});
   EXPECT_NE(env->metric->describe().find("(1 + 2 ||x - c||^2)"), std::string::npos) << env->metric->describe();
   EXPECT_THROW(load_builtin_environment("varying_3d", {{"metric.beta", "-1"}}), InputError);
+}
+
+// `plan --snapshots N` (opt-in): the snapshot files the report's tree and CARM plots read, the
+// same result as without snapshots (recording only reads the search), and bad uses refused.
+TEST_F(Cli, PlanSnapshotsAndTheirPlots) {
+  const std::string with = (dir_ / "with").string(), without = (dir_ / "without").string();
+  const std::string common = "plan --env random_world_2d --planner rit --seed 61 --max-batches 30 --time-limit 100 ";
+  ASSERT_EQ(run(common + "--snapshots 15 --out " + with).exit_code, 0);
+  ASSERT_EQ(run(common + "--out " + without).exit_code, 0);
+  for (const char* file : {"snapshots/index.csv", "snapshots/tree_1.csv", "snapshots/tree_15.csv", "snapshots/tree_30.csv",
+                           "snapshots/carm_30.csv", "scene.csv"})
+    EXPECT_TRUE(fs::exists(fs::path(with) / file)) << file;
+  EXPECT_FALSE(fs::exists(fs::path(without) / "snapshots"));
+  // batch 1, 15 and 30: three snapshots, and CARM (K_c = 15) has updated by batch 30.
+  const std::string index = slurp(with + "/snapshots/index.csv");
+  EXPECT_EQ(std::count(index.begin(), index.end(), '\n'), 4) << index;
+  EXPECT_NE(index.find("\n30,"), std::string::npos) << index;
+  // The trials row is the same with and without snapshots, timing columns aside.
+  const auto untimed = [this](const std::string& dir) {
+    std::stringstream in(slurp(dir + "/trials.csv"));
+    std::string header, row, out;
+    std::getline(in, header);
+    std::getline(in, row);
+    std::stringstream h(header), r(row);
+    std::string column, value;
+    while (std::getline(h, column, ',') && std::getline(r, value, ','))
+      if (column != "t_init_s" && column != "wall_s" && column.rfind("time_", 0) != 0) out += column + "=" + value + ",";
+    return out;
+  };
+  EXPECT_EQ(untimed(with), untimed(without));
+  EXPECT_EQ(slurp(with + "/path.csv"), slurp(without + "/path.csv"));
+  // The report draws the tree and the CARM field.
+  const Outcome report = run("report " + with);
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  for (const char* file : {"tree.svg", "tree.png", "carm_field.svg", "carm_field.png"})
+    EXPECT_TRUE(fs::exists(fs::path(with) / "report" / file)) << file << "\n" << slurp(with + "/report/plot.log");
+  EXPECT_NE(report.out.find("![tree](tree.svg)"), std::string::npos) << report.out;
+  // Bad uses: exit code 2, the flag named, nothing written.
+  expect_rejected("plan --env random_world_2d --planner rit --snapshots 0", "--snapshots");
+  expect_rejected("plan --env random_world_2d --planner informed_rrt --snapshots 5", "--snapshots");
+}
+
+// A robot plan directory: the report draws the path as frames of the sphere model.
+TEST_F(Cli, ReportDrawsManipulatorFrames) {
+  const std::string out = (dir_ / "ur10").string();
+  ASSERT_EQ(run("plan --env ur10_drill_6d --planner rit --max-batches 5 --out " + out).exit_code, 0);
+  ASSERT_TRUE(fs::exists(out + "/path.csv"));
+  const Outcome report = run("report " + out);
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  // Five frames of every sphere, then the plot.
+  const std::string spheres = slurp(out + "/report/frames_spheres.csv");
+  EXPECT_NE(spheres.find("\n4,1,"), std::string::npos);
+  EXPECT_EQ(spheres.find("\n5,"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out + "/report/frames.svg")) << slurp(out + "/report/plot.log");
+  EXPECT_TRUE(fs::exists(out + "/report/frames.png"));
+  // `ritstar fk` reads the same path.csv: one row per waypoint and end effector.
+  const Outcome fk = run("fk --env ur10_drill_6d --path " + out + "/path.csv");
+  ASSERT_EQ(fk.exit_code, 0) << fk.err;
+  EXPECT_EQ(fk.out.rfind("waypoint,link,x,y,z\n", 0), 0u);
+  const std::string path = slurp(out + "/path.csv");
+  EXPECT_EQ(std::count(fk.out.begin(), fk.out.end(), '\n') % (std::count(path.begin(), path.end(), '\n') - 1), 1);
+}
+
+// trials.csv carries the planner's thread count (last column); with two thread counts the report
+// draws the speed-up curve.
+TEST_F(Cli, ThreadsColumnAndScalingPlot) {
+  const std::string out = (dir_ / "b").string();
+  ASSERT_EQ(run("bench --envs random_world_2d --planners bit --trials 4 --max-batches 3 --no-progress --out " + out).exit_code, 0);
+  std::stringstream in(slurp(out + "/trials.csv"));
+  std::string header, row, text;
+  std::getline(in, header);
+  ASSERT_TRUE(header.ends_with(",threads")) << header;
+  text = header + "\n";
+  // The planners run on one thread today; relabel half the trials as 2-thread runs to exercise
+  // the plot (the numbers are not a measurement).
+  for (int i = 0; std::getline(in, row); ++i) {
+    ASSERT_TRUE(row.ends_with(",1")) << row;
+    if (i % 2) row.back() = '2';
+    text += row + "\n";
+  }
+  std::ofstream(out + "/trials.csv") << text;
+  const Outcome report = run("report " + out);
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  EXPECT_TRUE(fs::exists(out + "/report/scaling.svg")) << slurp(out + "/report/plot.log");
+  EXPECT_TRUE(fs::exists(out + "/report/scaling.png"));
 }
 
 }  // namespace
