@@ -454,7 +454,12 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
     }
     fs::remove(dir / "report" / "frames_spheres.csv");
     fs::remove(dir / "report" / "robot_boxes.csv");
-    write_robot_frames(dir);
+    try {
+      write_robot_frames(dir);
+    } catch (const InputError& e) {
+      // The tables do not depend on the scene file; a moved or edited one costs only this plot.
+      log << "frames plot skipped: " << e.what() << "\n";
+    }
     const std::string script = std::string(RITSTAR_SOURCE_DIR) + "/experiments/plots/plot_results.py";
     const std::string command = options.python + " " + script + " " + dir.string() + " > " + (dir / "report" / "plot.log").string() + " 2>&1";
     const int status = std::system(command.c_str());
