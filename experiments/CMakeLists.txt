@@ -1,9 +1,12 @@
 # Environments, settings, the benchmark runner, result files and the `ritstar` program.
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE RITSTAR_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT RITSTAR_GIT_REVISION)
-  set(RITSTAR_GIT_REVISION "unknown")
-endif()
+# The git revision for metadata.yaml, refreshed at every build (a configure-time value went stale
+# with every commit): generated/git_revision.hpp, included by results_io.cpp only.
+set(RITSTAR_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(ritstar_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${RITSTAR_GENERATED_DIR}/git_revision.hpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision.cmake
+  BYPRODUCTS ${RITSTAR_GENERATED_DIR}/git_revision.hpp
+  COMMENT "Recording the git revision")
 string(TOUPPER "${CMAKE_BUILD_TYPE}" RITSTAR_BUILD_TYPE_UPPER)
 
 add_library(ritstar_experiments STATIC
@@ -17,12 +20,12 @@ add_library(ritstar_experiments STATIC
   ompl_log.cpp
   runner.cpp
   volume_mismatch.cpp)
-target_include_directories(ritstar_experiments PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(ritstar_experiments PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${RITSTAR_GENERATED_DIR})
+add_dependencies(ritstar_experiments ritstar_git_revision)
 target_link_libraries(ritstar_experiments PUBLIC ritstar_geometry PRIVATE yaml-cpp)
 target_compile_definitions(ritstar_experiments PRIVATE
   RITSTAR_DEFAULT_DATA_DIR="${RITSTAR_DATA_DIR}"
   RITSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RITSTAR_GIT_REVISION="${RITSTAR_GIT_REVISION}"
   RITSTAR_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   RITSTAR_BUILD_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${RITSTAR_BUILD_TYPE_UPPER}}")
 # The OMPL bridge: the only translation unit that includes OMPL (as system headers, so OMPL's and

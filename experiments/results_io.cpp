@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 
+#include "git_revision.hpp"  // generated at build time (experiments/git_revision.cmake)
 #ifndef RITSTAR_GIT_REVISION
 #define RITSTAR_GIT_REVISION "unknown"
 #endif
