@@ -47,7 +47,8 @@ SolutionTracker::SolutionTracker(const Problem& problem, const PathCostSettings&
     : problem_(problem), report_(report), callback_(callback) {}
 
 bool SolutionTracker::offer(Path path, double elapsed_s, const Counters& counters) {
-  const double base_cost = path_cost(*problem_.metric, path, report_);
+  const MetricField& reported = problem_.report_metric != nullptr ? *problem_.report_metric : *problem_.metric;
+  const double base_cost = path_cost(reported, path, report_);
   if (!(base_cost < result_.final_cost)) return false;
   if (!result_.success) {
     result_.success = true;

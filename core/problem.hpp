@@ -20,6 +20,10 @@ struct Problem {
   VectorX goal;
   const MetricField* metric = nullptr;        // the base metric G (reported costs use it)
   const ValidityChecker* validity = nullptr;  // the exact checker
+  // Reported costs are recomputed a posteriori under this metric when it is set, under `metric`
+  // otherwise. The paper costs every run under the environment's own metric (the oracle M(q) in
+  // 6-D/14-D), also a run planned with G = I (the CARM analysis without a prior). Borrowed.
+  const MetricField* report_metric = nullptr;
   int dim() const noexcept { return bounds.dim(); }
 };
 

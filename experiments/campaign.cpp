@@ -62,10 +62,18 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick) {
       if (!node.is_sequence()) throw InputError(node.where(), "expected a list of {label, planner, set}");
       for (std::size_t i = 0; i < node.size(); ++i) {
         const YamlNode v = node.at(i);
+        for (const std::string& k : v.keys())
+          if (k != "label" && k != "planner" && k != "set" && k != "cost_metric")
+            throw InputError(v.where() + "." + k, "unknown key (known: label, planner, set, cost_metric)");
         Variant variant;
         variant.planner = v["planner"].as_string();
         variant.label = v.has("label") ? v["label"].as_string() : variant.planner;
         if (v.has("set")) variant.set = string_list(v["set"]);
+        if (v.has("cost_metric")) {
+          const std::string m = v["cost_metric"].as_string();
+          if (m != "run" && m != "scene") throw InputError(v["cost_metric"].where(), "must be run or scene, got '" + m + "'");
+          variant.cost_under_scene_metric = m == "scene";
+        }
         spec.variants.push_back(std::move(variant));
       }
     } else if (key == "protocol") {

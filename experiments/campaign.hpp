@@ -16,6 +16,10 @@ struct Variant {
   std::string label;             // the name results carry in their `planner` column
   std::string planner;           // a registered planner
   std::vector<std::string> set;  // its own key=value overrides (metric.* ones reach the scene)
+  // `cost_metric: scene`: report costs under the scene's metric without this variant's own
+  // metric.* overrides (the oracle), not under the metric it planned with; `run` (default): the
+  // metric it planned with.
+  bool cost_under_scene_metric = false;
 };
 
 struct PaperNumber {

@@ -155,6 +155,9 @@ void write_snapshots(const fs::path& dir, const SnapshotRecorder& recorder, cons
 struct ResolvedCampaign {
   CampaignSpec spec;
   std::vector<std::vector<std::unique_ptr<Environment>>> envs;  // [env][variant]: metric overrides differ
+  // [env][variant]: for `cost_metric: scene` variants, the scene without the variant's own metric
+  // overrides, whose metric the reported costs use; null otherwise.
+  std::vector<std::vector<std::unique_ptr<Environment>>> cost_envs;
   std::vector<const PlannerSpec*> planners;                      // per variant
   std::vector<std::vector<PlannerSettings>> settings;            // [env][variant]
   std::vector<std::string> job_names;                            // every job of the whole campaign
@@ -187,12 +190,18 @@ ResolvedCampaign resolve(const CampaignSpec& spec) {
   std::vector<std::string> env_names(spec.envs.size());
   r.envs.resize(spec.envs.size());
   r.settings.resize(spec.envs.size());
+  r.cost_envs.resize(spec.envs.size());
   for (std::size_t e = 0; e < spec.envs.size(); ++e) {
     for (std::size_t v = 0; v < spec.variants.size(); ++v) {
       KeyValues overrides = common;
       const KeyValues own = parse_assignments(spec.variants[v].set);
       overrides.insert(overrides.end(), own.begin(), own.end());
       r.envs[e].push_back(load_environment(spec.envs[e], metric_overrides(overrides)));
+      r.cost_envs[e].emplace_back();
+      if (spec.variants[v].cost_under_scene_metric) {
+        r.cost_envs[e][v] = load_environment(spec.envs[e], metric_overrides(common));
+        r.envs[e][v]->problem.report_metric = r.cost_envs[e][v]->metric.get();
+      }
       r.settings[e].push_back(resolve_settings(*r.planners[v], *r.envs[e][v], overrides));
     }
     env_names[e] = r.envs[e][0]->name;
@@ -215,6 +224,7 @@ ResolvedCampaign resolve(const CampaignSpec& spec) {
     for (std::size_t e = 0; e < spec.envs.size(); ++e) {
       id << "    " << env_names[e] << ":\n";
       id << "      metric: \"" << r.envs[e][v]->metric->describe() << "\"\n";
+      if (r.cost_envs[e][v]) id << "      cost_metric: \"" << r.cost_envs[e][v]->metric->describe() << "\"\n";
       for (const auto& [k, val] : settings_to_key_values(r.settings[e][v], r.planners[v]->family))
         id << "      " << k << ": " << val << "\n";
     }

@@ -503,5 +503,42 @@ TEST_F(Cli, ThreadsColumnAndScalingPlot) {
   EXPECT_TRUE(fs::exists(out + "/report/scaling.png"));
 }
 
+// `cost_metric: scene` plans under the variant's metric but reports costs under the scene's own
+// (the paper's protocol for the CARM run without a prior): the same search, costed differently.
+TEST_F(Cli, CostMetricSceneReportsUnderTheScenesMetric) {
+  const std::string config = write_scene("cost.yaml",
+                                         "name: cost_metric\nreport: carm\nenvs: [varying_3d]\nvariants:\n"
+                                         "  - {label: own, planner: rit_no_carm, set: [metric.type=diagonal]}\n"
+                                         "  - {label: scene, planner: rit_no_carm, set: [metric.type=diagonal], cost_metric: scene}\n"
+                                         "protocol: {trials: 2, seed: 60, max_batches: 5, time_limit: 100}\n");
+  const std::string out = (dir_ / "c").string();
+  const Outcome o = run("bench --config " + config + " --no-progress --out " + out);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  std::stringstream in(slurp(out + "/trials.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, std::vector<std::string>> rows;  // label/trial -> fields
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    std::string x;
+    while (std::getline(fields, x, ',')) f.push_back(x);
+    rows[f[1] + "/" + f[2]] = f;
+  }
+  for (const char* trial : {"0", "1"}) {
+    const auto& own = rows.at(std::string("own/") + trial);
+    const auto& scene = rows.at(std::string("scene/") + trial);
+    ASSERT_EQ(own[4], "1");
+    ASSERT_EQ(scene[4], "1");
+    // Same search (same internal cost), costed under G0 (1 + beta r^2) >= G0: strictly more.
+    EXPECT_EQ(own[28], scene[28]) << "c_final_internal";
+    EXPECT_GT(std::stod(scene[7]), std::stod(own[7]) * 1.001);
+  }
+  EXPECT_NE(slurp(out + "/campaign.yaml").find("cost_metric:"), std::string::npos);
+  // A misspelt variant key is refused, naming it.
+  expect_rejected("bench --config " + write_scene("bad.yaml", "envs: [varying_3d]\nvariants:\n  - {planner: rit, cost_metrc: scene}\n"),
+                  "cost_metrc");
+}
+
 }  // namespace
 }  // namespace ritstar
