@@ -18,6 +18,7 @@
 #include "experiments/robot_environment.hpp"
 #include "geometry/inertia_metric.hpp"
 #include "experiments/runner.hpp"
+#include "experiments/volume_mismatch.hpp"
 
 namespace {
 
@@ -63,6 +64,9 @@ constexpr const char* kPlanHelp =
     "  --max-batches T     stop after T batches (default: the planner's, 200)\n"
     "  --set key=value     change a setting (repeatable; metric.beta=... etc. change the scene's metric)\n"
     "  --out DIR           where path.csv, trace.csv, trials.csv and metadata.yaml go (default results/plan)\n"
+    "  --snapshots N       also record the tree, the informed set and the CARM field at batch 1 and every\n"
+    "                      N-th batch, to DIR/snapshots/ (rit, bit and the planners built on them; the\n"
+    "                      plots of `ritstar report DIR`). Off by default; it does not change the result\n"
     "\n"
     "Prints the best cost (under the base metric) each time it improves.\n";
 
@@ -89,16 +93,26 @@ constexpr const char* kBenchHelp =
     "Every finished trial is kept in DIR/trials/ at once (written atomically): the same command\n"
     "re-run after an interrupt (Ctrl-C, kill) keeps them and runs only the missing trials. A\n"
     "directory holding a different campaign is refused. Prints the summary table (the columns of\n"
-    "the paper's Table IV).\n";
+    "the paper's Table IV).\n"
+    "\n"
+    "A config whose `report:` is volume_mismatch (experiments/configs/volume_mismatch.yaml) runs the\n"
+    "whitening volume-mismatch experiment of Sec. IV-A instead: Monte Carlo volumes of the sampler's\n"
+    "whitened informed set and of the true Riemannian informed set per beta, to DIR/volume_mismatch.csv.\n";
 
 constexpr const char* kReportHelp =
     "usage: ritstar report DIR [--no-plots]\n"
     "\n"
     "Renders DIR/report/report.md and DIR/report/tables.tex in the layout the campaign names\n"
-    "(benchmark, ablation, carm, sweep, profile, convergence): the best value per column in bold and\n"
-    "the paper's number beside ours where the config gives one; and, unless --no-plots, the\n"
-    "convergence plot DIR/report/convergence.svg/.png (success rate and median cost with\n"
-    "interquartile band against time), drawn with /usr/bin/python3 and python3-matplotlib.\n";
+    "(benchmark, ablation, carm, sweep, profile, convergence, volume_mismatch): the best value per\n"
+    "column in bold and the paper's number beside ours where the config gives one; and, unless\n"
+    "--no-plots, every plot whose input DIR holds, as DIR/report/NAME.svg/.png, drawn with\n"
+    "/usr/bin/python3 and python3-matplotlib:\n"
+    "  convergence  success rate and median cost with interquartile band against time (bench)\n"
+    "  tree         the 2-D tree, path and informed sets (plan --snapshots N, 2-D scenes)\n"
+    "  carm_field   the CARM scale s(x) at up to four batch counts (the same snapshots)\n"
+    "  frames       the path as frames of the collision-sphere model (plan on a robot scene)\n"
+    "  scaling      speed-up of the median wall time against the planner's threads (trials.csv\n"
+    "               whose threads column holds two or more thread counts)\n";
 
 constexpr const char* kExportHelp =
     "usage: ritstar export-ompl DIR\n"
@@ -262,6 +276,10 @@ int command_plan(Arguments& args) {
                            : value);
     } else if (flag == "--planner") {
       planner = value;
+    } else if (flag == "--snapshots") {
+      const long every = parse_long(flag, value);
+      if (every < 1 || every > 1000000000L) throw InputError(flag, "must be between 1 and 1e9 (a snapshot every N batches)");
+      o.snapshots_every = static_cast<int>(every);
     } else {
       return common_option(o, flag, value);
     }
@@ -278,9 +296,11 @@ int command_bench(Arguments& args) {
   o.out_dir = "results/bench";
   o.planners = {"rit"};
   o.show_progress = isatty(STDERR_FILENO) != 0;
+  std::vector<std::string> given;
   args.parse(
       "bench",
       [&](const std::string& flag, const std::string& value) {
+        given.push_back(flag);
         if (flag == "--envs") {
           o.envs = split_list(value);
         } else if (flag == "--planners") {
@@ -309,6 +329,15 @@ int command_bench(Arguments& args) {
       {"--no-progress", "--quick"});
   if (o.config.empty() && o.envs.empty()) throw InputError("--envs", "name at least one environment (or give --config FILE)");
   if (o.quick && o.config.empty()) throw InputError("--quick", "goes with --config FILE");
+  if (!o.config.empty() && is_volume_mismatch_config(o.config)) {
+    // Sec. IV-A's volume-mismatch experiment: no planner runs, so the campaign flags do not apply.
+    for (const auto& flag : given)
+      if (flag != "--config" && flag != "--quick" && flag != "--out" && flag != "--no-progress")
+        throw InputError(flag, "does not apply to the volume-mismatch config " + o.config +
+                                   " (it takes --quick and --out; its settings are in the file)");
+    run_volume_mismatch(load_volume_mismatch_config(o.config, o.quick), o.out_dir, std::cout);
+    return 0;
+  }
   run_bench(o, std::cout);
   return 0;
 }
