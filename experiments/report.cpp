@@ -428,6 +428,19 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
                                     {"rejected L3 cost", "", false, rate("rejected_l3")},
                                     {"in collision", "", false, rate("rejected_collision")}},
                                    paper));
+  } else if (kind == "scaling") {
+    // Every result but the timings is identical across the thread variants (settings.threads),
+    // so the median wall times compare like for like; the speed-up plot is plots/scaling.
+    layouts.push_back(build_layout("Scaling: median wall time per run (s) and median final cost", groups,
+                                   {{"wall med", "wall_median", false,
+                                     [&trials](const Group& g) {
+                                       // Every run, solved or not: the time is what scales.
+                                       const double v = median(values(g, trials, "wall_s", false));
+                                       return Cell{v, fixed(v, 3), ""};
+                                     }},
+                                    {"c_fin med", "c_final_median", false, median_of("c_final", 4)},
+                                    success},
+                                   paper));
   } else {
     layouts.push_back(build_layout("Benchmark: min/median time to first solution (s), median initial and final cost",
                                    groups,

@@ -103,7 +103,7 @@ constexpr const char* kReportHelp =
     "usage: ritstar report DIR [--no-plots]\n"
     "\n"
     "Renders DIR/report/report.md and DIR/report/tables.tex in the layout the campaign names\n"
-    "(benchmark, ablation, carm, sweep, profile, convergence, volume_mismatch): the best value per\n"
+    "(benchmark, ablation, carm, sweep, profile, convergence, scaling, volume_mismatch): the best value per\n"
     "column in bold and the paper's number beside ours where the config gives one; and, unless\n"
     "--no-plots, every plot whose input DIR holds, as DIR/report/NAME.svg/.png, drawn with\n"
     "/usr/bin/python3 and python3-matplotlib:\n"
