@@ -237,7 +237,7 @@ EdgeEvaluation EdgeEvaluator::decide(const PreparedEdge& prepared, double thresh
     ++counters.rejected_collision;
     result.outcome = EdgeOutcome::kInCollision;
     result.has_hit = prepared.check.has_hit;
-    if (result.has_hit)
+    if (result.has_hit && hit != nullptr)  // callers that do not learn from collisions pass null
       for (int i = 0; i < dim_; ++i) hit[i] = prepared.hit[static_cast<std::size_t>(i)];
     return result;
   }

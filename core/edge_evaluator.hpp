@@ -66,7 +66,7 @@ class EdgeEvaluator {
   // batch-informed search: min(c_best - g(u) - h(v), g(v) - g(u))). Levels L1 and L2 reject when
   // eta_e^{-1} c_hat >= threshold; L3 when the exact cost is >= threshold; then the motion is
   // collision-checked and the first hit, if any, written to hit. With use_cascade false the edge
-  // goes straight to L3 (the "w/o cascading" ablation).
+  // goes straight to L3 (the "w/o cascading" ablation). hit may be null.
   EdgeEvaluation evaluate(const double* u, const double* v, double threshold, bool use_cascade, double* hit,
                           Counters& counters) const noexcept;
 
