@@ -174,6 +174,8 @@ class Search {
   std::vector<EdgeEntry> lookahead_, popped_;
   std::vector<double> lookahead_thresholds_;
   std::vector<PreparedEdge> prepared_;
+  std::vector<double> recost_;
+  std::vector<Counters> recost_counters_;
   std::vector<const double*> check_from_, check_to_;
   std::vector<PreparedEdge*> check_edges_;
 
@@ -523,7 +525,18 @@ void Search::carm_update() {
   ++counters_.carm_updates;
   cache_.build(*problem_.metric, &carm_, problem_.bounds, s_.cache_resolution);
   configure_geometry();
-  tree_.recost(start_id_, [&](std::uint32_t a, std::uint32_t b) { return evaluator_.exact_cost(x(a), x(b), counters_); });
+  // The edge costs are independent: computed by child index over the workers, each with its own
+  // timing counters, added in index order.
+  recost_.assign(tree_.size(), 0.0);
+  recost_counters_.assign(tree_.size(), Counters{});
+  workers_.for_each_index(tree_.size(), [&](std::size_t i) {
+    const auto child = static_cast<std::uint32_t>(i);
+    const std::int32_t parent = tree_.parent(child);
+    if (parent != StateTree::kNoParent)
+      recost_[i] = evaluator_.exact_cost(x(static_cast<std::uint32_t>(parent)), x(child), recost_counters_[i]);
+  });
+  for (const Counters& c : recost_counters_) counters_.time_metric_s += c.time_metric_s;
+  tree_.recost(start_id_, [&](std::uint32_t, std::uint32_t child) { return recost_[child]; });
   c_best_ = is(goal_id_, Status::kVertex) ? tree_.cost_to_come(goal_id_) : kInf;
   final_internal_cost_ = c_best_;
   metric_changed_ = true;
