@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <utility>
 #include <vector>
 
@@ -65,9 +64,19 @@ class AitSearch {
   // graph changed) and repaired within a batch.
   std::vector<double> rg_, rhs_;
   std::vector<std::int32_t> rparent_;
-  std::vector<ReverseKey> rkey_;
-  std::vector<std::uint8_t> rqueued_;
-  std::set<std::pair<ReverseKey, std::uint32_t>> rqueue_;
+  // The LPA* queue of inconsistent vertices, ordered by (key, vertex); position[x] is x's place in
+  // the heap or -1.
+  struct Queued {
+    ReverseKey key;
+    std::uint32_t x;
+    bool operator<(const Queued& o) const noexcept { return key != o.key ? key < o.key : x < o.x; }
+  };
+  struct Positions {
+    std::vector<std::int32_t> position;
+    void set(const Queued& e, std::size_t i) { position[e.x] = static_cast<std::int32_t>(i); }
+    void remove(const Queued& e) { position[e.x] = -1; }
+  };
+  IndexedHeap<Queued, Positions> rqueue_;
   EdgeQueue<ForwardKey> fqueue_;
 };
 
@@ -76,9 +85,8 @@ void AitSearch::begin_batch() {
   rg_.assign(n, kInf);
   rhs_.assign(n, kInf);
   rparent_.assign(n, -1);
-  rkey_.assign(n, ReverseKey{kInf, kInf});
-  rqueued_.assign(n, 0);
   rqueue_.clear();
+  rqueue_.handles().position.assign(n, -1);
   fqueue_.clear();
   fqueue_.reserve_states(n);
   // LPA* initialisation: rhs(goal) = 0, g(goal) = infinity, the goal in the queue.
@@ -91,12 +99,12 @@ void AitSearch::begin_batch() {
 
 void AitSearch::requeue(std::uint32_t x, double old_h) {
   // UpdateVertex's queue part: inconsistent vertices are queued with their current key.
-  if (rqueued_[x]) rqueue_.erase({rkey_[x], x});
-  rqueued_[x] = 0;
+  const std::int32_t at = rqueue_.handles().position[x];
   if (!consistent(x)) {
-    rkey_[x] = reverse_key(x);
-    rqueue_.insert({rkey_[x], x});
-    rqueued_[x] = 1;
+    if (at >= 0) rqueue_.replace(static_cast<std::size_t>(at), Queued{reverse_key(x), x});
+    else rqueue_.push(Queued{reverse_key(x), x});
+  } else if (at >= 0) {
+    rqueue_.erase_at(static_cast<std::size_t>(at));
   }
   // The forward queue's edges into x are keyed by h(x); AIT* updates them at once, since whether
   // the reverse search may be suspended depends on the best forward edge (OMPL
@@ -127,9 +135,8 @@ void AitSearch::recompute(std::uint32_t x) {
 }
 
 void AitSearch::reverse_iteration() {
-  const std::uint32_t x = rqueue_.begin()->second;
-  rqueue_.erase(rqueue_.begin());
-  rqueued_[x] = 0;
+  const std::uint32_t x = rqueue_.top().x;
+  rqueue_.erase_at(0);
   const double old_h = h(x);
   if (rg_[x] > rhs_[x]) {
     // Overconsistent: x becomes consistent and may lower its neighbours' rhs (the O(1)-per-edge
@@ -176,7 +183,7 @@ bool AitSearch::continue_reverse() const {
   // inequality), so targets below the reverse queue's top are settled.
   if (rqueue_.empty() || fqueue_.empty()) return false;
   const auto& best = fqueue_.top();
-  return !consistent(best.v) || rqueue_.begin()->first[0] < best.key[0];
+  return !consistent(best.v) || rqueue_.top().key[0] < best.key[0];
 }
 
 bool AitSearch::continue_forward() const {

@@ -185,11 +185,10 @@ ForwardEdge BidirectionalGraph::evaluate(std::uint32_t u, std::uint32_t v, doubl
     result.outcome = ForwardOutcome::kInvalid;
     return result;
   }
-  const auto known = valid_cost_.find(edge_key(u, v));
-  if (known != valid_cost_.end()) {
+  if (const double* known = valid_cost_.find(edge_key(u, v))) {
     // OMPL whitelists collision-checked edges; their cost is the one computed then.
-    result.cost = known->second;
-    result.outcome = known->second < threshold ? ForwardOutcome::kValid : ForwardOutcome::kRejected;
+    result.cost = *known;
+    result.outcome = *known < threshold ? ForwardOutcome::kValid : ForwardOutcome::kRejected;
     return result;
   }
   const EdgeEvaluation eval = evaluator_.evaluate(state(u), state(v), threshold, s_.cascade, hit_.data(), counters_);
@@ -197,7 +196,7 @@ ForwardEdge BidirectionalGraph::evaluate(std::uint32_t u, std::uint32_t v, doubl
     mark_invalid(u, v);
     result.outcome = ForwardOutcome::kInvalid;
   } else if (eval.outcome == EdgeOutcome::kAccepted) {
-    valid_cost_.emplace(edge_key(u, v), eval.cost);
+    valid_cost_.try_emplace(edge_key(u, v), eval.cost);
     result.outcome = ForwardOutcome::kValid;
     result.cost = eval.cost;
   }

@@ -12,12 +12,11 @@
 // through the shared EdgeEvaluator (cascade, exact GL-n, collision).
 #include <array>
 #include <cstdint>
-#include <set>
-#include <unordered_map>
-#include <unordered_set>
+#include <algorithm>
 #include <vector>
 
 #include "core/edge_evaluator.hpp"
+#include "core/flat_hash.hpp"
 #include "core/metric_cache.hpp"
 #include "core/neighbours.hpp"
 #include "core/planner_settings.hpp"
@@ -67,9 +66,9 @@ class BidirectionalGraph {
   // The RGG neighbours of a live state (sorted, without itself), symmetric: b is a neighbour of a
   // exactly when a is one of b. Invalid edges are not filtered here.
   const std::vector<std::uint32_t>& neighbours(std::uint32_t i) const noexcept { return neighbours_[i]; }
-  bool invalid(std::uint32_t a, std::uint32_t b) const { return invalid_.count(edge_key(a, b)) != 0; }
-  bool valid(std::uint32_t a, std::uint32_t b) const { return valid_cost_.count(edge_key(a, b)) != 0; }
-  void mark_invalid(std::uint32_t a, std::uint32_t b) { invalid_.insert(edge_key(a, b)); }
+  bool invalid(std::uint32_t a, std::uint32_t b) const { return invalid_.contains(edge_key(a, b)); }
+  bool valid(std::uint32_t a, std::uint32_t b) const { return valid_cost_.contains(edge_key(a, b)); }
+  void mark_invalid(std::uint32_t a, std::uint32_t b) { invalid_.try_emplace(edge_key(a, b), 1); }
   // States a discrete check at full resolution tests on the edge: max(n_c, ceil(|b - a| / l_max))
   // (Table III) -- EIT*'s unit of effort (OMPL's validSegmentCount).
   std::uint64_t full_checks(std::uint32_t a, std::uint32_t b) const noexcept;
@@ -134,8 +133,8 @@ class BidirectionalGraph {
   std::vector<double> z_;  // H x per state: c_hat and the neighbour search use these coordinates
   std::vector<double> to_start_, to_goal_;
   std::vector<std::vector<std::uint32_t>> neighbours_;
-  std::unordered_set<std::uint64_t> invalid_;
-  std::unordered_map<std::uint64_t, double> valid_cost_;
+  FlatU64Map<std::uint8_t> invalid_;  // a set: the value is unused
+  FlatU64Map<double> valid_cost_;
   std::vector<double> hit_;
   double c_best_;
 };
@@ -154,6 +153,7 @@ void BidirectionalGraph::for_each_successor(std::uint32_t i, F&& f) const {
 // A queue of directed edges (u, v) ordered by a lexicographic key, then by (u, v) so the order is
 // total and seeded runs are bit-identical; one entry per edge, so keys can be updated in place
 // (OMPL's insertOrUpdate / updateIfExists), and an index of the queued edges into each target.
+// An indexed binary heap: the pop order is the total order's, whatever the heap's layout.
 template <class Key>
 class EdgeQueue {
  public:
@@ -168,40 +168,36 @@ class EdgeQueue {
   };
 
   void clear() {
-    for (const Entry& e : set_) incoming_[e.v].clear();
-    set_.clear();
-    keys_.clear();
+    for (const Entry& e : heap_.items()) incoming_[e.v].clear();
+    heap_.clear();
   }
   void reserve_states(std::size_t n) {
     if (incoming_.size() < n) incoming_.resize(n);
   }
-  bool empty() const noexcept { return set_.empty(); }
-  std::size_t size() const noexcept { return set_.size(); }
-  const Entry& top() const { return *set_.begin(); }
-  bool contains(std::uint32_t u, std::uint32_t v) const { return keys_.count(directed(u, v)) != 0; }
+  bool empty() const noexcept { return heap_.empty(); }
+  std::size_t size() const noexcept { return heap_.size(); }
+  const Entry& top() const { return heap_.top(); }
+  bool contains(std::uint32_t u, std::uint32_t v) const { return heap_.handles().index.contains(directed(u, v)); }
   // The queued key of (u, v), or null.
   const Key* find(std::uint32_t u, std::uint32_t v) const {
-    const auto it = keys_.find(directed(u, v));
-    return it == keys_.end() ? nullptr : &it->second;
+    const std::uint32_t* i = heap_.handles().index.find(directed(u, v));
+    return i ? &heap_.at(*i).key : nullptr;
   }
 
   // Returns true when the edge was not queued before.
   bool insert_or_update(std::uint32_t u, std::uint32_t v, const Key& key) {
-    const auto [it, inserted] = keys_.try_emplace(directed(u, v), key);
-    if (!inserted) {
-      set_.erase(Entry{it->second, u, v});
-      it->second = key;
-    } else {
-      incoming_[v].push_back(u);
+    if (const std::uint32_t* i = heap_.handles().index.find(directed(u, v))) {
+      heap_.replace(*i, Entry{key, u, v});
+      return false;
     }
-    set_.insert(Entry{key, u, v});
-    return inserted;
+    incoming_[v].push_back(u);
+    heap_.push(Entry{key, u, v});
+    return true;
   }
   void erase(std::uint32_t u, std::uint32_t v) {
-    const auto it = keys_.find(directed(u, v));
-    if (it == keys_.end()) return;
-    set_.erase(Entry{it->second, u, v});
-    keys_.erase(it);
+    const std::uint32_t* i = heap_.handles().index.find(directed(u, v));
+    if (!i) return;
+    heap_.erase_at(*i);
     auto& in = incoming_[v];
     for (std::size_t k = 0; k < in.size(); ++k) {
       if (in[k] == u) {
@@ -212,7 +208,7 @@ class EdgeQueue {
     }
   }
   Entry pop() {
-    const Entry e = *set_.begin();
+    const Entry e = heap_.top();
     erase(e.u, e.v);
     return e;
   }
@@ -220,14 +216,22 @@ class EdgeQueue {
   std::vector<std::uint32_t> sources_into(std::uint32_t v) const { return incoming_[v]; }
   std::size_t count_into(std::uint32_t v) const noexcept { return incoming_[v].size(); }
   // Every queued edge, in queue order.
-  std::vector<Entry> entries() const { return {set_.begin(), set_.end()}; }
+  std::vector<Entry> entries() const {
+    std::vector<Entry> all = heap_.items();
+    std::sort(all.begin(), all.end());
+    return all;
+  }
 
  private:
   static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
     return (static_cast<std::uint64_t>(u) << 32) | v;
   }
-  std::set<Entry> set_;
-  std::unordered_map<std::uint64_t, Key> keys_;
+  struct Handles {
+    FlatU64Map<std::uint32_t> index;  // directed edge -> heap position
+    void set(const Entry& e, std::size_t i) { index[directed(e.u, e.v)] = static_cast<std::uint32_t>(i); }
+    void remove(const Entry& e) { index.erase(directed(e.u, e.v)); }
+  };
+  IndexedHeap<Entry, Handles> heap_;
   std::vector<std::vector<std::uint32_t>> incoming_;
 };
 

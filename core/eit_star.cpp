@@ -4,8 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <set>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -67,12 +65,16 @@ class EitSearch {
   void restart_reverse();
 
   ForwardKey forward_key(std::uint32_t u, std::uint32_t v) const;
-  double lower_bound(const ForwardKey& key) const noexcept { return infinite_factor_ ? key[1] : key[0]; }
   void fq_put(std::uint32_t u, std::uint32_t v);
   EdgeQueue<ForwardKey>::Entry fq_pop();
   void fq_clear();
   void fq_rebuild();
-  double fq_min_lower_bound() const noexcept { return lower_bounds_.empty() ? kInf : *lower_bounds_.begin(); }
+  // The queued edges' least lower-bound cost: the top's first key once the queue is ordered by
+  // cost, else the top of the lower-bound queue.
+  double fq_min_lower_bound() const noexcept {
+    if (!infinite_factor_) return fqueue_.empty() ? kInf : fqueue_.top().key[0];
+    return lower_bounds_.empty() ? kInf : lower_bounds_.top().key;
+  }
 
 
   BidirectionalGraph graph_;
@@ -90,14 +92,15 @@ class EitSearch {
   // restart caused by an invalid reverse-tree edge, reset with every batch (OMPL EITstar
   // numSparseCollisionChecksCurrentLevel_).
   std::uint64_t level_ = 1;
-  std::unordered_map<std::uint64_t, std::uint64_t> sparse_done_;  // edge -> n of its finest check
+  FlatU64Map<std::uint64_t> sparse_done_;  // edge -> n of its finest check
   std::vector<double> point_;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> segments_;
 
   // The forward search.
   bool infinite_factor_ = true;  // the suboptimality factor: infinite until the first solution
   EdgeQueue<ForwardKey> fqueue_;
-  std::multiset<double> lower_bounds_;  // the queued edges' lower-bound costs
+  // The queued edges' lower-bound costs, kept only while the forward queue is ordered by effort.
+  EdgeQueue<double> lower_bounds_;
   std::size_t open_targets_ = 0;        // queued edges whose target the reverse search has not closed
   std::vector<std::uint32_t> stack_;
 };
@@ -111,9 +114,9 @@ void EitSearch::close(std::uint32_t x) {
 double EitSearch::checks_to_come(std::uint32_t a, std::uint32_t b) const {
   // OMPL estimateEffort: the full-resolution segment count minus the checks already performed.
   if (graph_.valid(a, b)) return 0.0;
-  const auto done = sparse_done_.find(BidirectionalGraph::edge_key(a, b));
+  const std::uint64_t* done = sparse_done_.find(BidirectionalGraph::edge_key(a, b));
   const std::uint64_t full = graph_.full_checks(a, b);
-  const std::uint64_t performed = done == sparse_done_.end() ? 0 : std::min(done->second, full);
+  const std::uint64_t performed = done ? std::min(*done, full) : 0;
   return static_cast<double>(full - performed);
 }
 
@@ -126,8 +129,8 @@ bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t) {
   const std::uint64_t full = graph_.full_checks(s, t);
   const std::uint64_t n = std::min(level_, full > 0 ? full - 1 : 0);
   if (n == 0) return true;
-  const auto done_it = sparse_done_.find(key);
-  const std::uint64_t done = done_it == sparse_done_.end() ? 0 : done_it->second;
+  const std::uint64_t* done_it = sparse_done_.find(key);
+  const std::uint64_t done = done_it ? *done_it : 0;
   if (done >= n) return true;
   const Problem& problem = graph_.problem();
   const int d = problem.dim();
@@ -233,19 +236,14 @@ ForwardKey EitSearch::forward_key(std::uint32_t u, std::uint32_t v) const {
 }
 
 void EitSearch::fq_put(std::uint32_t u, std::uint32_t v) {
-  if (const ForwardKey* old = fqueue_.find(u, v)) {
-    lower_bounds_.erase(lower_bounds_.find(lower_bound(*old)));
-  } else if (!closed(v)) {
-    ++open_targets_;
-  }
   const ForwardKey key = forward_key(u, v);
-  fqueue_.insert_or_update(u, v, key);
-  lower_bounds_.insert(lower_bound(key));
+  if (fqueue_.insert_or_update(u, v, key) && !closed(v)) ++open_targets_;
+  if (infinite_factor_) lower_bounds_.insert_or_update(u, v, key[1]);
 }
 
 EdgeQueue<ForwardKey>::Entry EitSearch::fq_pop() {
   const auto entry = fqueue_.pop();
-  lower_bounds_.erase(lower_bounds_.find(lower_bound(entry.key)));
+  if (infinite_factor_) lower_bounds_.erase(entry.u, entry.v);
   if (!closed(entry.v)) --open_targets_;
   return entry;
 }
@@ -345,6 +343,7 @@ void EitSearch::begin_batch() {
   effort_.resize(n, kInf);
   rqueue_.reserve_states(n);
   fqueue_.reserve_states(n);
+  lower_bounds_.reserve_states(n);
   level_ = static_cast<std::uint64_t>(e_.initial_sparse_checks);
   restart_reverse();
   fq_clear();
