@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <utility>
 
 namespace ritstar {
 namespace {
@@ -116,6 +118,18 @@ void BidirectionalGraph::prune() {
   }
 }
 
+double BidirectionalGraph::squared_distance(std::uint32_t a, std::uint32_t b) const noexcept {
+  // Summed in the order of nanoflann's L2_Simple_Adaptor, so ties break as the index's do.
+  const double* za = z_.data() + static_cast<std::size_t>(a) * d_;
+  const double* zb = z_.data() + static_cast<std::size_t>(b) * d_;
+  double sum = 0.0;
+  for (int i = 0; i < d_; ++i) {
+    const double diff = za[i] - zb[i];
+    sum += diff * diff;
+  }
+  return sum;
+}
+
 void BidirectionalGraph::rebuild_neighbours(bool complete) {
   ScopedTimer timer(counters_.time_neighbours_s);
   std::vector<std::uint32_t> ids;
@@ -146,29 +160,77 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
       if (rgg_.rrt_star_radius) radius *= std::pow(2.0, 1.0 / d_) / 2.0;
     }
   }
+  radius_ = radius;
+  // The k nearest of an old state are, exactly, the k best of its previous k nearest and the k
+  // nearest among this batch's new states -- provided k did not change and none of its previous
+  // neighbours was pruned (the old states only lost states farther than those). Ties break by
+  // (squared distance, id) on both paths, so the result is the full query's; only the search
+  // over all states is saved, which was most of AIT*'s time (every state is re-queried each
+  // batch, whereas OMPL asks lazily and caches per batch).
+  const bool incremental = !connect_all && rgg_.use_k_nearest && k == knn_k_;
+  NeighbourIndex fresh_index;
+  std::vector<std::uint32_t> fresh;
+  if (incremental) {
+    std::vector<double> fresh_points;
+    for (const std::uint32_t i : ids) {
+      if (i < knn_first_new_) continue;
+      fresh.push_back(i);
+      fresh_points.insert(fresh_points.end(), z_.begin() + static_cast<std::ptrdiff_t>(i) * d_,
+                          z_.begin() + static_cast<std::ptrdiff_t>(i + 1) * d_);
+    }
+    fresh_index.build(fresh_points.data(), fresh.data(), fresh.size(), d_);
+  }
   index_.build(points.data(), ids.data(), ids.size(), d_);
+  knn_.resize(size());
   std::vector<std::uint32_t> found;
+  std::vector<std::pair<double, std::uint32_t>> merged;
+  std::vector<std::vector<std::uint32_t>> own_sorted(size()), reverse(size());
+  const auto with_distances = [&](std::uint32_t i, const std::vector<std::uint32_t>& list,
+                                  std::vector<std::pair<double, std::uint32_t>>& out) {
+    out.clear();
+    for (const std::uint32_t j : list) out.emplace_back(squared_distance(i, j), j);
+  };
   for (const std::uint32_t i : ids) {
     const double* query = z_.data() + static_cast<std::size_t>(i) * d_;
+    auto& own = knn_[i];
     if (connect_all) {
       found = ids;
     } else if (rgg_.use_k_nearest) {
-      index_.knn_search(query, k, found);
+      bool reuse = incremental && i < knn_first_new_ && own.size() == std::min(k, ids.size() - fresh.size());
+      if (reuse) {
+        for (const auto& [dist, j] : own) reuse = reuse && live(j);
+      }
+      if (reuse) {
+        fresh_index.knn_search(query, k, found);
+        with_distances(i, found, merged);
+        std::vector<std::pair<double, std::uint32_t>> best;
+        std::merge(own.begin(), own.end(), merged.begin(), merged.end(), std::back_inserter(best));
+        if (best.size() > k) best.resize(k);
+        own.swap(best);
+      } else {
+        index_.knn_search(query, k, found);
+        with_distances(i, found, own);
+      }
+      found.clear();
+      for (const auto& [dist, j] : own) found.push_back(j);
     } else {
       index_.radius_search(query, radius, found);
     }
     ++counters_.neighbour_queries;
-    for (const std::uint32_t j : found) {
-      if (j == i) continue;
-      // Symmetric closure: the reverse searches need predecessors and successors to agree.
-      neighbours_[i].push_back(j);
-      neighbours_[j].push_back(i);
-    }
+    auto& mine = own_sorted[i];
+    for (const std::uint32_t j : found)
+      if (j != i) mine.push_back(j);
+    std::sort(mine.begin(), mine.end());
+    // Symmetric closure: the reverse searches need predecessors and successors to agree. States
+    // are visited in increasing id, so every reverse list is built sorted.
+    for (const std::uint32_t j : mine) reverse[j].push_back(i);
   }
+  knn_k_ = !connect_all && rgg_.use_k_nearest ? k : 0;
+  knn_first_new_ = size();
   for (const std::uint32_t i : ids) {
     auto& list = neighbours_[i];
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
+    std::set_union(own_sorted[i].begin(), own_sorted[i].end(), reverse[i].begin(), reverse[i].end(),
+                   std::back_inserter(list));
   }
 }
 

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "core/edge_evaluator.hpp"
@@ -113,6 +114,7 @@ class BidirectionalGraph {
   void sample_batch();
   void prune();
   void rebuild_neighbours(bool complete);
+  double squared_distance(std::uint32_t a, std::uint32_t b) const noexcept;
 
   const Problem& problem_;
   const PlannerSettings& s_;
@@ -133,6 +135,12 @@ class BidirectionalGraph {
   std::vector<double> z_;  // H x per state: c_hat and the neighbour search use these coordinates
   std::vector<double> to_start_, to_goal_;
   std::vector<std::vector<std::uint32_t>> neighbours_;
+  // Each state's own k nearest (itself included) by (squared distance, id), the k they were
+  // computed for (0: none) and the first state added since, for the incremental update.
+  std::vector<std::vector<std::pair<double, std::uint32_t>>> knn_;
+  std::size_t knn_k_ = 0;
+  std::uint32_t knn_first_new_ = 0;
+  double radius_ = 0.0;  // the batch's r-disc radius (infinite for k-nearest or a complete graph)
   FlatU64Map<std::uint8_t> invalid_;  // a set: the value is unused
   FlatU64Map<double> valid_cost_;
   std::vector<double> hit_;
@@ -153,7 +161,10 @@ void BidirectionalGraph::for_each_successor(std::uint32_t i, F&& f) const {
 // A queue of directed edges (u, v) ordered by a lexicographic key, then by (u, v) so the order is
 // total and seeded runs are bit-identical; one entry per edge, so keys can be updated in place
 // (OMPL's insertOrUpdate / updateIfExists), and an index of the queued edges into each target.
-// An indexed binary heap: the pop order is the total order's, whatever the heap's layout.
+// A binary heap with lazy deletion: an update pushes a new version and the map remembers the
+// current one, so an update costs one heap push and one map write instead of a re-sift of a
+// located entry; stale versions are dropped when they reach the top. The pop order is the
+// total order over the current entries, whatever the heap's layout.
 template <class Key>
 class EdgeQueue {
  public:
@@ -168,36 +179,37 @@ class EdgeQueue {
   };
 
   void clear() {
-    for (const Entry& e : heap_.items()) incoming_[e.v].clear();
+    for (const Versioned& e : heap_) incoming_[e.entry.v].clear();
     heap_.clear();
+    current_.clear();
   }
   void reserve_states(std::size_t n) {
     if (incoming_.size() < n) incoming_.resize(n);
   }
-  bool empty() const noexcept { return heap_.empty(); }
-  std::size_t size() const noexcept { return heap_.size(); }
-  const Entry& top() const { return heap_.top(); }
-  bool contains(std::uint32_t u, std::uint32_t v) const { return heap_.handles().index.contains(directed(u, v)); }
+  bool empty() const noexcept { return current_.size() == 0; }
+  std::size_t size() const noexcept { return current_.size(); }
+  const Entry& top() const {
+    drop_stale();
+    return heap_.front().entry;
+  }
+  bool contains(std::uint32_t u, std::uint32_t v) const { return current_.contains(directed(u, v)); }
   // The queued key of (u, v), or null.
   const Key* find(std::uint32_t u, std::uint32_t v) const {
-    const std::uint32_t* i = heap_.handles().index.find(directed(u, v));
-    return i ? &heap_.at(*i).key : nullptr;
+    const Current* c = current_.find(directed(u, v));
+    return c ? &c->key : nullptr;
   }
 
   // Returns true when the edge was not queued before.
   bool insert_or_update(std::uint32_t u, std::uint32_t v, const Key& key) {
-    if (const std::uint32_t* i = heap_.handles().index.find(directed(u, v))) {
-      heap_.replace(*i, Entry{key, u, v});
-      return false;
-    }
-    incoming_[v].push_back(u);
-    heap_.push(Entry{key, u, v});
-    return true;
+    const auto [c, inserted] = current_.try_emplace(directed(u, v), Current{key, 0});
+    if (inserted) incoming_[v].push_back(u);
+    c->key = key;
+    c->version = ++version_;
+    push(Versioned{Entry{key, u, v}, version_});
+    return inserted;
   }
   void erase(std::uint32_t u, std::uint32_t v) {
-    const std::uint32_t* i = heap_.handles().index.find(directed(u, v));
-    if (!i) return;
-    heap_.erase_at(*i);
+    if (!current_.erase(directed(u, v))) return;  // its heap versions are stale now
     auto& in = incoming_[v];
     for (std::size_t k = 0; k < in.size(); ++k) {
       if (in[k] == u) {
@@ -208,7 +220,7 @@ class EdgeQueue {
     }
   }
   Entry pop() {
-    const Entry e = heap_.top();
+    const Entry e = top();
     erase(e.u, e.v);
     return e;
   }
@@ -217,21 +229,45 @@ class EdgeQueue {
   std::size_t count_into(std::uint32_t v) const noexcept { return incoming_[v].size(); }
   // Every queued edge, in queue order.
   std::vector<Entry> entries() const {
-    std::vector<Entry> all = heap_.items();
+    std::vector<Entry> all;
+    all.reserve(size());
+    for (const Versioned& e : heap_)
+      if (is_current(e)) all.push_back(e.entry);
     std::sort(all.begin(), all.end());
     return all;
   }
 
  private:
+  struct Current {
+    Key key;
+    std::uint64_t version;
+  };
+  struct Versioned {
+    Entry entry;
+    std::uint64_t version;
+    // std::push_heap builds a max-heap: the greater element is the later in queue order.
+    bool operator<(const Versioned& o) const noexcept { return o.entry < entry; }
+  };
   static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
     return (static_cast<std::uint64_t>(u) << 32) | v;
   }
-  struct Handles {
-    FlatU64Map<std::uint32_t> index;  // directed edge -> heap position
-    void set(const Entry& e, std::size_t i) { index[directed(e.u, e.v)] = static_cast<std::uint32_t>(i); }
-    void remove(const Entry& e) { index.erase(directed(e.u, e.v)); }
-  };
-  IndexedHeap<Entry, Handles> heap_;
+  bool is_current(const Versioned& e) const noexcept {
+    const Current* c = current_.find(directed(e.entry.u, e.entry.v));
+    return c && c->version == e.version;
+  }
+  void push(const Versioned& e) {
+    heap_.push_back(e);
+    std::push_heap(heap_.begin(), heap_.end());
+  }
+  void drop_stale() const {
+    while (!heap_.empty() && !is_current(heap_.front())) {
+      std::pop_heap(heap_.begin(), heap_.end());
+      heap_.pop_back();
+    }
+  }
+  mutable std::vector<Versioned> heap_;  // top() drops stale versions: a cache, not state
+  FlatU64Map<Current> current_;
+  std::uint64_t version_ = 0;
   std::vector<std::vector<std::uint32_t>> incoming_;
 };
 
