@@ -1,4 +1,4 @@
-#include "core/ait_star.hpp"
+#include "core/informed_trees.hpp"
 
 #include <array>
 #include <cmath>
@@ -35,10 +35,10 @@ RggSettings rgg_settings(const AitSettings& a) {
 class AitSearch {
  public:
   AitSearch(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
-            const ImprovementCallback& on_improvement)
-      : graph_(problem, settings, rgg_settings(settings.ait), seed, on_improvement), a_(settings.ait) {}
+            const ImprovementCallback& on_improvement, RggExtension* extension)
+      : graph_(problem, settings, rgg_settings(settings.ait), seed, on_improvement, extension), a_(settings.ait) {}
 
-  PlanResult run() { return run_asymmetric_search(graph_, *this); }
+  BidirectionalGraph& graph() noexcept { return graph_; }
 
   // The steps run_asymmetric_search drives.
   void begin_batch();
@@ -231,19 +231,13 @@ void AitSearch::forward_iteration() {
 
 }  // namespace
 
-AdaptivelyInformedTrees::AdaptivelyInformedTrees(PlannerSettings settings, std::string name)
-    : settings_(std::move(settings)), name_(std::move(name)) {
-  validate_settings(settings_);
-  if (!(settings_.ait.rewire_factor > 0.0) || !std::isfinite(settings_.ait.rewire_factor))
+std::unique_ptr<Planner> make_ait_star(PlannerSettings settings, std::string name) {
+  validate_settings(settings);
+  if (!(settings.ait.rewire_factor > 0.0) || !std::isfinite(settings.ait.rewire_factor))
     throw InputError("ait.rewire_factor", "must be positive");
   // Sec. VI-A: the baselines do not use CARM.
-  if (settings_.carm.enabled) throw InputError("carm.enabled", "AIT* does not use CARM (a baseline, Sec. VI-A)");
-}
-
-PlanResult AdaptivelyInformedTrees::solve(const Problem& problem, std::uint64_t seed,
-                                          const ImprovementCallback& on_improvement) {
-  AitSearch search(problem, settings_, seed, on_improvement);
-  return search.run();
+  if (settings.carm.enabled) throw InputError("carm.enabled", "AIT* does not use CARM (a baseline, Sec. VI-A)");
+  return std::make_unique<AsymmetricPlanner<AitSearch>>(std::move(settings), std::move(name));
 }
 
 }  // namespace ritstar

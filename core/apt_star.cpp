@@ -4,8 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.hpp"
+#include "core/informed_trees.hpp"
 #include "core/neighbours.hpp"
 #include "core/planning_support.hpp"
 
@@ -67,10 +71,10 @@ bool normalise(std::vector<double>& v) noexcept {
   return true;
 }
 
-// The two APT* modules as a policy of the batch-informed skeleton; one object per run.
-class AptPolicy final : public BatchPolicy {
+// The two APT* modules as an extension of EIT*'s graph; one object per run.
+class AptExtension final : public RggExtension {
  public:
-  AptPolicy(const Problem& problem, const PlannerSettings& settings)
+  AptExtension(const Problem& problem, const PlannerSettings& settings)
       : s_(settings.apt), d_(problem.dim()), max_batch_(settings.batch_size), batch_(settings.batch_size) {
     force_.resize(static_cast<std::size_t>(d_));
     axis_.resize(static_cast<std::size_t>(d_));
@@ -91,73 +95,52 @@ class AptPolicy final : public BatchPolicy {
     return batch_;
   }
 
-  void on_invalid_sample(const double* coordinates) override {
-    invalid_.insert(invalid_.end(), coordinates, coordinates + d_);
-  }
+  void on_invalid_sample(const double* z) override { invalid_.insert(invalid_.end(), z, z + d_); }
 
-  void on_batch_ready(double radius) override {
-    (void)radius;
+  void on_batch(const BidirectionalGraph& graph) override {
     // Invalid samples are kept for the whole run (they are the collision outcomes the charges
-    // come from); the index is rebuilt once a batch, like the skeleton's.
+    // come from); their index is rebuilt once a batch, like the graph's.
     const std::size_t count = invalid_.size() / static_cast<std::size_t>(d_);
     ids_.resize(count);
     for (std::size_t i = 0; i < count; ++i) ids_[i] = static_cast<std::uint32_t>(i);
     invalid_index_.build(invalid_.data(), ids_.data(), count, d_);
-    ++batch_index_;
     charge_ = apt_charge(batch_, s_.min_batch_size, max_batch_, s_.max_charge, s_.min_charge, s_.charge_steepness);
+    r_ = graph.radius();
+    a_ = r_ * (1.0 + charge_);  // semi-major axis: the charged force stretches the ball
   }
 
-  void select_neighbours(const NeighbourView& view, std::vector<std::uint32_t>& out) override {
-    if (!s_.elliptical_neighbours || !std::isfinite(view.radius) || view.vertex == view.goal) return;
-    const double r = view.radius;
-    const double a = r * (1.0 + charge_);  // semi-major axis: the charged force stretches the ball
-    const double* z = point(view.coordinates, view.vertex);
-    // The states, the invalid samples and the radius are fixed within a batch, so a vertex's
-    // ellipsoid is too: it is fitted at the vertex's first expansion of the batch and reused
-    // (the authors cache each state's neighbours per RGG version in the same way).
-    const std::uint32_t v = view.vertex;
-    if (fitted_batch_.size() <= v) {
-      fitted_batch_.resize(v + 1u, 0u);
-      fitted_prolate_.resize(v + 1u, 0u);
-      fitted_axis_.resize(static_cast<std::size_t>(v + 1u) * d_, 0.0);
-    }
-    double* axis = fitted_axis_.data() + static_cast<std::size_t>(v) * d_;
-    if (fitted_batch_[v] != batch_index_) {
-      fitted_batch_[v] = batch_index_;
-      fitted_prolate_[v] = fit_ellipsoid(view, z, r, a) ? 1u : 0u;
-      if (fitted_prolate_[v]) std::copy(axis_.begin(), axis_.end(), axis);
-    }
-    if (!fitted_prolate_[v]) return;  // the ball stays: BIT*'s neighbours
-
-    view.candidates.radius_search(z, a, scratch_);
-    ++view.counters.neighbour_queries;
-    out.clear();
-    for (const std::uint32_t w : scratch_)
-      if (in_prolate_neighbourhood(z, point(view.coordinates, w), axis, r, a, d_)) out.push_back(w);
+  void select_neighbours(const BidirectionalGraph& graph, std::uint32_t i, std::vector<std::uint32_t>& found) override {
+    if (!s_.elliptical_neighbours || !std::isfinite(r_) || i == BidirectionalGraph::kGoal) return;
+    // One search per kind reaches the whole ellipsoid (semi-major axis a >= r); the ball and
+    // every candidate ellipsoid of the fit are subsets of it, filtered below.
+    const double* z = graph.coordinates(i);
+    graph.index().radius_search(z, a_, valid_);
+    invalid_index_.radius_search(z, a_, invalid_hits_);
+    if (!fit_ellipsoid(graph, i, z)) return;  // the ball stays: EIT*'s r-disc neighbours
+    found.clear();
+    for (const std::uint32_t w : valid_)
+      if (in_prolate_neighbourhood(z, graph.coordinates(w), axis_.data(), r_, a_, d_)) found.push_back(w);
   }
 
  private:
-  const double* point(const std::vector<double>& coordinates, std::uint32_t id) const noexcept {
-    return coordinates.data() + static_cast<std::size_t>(id) * d_;
-  }
   const double* invalid_point(std::uint32_t id) const noexcept {
     return invalid_.data() + static_cast<std::size_t>(id) * d_;
   }
 
-  // Starts from BIT*'s ball; each pass points the ellipsoid along the unit goal direction plus the
-  // unit force of the samples in the current region (forward search: the goal attracts) and
+  // Starts from the r-ball; each pass points the ellipsoid along the unit goal direction plus the
+  // unit force of the samples in the current region (the forward search's goal attracts) and
   // keeps the new region unless it holds relatively more invalid samples than the one before,
   // the authors' stopping rule. Returns true, with the axis in axis_, when an ellipsoid was kept.
-  bool fit_ellipsoid(const NeighbourView& view, const double* z, double r, double a) {
-    const double* goal = point(view.coordinates, view.goal);
-    for (int i = 0; i < d_; ++i) goal_direction_[static_cast<std::size_t>(i)] = goal[i] - z[i];
+  bool fit_ellipsoid(const BidirectionalGraph& graph, std::uint32_t i, const double* z) {
+    const double* goal = graph.coordinates(BidirectionalGraph::kGoal);
+    for (int k = 0; k < d_; ++k) goal_direction_[static_cast<std::size_t>(k)] = goal[k] - z[k];
     if (!normalise(goal_direction_)) return false;
-    Region current = evaluate(view, z, r, r, nullptr);
+    Region current = evaluate(graph, i, z, nullptr);
     bool prolate = false;
     for (int pass = 0; pass < s_.force_passes && current.has_force; ++pass) {
-      for (std::size_t i = 0; i < candidate_.size(); ++i) candidate_[i] = goal_direction_[i] + force_[i];
+      for (std::size_t k = 0; k < candidate_.size(); ++k) candidate_[k] = goal_direction_[k] + force_[k];
       if (!normalise(candidate_)) break;
-      const Region next = evaluate(view, z, r, a, candidate_.data());
+      const Region next = evaluate(graph, i, z, candidate_.data());
       if (next.ratio > current.ratio) break;
       axis_.swap(candidate_);
       current = next;
@@ -171,26 +154,30 @@ class AptPolicy final : public BatchPolicy {
     bool has_force;  // the unit force is in force_
   };
 
-  // The valid states (attractive) and invalid samples (repulsive) in the region around z -- the
-  // ball of radius r when axis is null, else the prolate ellipsoid (r, a, axis) -- and the unit
-  // Coulomb force they exert on z. Every sample carries the same charge q, so q scales the force
-  // but not its direction, and enters through the stretch a = r (1 + q).
-  Region evaluate(const NeighbourView& view, const double* z, double r, double a, const double* axis) {
-    const double reach = axis ? a : r;
-    view.states.radius_search(z, reach, valid_);
-    invalid_index_.radius_search(z, reach, invalid_hits_);
-    view.counters.neighbour_queries += 2;
+  // Whether x lies in the region around z: the open r-ball (as the radius search has it) when
+  // axis is null, else the prolate ellipsoid (r, a, axis).
+  bool in_region(const double* z, const double* x, const double* axis) const noexcept {
+    if (axis) return in_prolate_neighbourhood(z, x, axis, r_, a_, d_);
+    double squared = 0.0;
+    for (int k = 0; k < d_; ++k) squared += (z[k] - x[k]) * (z[k] - x[k]);
+    return squared < r_ * r_;
+  }
+
+  // The valid states (attractive) and invalid samples (repulsive) in the region around z and the
+  // unit Coulomb force they exert on z. Every sample carries the same charge q, so q scales the
+  // force but not its direction, and enters through the stretch a = r (1 + q).
+  Region evaluate(const BidirectionalGraph& graph, std::uint32_t i, const double* z, const double* axis) {
     std::fill(force_.begin(), force_.end(), 0.0);
     std::size_t valid = 0, invalid = 0;
     for (const std::uint32_t w : valid_) {
-      const double* x = point(view.coordinates, w);
-      if (w == view.vertex || (axis && !in_prolate_neighbourhood(z, x, axis, r, a, d_))) continue;
+      const double* x = graph.coordinates(w);
+      if (w == i || !in_region(z, x, axis)) continue;
       add_coulomb_force(z, x, 1.0, force_.data(), d_);
       ++valid;
     }
     for (const std::uint32_t w : invalid_hits_) {
       const double* x = invalid_point(w);
-      if (axis && !in_prolate_neighbourhood(z, x, axis, r, a, d_)) continue;
+      if (!in_region(z, x, axis)) continue;
       add_coulomb_force(z, x, -1.0, force_.data(), d_);
       ++invalid;
     }
@@ -206,23 +193,20 @@ class AptPolicy final : public BatchPolicy {
   double last_cost_ = std::numeric_limits<double>::infinity();
   double first_volume_ = 0.0;
   double charge_ = 0.0;
+  double r_ = std::numeric_limits<double>::infinity();
+  double a_ = std::numeric_limits<double>::infinity();
   std::vector<double> invalid_;  // invalid samples, neighbour-search coordinates, row-major
   std::vector<std::uint32_t> ids_;
   NeighbourIndex invalid_index_;
   std::vector<double> force_, axis_, candidate_, goal_direction_;
-  std::vector<std::uint32_t> valid_, invalid_hits_, scratch_;
-  std::uint32_t batch_index_ = 0;  // counts on_batch_ready calls
-  std::vector<std::uint32_t> fitted_batch_;  // per state: the batch its ellipsoid was fitted in
-  std::vector<std::uint8_t> fitted_prolate_;
-  std::vector<double> fitted_axis_;
+  std::vector<std::uint32_t> valid_, invalid_hits_;
 };
 
-PlannerSettings apt_geometry(PlannerSettings s) {
-  // APT* is a baseline: its base planner's Euclidean informed set, neighbours and heuristic,
-  // scaled by sqrt(lambda_min) (Sec. VI-A), and no CARM; the cascade and edge cost are shared.
-  s.riemannian_sampling = false;
-  s.riemannian_neighbours = false;
-  s.riemannian_heuristic = false;
+PlannerSettings apt_settings(PlannerSettings s) {
+  // APT* is a baseline on EIT*'s graph: Euclidean informed set, neighbours and heuristic scaled
+  // by sqrt(lambda_min) (Sec. VI-A), no CARM. Its neighbourhoods deform the r-disc ("elliptical
+  // r-nearest neighbours"), so the RGG is EIT*'s r-disc model, never k-nearest.
+  s.eit.use_k_nearest = false;
   s.carm.enabled = false;
   const AptSettings& a = s.apt;
   if (a.min_batch_size < 1 || a.min_batch_size > s.batch_size)
@@ -239,15 +223,12 @@ PlannerSettings apt_geometry(PlannerSettings s) {
 
 }  // namespace
 
-std::unique_ptr<BatchPolicy> make_apt_policy(const Problem& problem, const PlannerSettings& settings) {
-  return std::make_unique<AptPolicy>(problem, settings);
+std::unique_ptr<RggExtension> make_apt_extension(const Problem& problem, const PlannerSettings& settings) {
+  return std::make_unique<AptExtension>(problem, settings);
 }
 
-AptStar::AptStar(PlannerSettings settings, std::string name)
-    : planner_(apt_geometry(std::move(settings)), std::move(name), make_apt_policy) {}
-
-PlanResult AptStar::solve(const Problem& problem, std::uint64_t seed, const ImprovementCallback& on_improvement) {
-  return planner_.solve(problem, seed, on_improvement);
+std::unique_ptr<Planner> make_apt_star(PlannerSettings settings, std::string name) {
+  return make_extended_eit_star(apt_settings(std::move(settings)), std::move(name), make_apt_extension);
 }
 
 }  // namespace ritstar

@@ -1,19 +1,18 @@
 #pragma once
-// APT*, Adaptively Prolated Trees (Zhang et al., RA-L 2025, arXiv 2508.19790), on the shared
-// batch-informed skeleton (core/batch_informed_trees.cpp) through its BatchPolicy hooks. APT*
-// adds two modules to its base planner: an adaptive batch size that follows the hypervolume of
-// the informed set, and elliptical r-nearest neighbours, whose r-ball is stretched into a prolate
-// ellipsoid along the virtual Coulomb force that valid (attractive) and invalid (repulsive)
-// samples exert on the expanded vertex, with a charge that follows the batch size. Everything else
-// -- queues, pruning, edge evaluation (the cascade of Sec. VI-A), solution tracking -- is the
-// skeleton's, with the Euclidean geometry of BIT* scaled by sqrt(lambda_min).
+// APT*, Adaptively Prolated Trees (Zhang et al., RA-L 2025, arXiv 2508.19790). APT* extends
+// FDIT*/EIT*: it is EIT*'s asymmetric bidirectional search (core/eit_star.cpp) on a graph whose
+// extension (core/bidirectional_graph.hpp, RggExtension) adds the paper's two modules: an
+// adaptive batch size that follows the hypervolume of the informed set, and elliptical
+// r-nearest neighbours, whose r-ball is stretched into a prolate ellipsoid along the virtual
+// Coulomb force that valid (attractive) and invalid (repulsive) samples exert on the state, with
+// a charge that follows the batch size. Everything else -- the searches, sparse collision
+// checking, pruning, edge evaluation (the cascade of Sec. VI-A), solution tracking -- is EIT*'s,
+// with its Euclidean geometry scaled by sqrt(lambda_min). The planner itself is make_apt_star
+// (core/informed_trees.hpp); this header exposes the modules for tests.
 #include <cstdint>
 #include <memory>
-#include <string>
-#include <vector>
 
-#include "core/batch_informed_trees.hpp"
-#include "core/planner.hpp"
+#include "core/bidirectional_graph.hpp"
 #include "core/planner_settings.hpp"
 
 namespace ritstar {
@@ -41,21 +40,7 @@ bool in_prolate_neighbourhood(const double* centre, const double* x, const doubl
 // sign (source - at) / |source - at|^3 (sign +1 attracts, -1 repels); coincident points add nothing.
 void add_coulomb_force(const double* at, const double* source, double sign, double* force, int d) noexcept;
 
-// The two APT* modules as a policy of the batch-informed skeleton, one per run (exposed for tests).
-std::unique_ptr<BatchPolicy> make_apt_policy(const Problem& problem, const PlannerSettings& settings);
-
-class AptStar final : public Planner {
- public:
-  // Forces APT*'s base geometry: Euclidean informed set, neighbours and heuristic scaled by
-  // sqrt(lambda_min), and no CARM (a baseline, Sec. VI-A). Throws InputError for bad apt.* values.
-  AptStar(PlannerSettings settings, std::string name);
-  std::string name() const override { return planner_.name(); }
-  PlanResult solve(const Problem& problem, std::uint64_t seed,
-                   const ImprovementCallback& on_improvement = {}) override;
-  const PlannerSettings& settings() const noexcept { return planner_.settings(); }
-
- private:
-  BatchInformedTrees planner_;
-};
+// The two APT* modules as an extension of EIT*'s graph, one per run (exposed for tests).
+std::unique_ptr<RggExtension> make_apt_extension(const Problem& problem, const PlannerSettings& settings);
 
 }  // namespace ritstar

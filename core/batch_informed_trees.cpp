@@ -74,7 +74,7 @@ struct EdgeOrder {
 class Search {
  public:
   Search(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
-         const ImprovementCallback& on_improvement, BatchPolicy* policy)
+         const ImprovementCallback& on_improvement)
       : problem_(problem),
         s_(settings),
         d_(problem.dim()),
@@ -84,8 +84,7 @@ class Search {
         evaluator_(*problem.metric, *problem.validity, settings.motion, settings.quadrature_nodes),
         carm_(problem.dim(), settings.carm),
         tree_(problem.dim()),
-        solutions_(problem, settings.report, on_improvement),
-        policy_(policy) {}
+        solutions_(problem, settings.report, on_improvement) {}
 
   PlanResult run();
 
@@ -124,7 +123,6 @@ class Search {
   NeighbourIndex new_index_;  // this batch's samples only: all an old vertex can still connect to
   StateTree tree_;
   SolutionTracker solutions_;
-  BatchPolicy* policy_;  // null: BIT*/RIT* exactly
   Counters counters_;
   RunClock clock_;
   bool stopped_ = false;
@@ -242,7 +240,7 @@ void Search::sample_batch() {
   // Bounded effort: a space that is almost all obstacle yields a short batch, never a hang.
   std::vector<double> point(static_cast<std::size_t>(d_));
   int accepted = 0;
-  const int batch_size = policy_ ? policy_->batch_size(sampler_, c_best_) : s_.batch_size;
+  const int batch_size = s_.batch_size;
   const long max_draws = 100L * batch_size;
   for (long draw = 0; draw < max_draws && accepted < batch_size; ++draw) {
     // Sec. IV-A's whitened set approximates I_R; under a varying metric it can even exclude the
@@ -259,10 +257,6 @@ void Search::sample_batch() {
     ++counters_.collision_checks;
     if (!valid) {
       ++counters_.samples_rejected;
-      if (policy_) {
-        const VectorX wz = neighbour_whitening_ * Eigen::Map<const VectorX>(point.data(), d_);
-        policy_->on_invalid_sample(wz.data());
-      }
       continue;
     }
     add_state(point.data(), Status::kSample);
@@ -309,7 +303,6 @@ void Search::expand(std::uint32_t v) {
     ScopedTimer timer(counters_.time_neighbours_s);
     const NeighbourIndex& candidates = everything ? index_ : new_index_;
     candidates.radius_search(whitened_.data() + static_cast<std::size_t>(v) * d_, radius_, neighbours_);
-    if (policy_) policy_->select_neighbours({v, goal_id_, whitened_, candidates, index_, radius_, counters_}, neighbours_);
   }
   ++counters_.neighbour_queries;
   const double g_v = tree_.cost_to_come(v);
@@ -454,7 +447,6 @@ PlanResult Search::run() {
     sample_batch();                                        // line 3
     rebuild_neighbours();
     radius_ = current_radius();  // line 6, eq. (8)
-    if (policy_) policy_->on_batch_ready(radius_);
     process_batch();             // lines 7-15
     if (stopped_) break;
     if (s_.carm.enabled && batch_ % static_cast<std::uint32_t>(s_.carm.update_every) == 0 && carm_.recorded() > 0 &&
@@ -470,15 +462,14 @@ PlanResult Search::run() {
 
 }  // namespace
 
-BatchInformedTrees::BatchInformedTrees(PlannerSettings settings, std::string name, BatchPolicyFactory policy)
-    : settings_(std::move(settings)), name_(std::move(name)), policy_(std::move(policy)) {
+BatchInformedTrees::BatchInformedTrees(PlannerSettings settings, std::string name)
+    : settings_(std::move(settings)), name_(std::move(name)) {
   validate_settings(settings_);
 }
 
 PlanResult BatchInformedTrees::solve(const Problem& problem, std::uint64_t seed,
                                      const ImprovementCallback& on_improvement) {
-  const std::unique_ptr<BatchPolicy> policy = policy_ ? policy_(problem, settings_) : nullptr;
-  Search search(problem, settings_, seed, on_improvement, policy.get());
+  Search search(problem, settings_, seed, on_improvement);
   return search.run();
 }
 

@@ -15,10 +15,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 BidirectionalGraph::BidirectionalGraph(const Problem& problem, const PlannerSettings& settings,
                                        const RggSettings& rgg, std::uint64_t seed,
-                                       const ImprovementCallback& on_improvement)
+                                       const ImprovementCallback& on_improvement, RggExtension* extension)
     : problem_(problem),
       s_(settings),
       rgg_(rgg),
+      extension_(extension),
       d_(problem.dim()),
       rng_(seed, StreamId::kPlannerSampling),
       sampler_(problem.bounds, problem.start, problem.goal),
@@ -82,8 +83,9 @@ void BidirectionalGraph::sample_batch() {
   // addSamples draws until B are valid. Bounded effort: an almost-full space gives a short batch.
   std::vector<double> point(static_cast<std::size_t>(d_));
   int accepted = 0;
-  const long max_draws = 100L * s_.batch_size;
-  for (long draw = 0; draw < max_draws && accepted < s_.batch_size; ++draw) {
+  const int batch = extension_ ? extension_->batch_size(sampler_, c_best_) : s_.batch_size;
+  const long max_draws = 100L * batch;
+  for (long draw = 0; draw < max_draws && accepted < batch; ++draw) {
     if (!sampler_.sample(rng_, c_best_, point.data(), 1000)) continue;
     bool ok;
     {
@@ -93,6 +95,10 @@ void BidirectionalGraph::sample_batch() {
     ++counters_.collision_checks;
     if (!ok) {
       ++counters_.samples_rejected;
+      if (extension_) {
+        const VectorX z = geometry_.matrix * Eigen::Map<const VectorX>(point.data(), d_);
+        extension_->on_invalid_sample(z.data());
+      }
       continue;
     }
     add_state(point.data(), StateStatus::kSample);
@@ -181,6 +187,8 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
     fresh_index.build(fresh_points.data(), fresh.data(), fresh.size(), d_);
   }
   index_.build(points.data(), ids.data(), ids.size(), d_);
+  const bool extended = extension_ && !connect_all && !rgg_.use_k_nearest;
+  if (extended) extension_->on_batch(*this);
   knn_.resize(size());
   std::vector<std::uint32_t> found;
   std::vector<std::pair<double, std::uint32_t>> merged;
@@ -215,12 +223,14 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
       for (const auto& [dist, j] : own) found.push_back(j);
     } else {
       index_.radius_search(query, radius, found);
+      if (extended) extension_->select_neighbours(*this, i, found);
     }
     ++counters_.neighbour_queries;
     auto& mine = own_sorted[i];
     for (const std::uint32_t j : found)
       if (j != i) mine.push_back(j);
     std::sort(mine.begin(), mine.end());
+    mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
     // Symmetric closure: the reverse searches need predecessors and successors to agree. States
     // are visited in increasing id, so every reverse list is built sorted.
     for (const std::uint32_t j : mine) reverse[j].push_back(i);

@@ -12,6 +12,9 @@
 // through the shared EdgeEvaluator (cascade, exact GL-n, collision).
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
 #include <algorithm>
 #include <utility>
 #include <vector>
@@ -20,6 +23,7 @@
 #include "core/flat_hash.hpp"
 #include "core/metric_cache.hpp"
 #include "core/neighbours.hpp"
+#include "core/planner.hpp"
 #include "core/planner_settings.hpp"
 #include "core/planning_support.hpp"
 #include "core/rng.hpp"
@@ -42,6 +46,29 @@ struct RggSettings {
   bool prune_at_equality = true;
 };
 
+class BidirectionalGraph;
+
+// What a planner built on EIT*'s graph may change (APT*, Zhang et al. RA-L 2025, extends
+// FDIT*/EIT*: core/apt_star.cpp). Without an extension the graph is AIT*'s/EIT*'s unchanged.
+// One object serves one run.
+class RggExtension {
+ public:
+  virtual ~RggExtension() = default;
+  // Valid samples to draw for the coming batch; c_best is the internal best cost (infinite
+  // before a solution), measured by `sampler`'s informed set.
+  virtual int batch_size(const InformedSampler& sampler, double c_best) = 0;
+  // A drawn state that failed the validity check, in the neighbour-search coordinates.
+  virtual void on_invalid_sample(const double* z) = 0;
+  // The batch's states are indexed (graph.index()) and its r-disc radius is graph.radius();
+  // every state's neighbours are selected next.
+  virtual void on_batch(const BidirectionalGraph& graph) = 0;
+  // `found` holds state i's r-disc neighbours from graph.index() (by distance, then id, i
+  // itself included); the extension may replace them with other live states. The graph then
+  // takes the symmetric closure.
+  virtual void select_neighbours(const BidirectionalGraph& graph, std::uint32_t i, std::vector<std::uint32_t>& found) = 0;
+};
+using RggExtensionFactory = std::function<std::unique_ptr<RggExtension>(const Problem&, const PlannerSettings&)>;
+
 enum class ForwardOutcome { kValid, kInvalid, kRejected };
 struct ForwardEdge {
   ForwardOutcome outcome = ForwardOutcome::kRejected;
@@ -53,13 +80,21 @@ class BidirectionalGraph {
   static constexpr std::uint32_t kStart = 0;
   static constexpr std::uint32_t kGoal = 1;
 
+  // `extension` (optional, not owned) must outlive the graph.
   BidirectionalGraph(const Problem& problem, const PlannerSettings& settings, const RggSettings& rgg,
-                     std::uint64_t seed, const ImprovementCallback& on_improvement);
+                     std::uint64_t seed, const ImprovementCallback& on_improvement,
+                     RggExtension* extension = nullptr);
 
   // --- The graph.
   std::uint32_t size() const noexcept { return tree_.size(); }
   bool live(std::uint32_t i) const noexcept { return tree_.status(i) != StateStatus::kDead; }
   const double* state(std::uint32_t i) const noexcept { return tree_.state(i); }
+  // The neighbour-search coordinates H x of state i (c_hat is their Euclidean distance).
+  const double* coordinates(std::uint32_t i) const noexcept { return z_.data() + static_cast<std::size_t>(i) * d_; }
+  // The current batch's index of the live states and its r-disc radius (infinite for the
+  // k-nearest model and the complete first graph).
+  const NeighbourIndex& index() const noexcept { return index_; }
+  double radius() const noexcept { return radius_; }
   // The admissible edge-cost heuristic sqrt(lambda_min) ||a - b|| (Remark 1, Euclidean form).
   double c_hat(std::uint32_t a, std::uint32_t b) const noexcept;
   double h_start(std::uint32_t i) const noexcept { return to_start_[i]; }  // c_hat(start, i)
@@ -106,6 +141,7 @@ class BidirectionalGraph {
   const Problem& problem() const noexcept { return problem_; }
   const PlannerSettings& settings() const noexcept { return s_; }
   Counters& counters() noexcept { return counters_; }
+  const Counters& counters() const noexcept { return counters_; }
   bool time_up();
   PlanResult finish();
 
@@ -119,6 +155,7 @@ class BidirectionalGraph {
   const Problem& problem_;
   const PlannerSettings& s_;
   RggSettings rgg_;
+  RggExtension* extension_;
   const int d_;
   RandomStream rng_;
   InformedSampler sampler_;
@@ -293,5 +330,33 @@ PlanResult run_asymmetric_search(BidirectionalGraph& graph, Search& search) {
   }
   return graph.finish();
 }
+
+// The Planner of AIT*, EIT* and APT*: one Search per solve, driven by run_asymmetric_search.
+// The search classes stay private to their .cpp files, which expose factories
+// (core/informed_trees.hpp). A Search is constructed from (problem, settings, seed, callback,
+// extension) and offers graph() and the five steps.
+template <class Search>
+class AsymmetricPlanner final : public Planner {
+ public:
+  AsymmetricPlanner(PlannerSettings settings, std::string name, RggExtensionFactory extension = {})
+      : settings_(std::move(settings)), name_(std::move(name)), extension_(std::move(extension)) {}
+  std::string name() const override { return name_; }
+  PlanResult solve(const Problem& problem, std::uint64_t seed,
+                   const ImprovementCallback& on_improvement = {}) override {
+    const std::unique_ptr<RggExtension> extension = extension_ ? extension_(problem, settings_) : nullptr;
+    Search search(problem, settings_, seed, on_improvement, extension.get());
+    return run_asymmetric_search(search.graph(), search);
+  }
+
+ private:
+  PlannerSettings settings_;
+  std::string name_;
+  RggExtensionFactory extension_;
+};
+
+// EIT* whose graph carries `extension` (core/eit_star.cpp): the base APT* builds on. Throws
+// InputError for settings EIT* cannot use.
+std::unique_ptr<Planner> make_extended_eit_star(PlannerSettings settings, std::string name,
+                                                RggExtensionFactory extension);
 
 }  // namespace ritstar

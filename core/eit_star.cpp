@@ -1,4 +1,4 @@
-#include "core/eit_star.hpp"
+#include "core/informed_trees.hpp"
 
 #include <algorithm>
 #include <array>
@@ -38,10 +38,10 @@ RggSettings rgg_settings(const EitSettings& e) {
 class EitSearch {
  public:
   EitSearch(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
-            const ImprovementCallback& on_improvement)
-      : graph_(problem, settings, rgg_settings(settings.eit), seed, on_improvement), e_(settings.eit) {}
+            const ImprovementCallback& on_improvement, RggExtension* extension)
+      : graph_(problem, settings, rgg_settings(settings.eit), seed, on_improvement, extension), e_(settings.eit) {}
 
-  PlanResult run() { return run_asymmetric_search(graph_, *this); }
+  BidirectionalGraph& graph() noexcept { return graph_; }
 
   // The steps run_asymmetric_search drives.
   void begin_batch();
@@ -352,20 +352,19 @@ void EitSearch::begin_batch() {
 
 }  // namespace
 
-EffortInformedTrees::EffortInformedTrees(PlannerSettings settings, std::string name)
-    : settings_(std::move(settings)), name_(std::move(name)) {
-  validate_settings(settings_);
-  if (!(settings_.eit.rewire_factor > 0.0) || !std::isfinite(settings_.eit.rewire_factor))
+std::unique_ptr<Planner> make_extended_eit_star(PlannerSettings settings, std::string name,
+                                                RggExtensionFactory extension) {
+  validate_settings(settings);
+  if (!(settings.eit.rewire_factor > 0.0) || !std::isfinite(settings.eit.rewire_factor))
     throw InputError("eit.rewire_factor", "must be positive");
-  if (settings_.eit.initial_sparse_checks < 1) throw InputError("eit.initial_sparse_checks", "must be at least 1");
+  if (settings.eit.initial_sparse_checks < 1) throw InputError("eit.initial_sparse_checks", "must be at least 1");
   // Sec. VI-A: the baselines do not use CARM.
-  if (settings_.carm.enabled) throw InputError("carm.enabled", "EIT* does not use CARM (a baseline, Sec. VI-A)");
+  if (settings.carm.enabled) throw InputError("carm.enabled", "EIT* does not use CARM (a baseline, Sec. VI-A)");
+  return std::make_unique<AsymmetricPlanner<EitSearch>>(std::move(settings), std::move(name), std::move(extension));
 }
 
-PlanResult EffortInformedTrees::solve(const Problem& problem, std::uint64_t seed,
-                                      const ImprovementCallback& on_improvement) {
-  EitSearch search(problem, settings_, seed, on_improvement);
-  return search.run();
+std::unique_ptr<Planner> make_eit_star(PlannerSettings settings, std::string name) {
+  return make_extended_eit_star(std::move(settings), std::move(name), {});
 }
 
 }  // namespace ritstar

@@ -7,11 +7,10 @@
 
 #include "experiments/ompl_bridge.hpp"
 
-#include "core/ait_star.hpp"
-#include "core/apt_star.hpp"
-#include "core/eit_star.hpp"
+#include "core/batch_informed_trees.hpp"
 #include "core/error.hpp"
 #include "core/informed_rrt_star.hpp"
+#include "core/informed_trees.hpp"
 
 namespace ritstar {
 namespace {
@@ -159,11 +158,11 @@ const std::vector<SettingEntry>& entries() {
       only(boolean("eit.use_k_nearest", "k-nearest RGG, k = ceil(f (e + e/d) log n); false: r-disc (OMPL use_k_nearest)",
                    RITSTAR_FIELD(eit.use_k_nearest)), {PlannerFamily::kEit}),
       only(number("eit.rewire_factor", "f (eta) of the RGG's k or radius (OMPL rewire_factor)", RITSTAR_FIELD(eit.rewire_factor)),
-           {PlannerFamily::kEit}),
+           {PlannerFamily::kEit, PlannerFamily::kApt}),
       only(boolean("eit.use_graph_pruning", "prune states outside the informed set (OMPL use_graph_pruning)",
-                   RITSTAR_FIELD(eit.use_graph_pruning)), {PlannerFamily::kEit}),
+                   RITSTAR_FIELD(eit.use_graph_pruning)), {PlannerFamily::kEit, PlannerFamily::kApt}),
       only(integer("eit.initial_sparse_checks", "sparse collision checks per reverse edge at level 0, n <- 2n + 1 (OMPL)",
-                   RITSTAR_FIELD(eit.initial_sparse_checks)), {PlannerFamily::kEit}),
+                   RITSTAR_FIELD(eit.initial_sparse_checks)), {PlannerFamily::kEit, PlannerFamily::kApt}),
       // APT* (core/apt_star.cpp); defaults are the authors' (APTstar, aptstar/*).
       only(boolean("apt.adaptive_batch_size", "batch size from the informed set's hypervolume, in [m_min, B]",
                    RITSTAR_FIELD(apt.adaptive_batch_size)), {PlannerFamily::kApt}),
@@ -216,13 +215,6 @@ const std::vector<PlannerSpec>& planner_specs() {
     bit.carm.enabled = false;
     list.push_back({"bit", "BIT*: batch informed trees (Gammell et al. 2020), Euclidean geometry scaled by sqrt(lambda_min)",
                     kBatch, bit});
-    // APT* (Zhang et al., RA-L 2025) on the batch-informed skeleton: BIT*'s Euclidean geometry
-    // scaled by sqrt(lambda_min), the radius factor eta = 1.001 of the authors' RGG, no CARM, plus
-    // the adaptive batch size and elliptical r-nearest neighbours (core/apt_star.cpp).
-    PlannerSettings apt = bit;
-    apt.radius_factor = 1.001;
-    list.push_back({"apt", "APT*: adaptively prolated trees (Zhang et al. 2025), adaptive batches, elliptical neighbours",
-                    PlannerFamily::kApt, apt});
     // The ablation variants of Table V: the same planner with one setting changed.
     PlannerSettings euclidean_sampling;
     euclidean_sampling.riemannian_sampling = false;
@@ -253,6 +245,14 @@ const std::vector<PlannerSpec>& planner_specs() {
     eit.carm.enabled = false;
     list.push_back({"eit", "EIT*: effort informed trees (Strub & Gammell 2022), sparse checks and effort ordering",
                     PlannerFamily::kEit, eit});
+    // APT* (Zhang et al., RA-L 2025) extends FDIT*/EIT*: EIT*'s search with its defaults (the
+    // r-disc RGG with eta = 1.001, which the elliptical r-nearest neighbours deform), plus the
+    // adaptive batch size and the Coulomb-deformed neighbourhoods (core/apt_star.cpp); no CARM.
+    PlannerSettings apt;
+    apt.carm.enabled = false;
+    apt.eit.use_k_nearest = false;
+    list.push_back({"apt", "APT*: adaptively prolated trees (Zhang et al. 2025), EIT* with adaptive batches and "
+                    "Coulomb-deformed elliptical neighbours", PlannerFamily::kApt, apt});
 #ifdef RITSTAR_HAVE_OMPL
     // OMPL's own planners on our checker and objective, for validation (experiments/ompl_bridge.hpp).
     for (const auto& ompl : ompl_planners())
@@ -339,11 +339,11 @@ PlannerSettings resolve_settings(const PlannerSpec& planner, const Environment& 
 std::unique_ptr<Planner> make_planner(const PlannerSpec& planner, const PlannerSettings& settings) {
   switch (planner.family) {
     case PlannerFamily::kAit:
-      return std::make_unique<AdaptivelyInformedTrees>(settings, planner.name);
+      return make_ait_star(settings, planner.name);
     case PlannerFamily::kApt:
-      return std::make_unique<AptStar>(settings, planner.name);
+      return make_apt_star(settings, planner.name);
     case PlannerFamily::kEit:
-      return std::make_unique<EffortInformedTrees>(settings, planner.name);
+      return make_eit_star(settings, planner.name);
     case PlannerFamily::kBatchInformed:
       return std::make_unique<BatchInformedTrees>(settings, planner.name);
     case PlannerFamily::kInformedRrt:

@@ -8,10 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/ait_star.hpp"
 #include "core/bidirectional_graph.hpp"
-#include "core/eit_star.hpp"
 #include "core/error.hpp"
+#include "core/informed_trees.hpp"
 #include "experiments/environment.hpp"
 #include "experiments/planners.hpp"
 
@@ -226,16 +225,16 @@ TEST(AitEit, PublishedDefaultsAndValidation) {
 
   PlannerSettings bad = ait.defaults;
   bad.ait.rewire_factor = 0.0;
-  EXPECT_THROW(AdaptivelyInformedTrees(bad, "ait"), InputError);
+  EXPECT_THROW(make_ait_star(bad, "ait"), InputError);
   bad = ait.defaults;
   bad.carm.enabled = true;
-  EXPECT_THROW(AdaptivelyInformedTrees(bad, "ait"), InputError);
+  EXPECT_THROW(make_ait_star(bad, "ait"), InputError);
   PlannerSettings bad_eit = eit.defaults;
   bad_eit.eit.initial_sparse_checks = 0;
-  EXPECT_THROW(EffortInformedTrees(bad_eit, "eit"), InputError);
+  EXPECT_THROW(make_eit_star(bad_eit, "eit"), InputError);
   bad_eit = eit.defaults;
   bad_eit.batch_size = 0;
-  EXPECT_THROW(EffortInformedTrees(bad_eit, "eit"), InputError);
+  EXPECT_THROW(make_eit_star(bad_eit, "eit"), InputError);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // APT* (Zhang et al., RA-L 2025): its two modules on their own -- the adaptive batch size, the
 // charge schedule, the prolate neighbourhood and the Coulomb force -- the neighbour selection of
-// the policy on a hand-placed sample set, and the planner against its base (BIT*'s skeleton).
+// the extension on EIT*'s graph among obstacles, and the planner against its base (EIT*).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "core/apt_star.hpp"
+#include "core/bidirectional_graph.hpp"
 #include "core/error.hpp"
-#include "core/neighbours.hpp"
 #include "experiments/planners.hpp"
 #include "geometry/embree_scene.hpp"
 #include "geometry/metrics.hpp"
@@ -104,69 +104,65 @@ std::unique_ptr<Scene> square(double sx, double sy, double gx, double gy, const 
   return s;
 }
 
-TEST(AptPolicy, ChargeFollowsTheBatchAndTheEllipsoidFollowsTheForce) {
+TEST(AptExtension, BatchSizeFollowsTheInformedVolume) {
   auto scene = square(0.1, 0.5, 0.9, 0.5, {});
   PlannerSettings settings;
-  auto policy = make_apt_policy(scene->problem, settings);
+  auto extension = make_apt_extension(scene->problem, settings);
   InformedSampler sampler(scene->problem.bounds, scene->problem.start, scene->problem.goal);
-  EXPECT_EQ(policy->batch_size(sampler, std::numeric_limits<double>::infinity()), 100);
-  EXPECT_EQ(policy->batch_size(sampler, 2.0), 99);  // the first solution: rho = 1
-  const int late = policy->batch_size(sampler, 0.8001);
+  EXPECT_EQ(extension->batch_size(sampler, std::numeric_limits<double>::infinity()), 100);
+  EXPECT_EQ(extension->batch_size(sampler, 2.0), 99);  // the first solution: rho = 1
+  const int late = extension->batch_size(sampler, 0.8001);
   EXPECT_LT(late, 10);  // the informed set has all but vanished
   EXPECT_GE(late, 1);
-
-  // States: 0 the vertex at the origin, 1 the goal far along +x, then valid states below the
-  // x-axis that pull the ellipsoid down, and invalid samples above it that push it down too.
-  const double r = 0.1;
-  std::vector<double> z = {0.0, 0.0, 5.0, 0.0};
-  const auto add = [&](double x, double y) {
-    z.push_back(x);
-    z.push_back(y);
-    return static_cast<std::uint32_t>(z.size() / 2 - 1);
-  };
-  for (int i = 0; i < 4; ++i) add(0.03 + 0.01 * i, -0.06);
-  const std::uint32_t down = add(0.2 * std::cos(-0.5), 0.2 * std::sin(-0.5));  // 2r along -28.6 degrees
-  const std::uint32_t up = add(0.2 * std::cos(0.5), 0.2 * std::sin(0.5));      // 2r along +28.6 degrees
-  const std::uint32_t near = add(0.05, 0.0);
-  const double invalid[2][2] = {{0.02, 0.07}, {0.05, 0.06}};
-  for (const auto& p : invalid) policy->on_invalid_sample(p);
-  policy->on_batch_ready(r);
-
-  std::vector<std::uint32_t> ids(z.size() / 2);
-  for (std::uint32_t i = 0; i < ids.size(); ++i) ids[i] = i;
-  NeighbourIndex all;
-  all.build(z.data(), ids.data(), ids.size(), 2);
-  Counters counters;
-  std::vector<std::uint32_t> out;
-  all.radius_search(z.data(), r, out);
-  EXPECT_EQ(std::count(out.begin(), out.end(), down), 0);  // the ball does not reach 2r
-  policy->select_neighbours({0, 1, z, all, all, r, counters}, out);
-  EXPECT_EQ(std::count(out.begin(), out.end(), down), 1) << "the ellipsoid reaches along the force";
-  EXPECT_EQ(std::count(out.begin(), out.end(), up), 0) << "the invalid samples push the axis away";
-  EXPECT_EQ(std::count(out.begin(), out.end(), near), 1);
-  EXPECT_EQ(std::count(out.begin(), out.end(), 0u), 1);  // the skeleton skips the vertex itself
-  EXPECT_GT(counters.neighbour_queries, 0u);
-  // Ordered by distance, as the skeleton's radius search.
-  for (std::size_t i = 1; i < out.size(); ++i) {
-    const auto d = [&](std::uint32_t w) { return std::hypot(z[2 * w], z[2 * w + 1]); };
-    EXPECT_LE(d(out[i - 1]), d(out[i]));
-  }
 }
 
-TEST(AptPolicy, EllipticalNeighboursOffKeepsTheBall) {
-  auto scene = square(0.1, 0.5, 0.9, 0.5, {});
-  PlannerSettings settings;
+// The extension on EIT*'s graph among obstacles: every state keeps its r-ball (the prolate
+// ellipsoid with semi-axes (r (1 + q), r, ..., r) contains it), some reach beyond it along the
+// force, and the graph stays symmetric.
+TEST(AptExtension, EllipsoidsContainTheBallAndReachFurther) {
+  auto scene = square(0.1, 0.5, 0.9, 0.5, {{0.30, 0.15, 0.40, 0.85}, {0.60, 0.00, 0.70, 0.45}});
+  PlannerSettings settings = find_planner("apt").defaults;
+  auto extension = make_apt_extension(scene->problem, settings);
+  RggSettings rgg;
+  rgg.use_k_nearest = false;
+  rgg.rewire_factor = settings.eit.rewire_factor;
+  BidirectionalGraph graph(scene->problem, settings, rgg, 9, {}, extension.get());
+  graph.add_batch();
+  graph.add_batch();
+  ASSERT_GT(graph.counters().samples_rejected, 0u);  // invalid samples charge the force
+  ASSERT_TRUE(std::isfinite(graph.radius()));
+  std::size_t beyond = 0;
+  std::vector<std::uint32_t> ball;
+  for (std::uint32_t i = 0; i < graph.size(); ++i) {
+    const auto& list = graph.neighbours(i);
+    graph.index().radius_search(graph.coordinates(i), graph.radius(), ball);
+    for (const std::uint32_t j : ball) {
+      if (j != i) {
+        EXPECT_TRUE(std::binary_search(list.begin(), list.end(), j)) << i << " " << j;
+      }
+    }
+    for (const std::uint32_t j : list) {
+      EXPECT_NE(j, i);
+      const auto& back = graph.neighbours(j);
+      EXPECT_TRUE(std::binary_search(back.begin(), back.end(), i)) << i << " " << j;
+      if (std::find(ball.begin(), ball.end(), j) == ball.end()) ++beyond;
+    }
+  }
+  EXPECT_GT(beyond, 0u) << "the ellipsoids reach beyond the ball";
+
+  // Without the elliptical module the neighbourhoods are EIT*'s r-disc exactly.
   settings.apt.elliptical_neighbours = false;
-  auto policy = make_apt_policy(scene->problem, settings);
-  std::vector<double> z = {0.0, 0.0, 5.0, 0.0, 0.05, 0.0, 0.15, 0.0};
-  const std::uint32_t ids[4] = {0, 1, 2, 3};
-  NeighbourIndex all;
-  all.build(z.data(), ids, 4, 2);
-  policy->on_batch_ready(0.1);
-  Counters counters;
-  std::vector<std::uint32_t> out = {0, 2};
-  policy->select_neighbours({0, 1, z, all, all, 0.1, counters}, out);
-  EXPECT_EQ(out, (std::vector<std::uint32_t>{0, 2}));
+  auto plain = make_apt_extension(scene->problem, settings);
+  BidirectionalGraph disc(scene->problem, settings, rgg, 9, {}, plain.get());
+  disc.add_batch();
+  disc.add_batch();
+  for (std::uint32_t i = 0; i < disc.size(); ++i) {
+    disc.index().radius_search(disc.coordinates(i), disc.radius(), ball);
+    ball.erase(std::remove(ball.begin(), ball.end(), i), ball.end());
+    std::sort(ball.begin(), ball.end());
+    // The symmetric closure of a symmetric relation is the relation itself.
+    EXPECT_EQ(disc.neighbours(i), ball) << i;
+  }
 }
 
 PlanResult run(const std::string& name, const Problem& problem, std::uint64_t seed, int batches,
@@ -182,35 +178,51 @@ TEST(AptStar, IsRegisteredWithItsPublishedDefaults) {
   const PlannerSpec& spec = find_planner("apt");
   EXPECT_EQ(spec.family, PlannerFamily::kApt);
   EXPECT_EQ(make_planner(spec, spec.defaults)->name(), "apt");
-  EXPECT_DOUBLE_EQ(spec.defaults.radius_factor, 1.001);  // eta of the authors' RGG
+  // EIT*'s defaults, with the r-disc RGG the elliptical neighbours deform (eta = 1.001).
+  EXPECT_DOUBLE_EQ(spec.defaults.eit.rewire_factor, 1.001);
+  EXPECT_FALSE(spec.defaults.eit.use_k_nearest);
+  EXPECT_EQ(spec.defaults.eit.initial_sparse_checks, 1);
+  EXPECT_DOUBLE_EQ(spec.defaults.radius_factor, 1.0);
   EXPECT_EQ(spec.defaults.batch_size, 100);
   EXPECT_EQ(spec.defaults.apt.min_batch_size, 1);
   EXPECT_DOUBLE_EQ(spec.defaults.apt.max_charge, 1.9);
   EXPECT_DOUBLE_EQ(spec.defaults.apt.min_charge, 0.1);
   EXPECT_FALSE(spec.defaults.carm.enabled);
+  // `ritstar list` shows APT*'s own settings and the EIT* ones it inherits.
+  bool apt_listed = false, eit_listed = false;
+  for (const auto& d : setting_descriptions(PlannerFamily::kApt)) {
+    apt_listed = apt_listed || d.key == "apt.max_charge";
+    eit_listed = eit_listed || d.key == "eit.initial_sparse_checks";
+    EXPECT_NE(d.key, "eit.use_k_nearest");
+  }
+  EXPECT_TRUE(apt_listed);
+  EXPECT_TRUE(eit_listed);
   PlannerSettings bad = spec.defaults;
   bad.apt.min_batch_size = 0;
   EXPECT_THROW(make_planner(spec, bad), InputError);
   bad = spec.defaults;
   bad.apt.min_charge = 2.0;
   EXPECT_THROW(make_planner(spec, bad), InputError);
+  bad = spec.defaults;
+  bad.eit.initial_sparse_checks = 0;
+  EXPECT_THROW(make_planner(spec, bad), InputError);
 }
 
 TEST(AptStar, WithBothModulesOffItIsItsBaseBitIdentically) {
-  // The hooks are inert without the modules: APT* with neither module is BIT* with APT*'s radius.
+  // The hooks are inert without the modules: APT* with neither module is EIT* on the r-disc RGG.
   auto scene = square(0.1, 0.5, 0.9, 0.5, {{0.30, 0.15, 0.40, 0.85}, {0.60, 0.00, 0.70, 0.45}});
   const PlanResult apt = run("apt", scene->problem, 7, 25, [](PlannerSettings& s) {
     s.apt.adaptive_batch_size = false;
     s.apt.elliptical_neighbours = false;
   });
-  const PlanResult bit = run("bit", scene->problem, 7, 25, [](PlannerSettings& s) { s.radius_factor = 1.001; });
+  const PlanResult eit = run("eit", scene->problem, 7, 25, [](PlannerSettings& s) { s.eit.use_k_nearest = false; });
   ASSERT_TRUE(apt.success);
-  EXPECT_EQ(apt.final_cost, bit.final_cost);
-  EXPECT_EQ(apt.path.waypoints, bit.path.waypoints);
-  EXPECT_EQ(apt.counters.edges_considered, bit.counters.edges_considered);
-  EXPECT_EQ(apt.counters.samples, bit.counters.samples);
+  EXPECT_EQ(apt.final_cost, eit.final_cost);
+  EXPECT_EQ(apt.path.waypoints, eit.path.waypoints);
+  EXPECT_EQ(apt.counters.edges_considered, eit.counters.edges_considered);
+  EXPECT_EQ(apt.counters.collision_checks, eit.counters.collision_checks);
+  EXPECT_EQ(apt.counters.samples, eit.counters.samples);
 }
-
 TEST(AptStar, AdaptiveBatchesShrinkAfterTheFirstSolution) {
   auto scene = square(0.1, 0.5, 0.9, 0.5, {{0.30, 0.15, 0.40, 0.85}, {0.60, 0.00, 0.70, 0.45}});
   const int batches = 40;
@@ -230,8 +242,6 @@ TEST(AptStar, EllipticalNeighboursChangeTheSearchAndStayCorrect) {
   ASSERT_TRUE(prolate.success);
   EXPECT_TRUE(prolate.path_valid_exact);
   EXPECT_NE(ball.counters.edges_considered, prolate.counters.edges_considered);
-  // The ellipsoid contains the ball, so expansions see at least as many neighbours.
-  EXPECT_GT(prolate.counters.neighbour_queries, ball.counters.neighbour_queries);
 }
 
 }  // namespace
