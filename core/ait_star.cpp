@@ -12,53 +12,36 @@
 namespace ritstar {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::uint32_t kStart = BidirectionalGraph::kStart;
-constexpr std::uint32_t kGoal = BidirectionalGraph::kGoal;
-
 // AIT*'s forward edge key (ICRA 2020 Sec. IV-B; OMPL AITstar::computeSortKey):
 // [g(u) + c_hat(u, v) + h(v), c_hat(u, v) + h(v), g(u)], compared lexicographically.
 using ForwardKey = std::array<double, 3>;
 // The LPA* key (Koenig et al. 2004): [min(g, rhs) + c_hat(x, x_s), min(g, rhs)].
 using ReverseKey = std::array<double, 2>;
 
-RggSettings rgg_settings(const AitSettings& a) {
-  RggSettings rgg;
-  rgg.use_k_nearest = a.use_k_nearest;
-  rgg.rewire_factor = a.rewire_factor;
-  rgg.prune = a.use_graph_pruning;
-  rgg.rrt_star_radius = true;     // OMPL aitstar::ImplicitGraph::computeConnectionRadius
-  rgg.prune_at_equality = true;   // ImplicitGraph::canPossiblyImproveSolution (strictly better)
-  return rgg;
-}
-
-class AitSearch {
+class AitSearch final : public AsymmetricSearch {
  public:
-  AitSearch(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
-            const ImprovementCallback& on_improvement, RggExtension* extension)
-      : graph_(problem, settings, rgg_settings(settings.ait), seed, on_improvement, extension), a_(settings.ait) {}
-
-  BidirectionalGraph& graph() noexcept { return graph_; }
-
-  // The steps run_asymmetric_search drives.
-  void begin_batch();
-  bool continue_reverse() const;
-  void reverse_iteration();
-  bool continue_forward() const;
-  void forward_iteration();
+  explicit AitSearch(const SearchRun& run)
+      : AsymmetricSearch(run, RggSettings::from(run.settings.ait, RggFlavour::kAit)), a_(run.settings.ait) {}
 
  private:
-  // The reverse search's cost-to-go estimate of x, its LPA* key and consistency.
+  // A new batch restarts LPA* (the graph changed) and the forward queue from the start.
+  void begin_batch() override;
+
+  // The reverse search: its cost-to-go estimate of x, its LPA* key and consistency.
+  bool continue_reverse() const override;
+  void reverse_iteration() override;
   double h(std::uint32_t x) const noexcept { return std::min(rg_[x], rhs_[x]); }
   bool consistent(std::uint32_t x) const noexcept { return rg_[x] == rhs_[x]; }
   ReverseKey reverse_key(std::uint32_t x) const noexcept { return {h(x) + graph_.h_start(x), h(x)}; }
-
   void requeue(std::uint32_t x, double old_h);
   void recompute(std::uint32_t x);
+
+  // The forward search, ordered by the reverse search's estimates.
+  bool continue_forward() const override;
+  void forward_iteration() override;
   ForwardKey forward_key(std::uint32_t u, std::uint32_t v) const noexcept;
   void insert_outgoing(std::uint32_t u);
 
-  BidirectionalGraph graph_;
   const AitSettings& a_;
   // LPA* over the RGG with edge costs c_hat, rooted at the goal, restarted with every batch (the
   // graph changed) and repaired within a batch.

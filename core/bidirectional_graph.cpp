@@ -296,4 +296,22 @@ PlanResult BidirectionalGraph::finish() {
   return result;
 }
 
+PlanResult AsymmetricSearch::run() {
+  begin_batch();
+  const auto max_batches = static_cast<std::uint64_t>(graph_.settings().max_batches);
+  for (std::uint64_t iteration = 0;; ++iteration) {
+    if ((iteration & 63u) == 0 && graph_.time_up()) break;
+    if (continue_reverse()) {
+      reverse_iteration();
+    } else if (continue_forward()) {
+      forward_iteration();
+    } else {
+      if (graph_.counters().batches >= max_batches || graph_.time_up()) break;
+      graph_.add_batch();
+      begin_batch();
+    }
+  }
+  return graph_.finish();
+}
+
 }  // namespace ritstar

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <algorithm>
@@ -34,6 +35,7 @@ namespace ritstar {
 
 // How the RGG connects and prunes its states (OMPL aitstar::ImplicitGraph and
 // eitstar::RandomGeometricGraph).
+enum class RggFlavour { kAit, kEit };
 struct RggSettings {
   bool use_k_nearest = true;  // k = ceil(f (e + e/d) log n); false: the r-disc model
   double rewire_factor = 1.0;
@@ -43,7 +45,14 @@ struct RggSettings {
   bool rrt_star_radius = false;
   // AIT* prunes a state whose admissible solution estimate reaches c_best (ImplicitGraph
   // canPossiblyImproveSolution), EIT* only one strictly above it (RandomGeometricGraph canBePruned).
-  bool prune_at_equality = true;
+  bool prune_at_equality = false;
+
+  // The graph of AIT* or EIT* with a planner's settings (AitSettings, EitSettings).
+  template <class Settings>
+  static RggSettings from(const Settings& s, RggFlavour flavour) {
+    const bool ait = flavour == RggFlavour::kAit;
+    return {s.use_k_nearest, s.rewire_factor, s.use_graph_pruning, ait, ait};
+  }
 };
 
 class BidirectionalGraph;
@@ -308,33 +317,47 @@ class EdgeQueue {
   std::vector<std::vector<std::uint32_t>> incoming_;
 };
 
-// The iteration AIT* and EIT* share (OMPL AITstar::iterate, EITstar::iterate): a reverse step
-// while the reverse search must continue, else a forward step while the forward search can still
-// improve the solution, else the next batch -- until T batches or the time limit. The first
-// search runs on {start, goal} before any sample, so a free straight line is found at once.
-template <class Search>
-PlanResult run_asymmetric_search(BidirectionalGraph& graph, Search& search) {
-  search.begin_batch();
-  const auto max_batches = static_cast<std::uint64_t>(graph.settings().max_batches);
-  for (std::uint64_t iteration = 0;; ++iteration) {
-    if ((iteration & 63u) == 0 && graph.time_up()) break;
-    if (search.continue_reverse()) {
-      search.reverse_iteration();
-    } else if (search.continue_forward()) {
-      search.forward_iteration();
-    } else {
-      if (graph.counters().batches >= max_batches || graph.time_up()) break;
-      graph.add_batch();
-      search.begin_batch();
-    }
-  }
-  return graph.finish();
-}
+// What one run of AIT*, EIT* or APT* is given (AsymmetricPlanner builds it for each solve).
+struct SearchRun {
+  const Problem& problem;
+  const PlannerSettings& settings;
+  std::uint64_t seed;
+  const ImprovementCallback& on_improvement;
+  RggExtension* extension;  // null: the graph unchanged
+};
 
-// The Planner of AIT*, EIT* and APT*: one Search per solve, driven by run_asymmetric_search.
-// The search classes stay private to their .cpp files, which expose factories
-// (core/informed_trees.hpp). A Search is constructed from (problem, settings, seed, callback,
-// extension) and offers graph() and the five steps.
+// The shape AIT* and EIT* share: a search owns the batch's graph and implements five steps that
+// run() drives (OMPL AITstar::iterate, EITstar::iterate): a reverse step while the reverse
+// search must continue, else a forward step while the forward search can still improve the
+// solution, else the next batch -- until T batches or the time limit. The first search runs on
+// {start, goal} before any sample, so a free straight line is found at once.
+class AsymmetricSearch {
+ public:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  static constexpr std::uint32_t kStart = BidirectionalGraph::kStart;
+  static constexpr std::uint32_t kGoal = BidirectionalGraph::kGoal;
+
+  virtual ~AsymmetricSearch() = default;
+  AsymmetricSearch(const AsymmetricSearch&) = delete;
+  AsymmetricSearch& operator=(const AsymmetricSearch&) = delete;
+  PlanResult run();
+
+ protected:
+  AsymmetricSearch(const SearchRun& run, const RggSettings& rgg)
+      : graph_(run.problem, run.settings, rgg, run.seed, run.on_improvement, run.extension) {}
+  // A new batch's graph (or the first, {start, goal}) is ready.
+  virtual void begin_batch() = 0;
+  virtual bool continue_reverse() const = 0;
+  virtual void reverse_iteration() = 0;
+  virtual bool continue_forward() const = 0;
+  virtual void forward_iteration() = 0;
+
+  BidirectionalGraph graph_;
+};
+
+// The Planner of AIT*, EIT* and APT*: one Search (an AsymmetricSearch constructed from a
+// SearchRun) per solve. The search classes stay private to their .cpp files, which expose
+// factories (core/informed_trees.hpp).
 template <class Search>
 class AsymmetricPlanner final : public Planner {
  public:
@@ -344,8 +367,8 @@ class AsymmetricPlanner final : public Planner {
   PlanResult solve(const Problem& problem, std::uint64_t seed,
                    const ImprovementCallback& on_improvement = {}) override {
     const std::unique_ptr<RggExtension> extension = extension_ ? extension_(problem, settings_) : nullptr;
-    Search search(problem, settings_, seed, on_improvement, extension.get());
-    return run_asymmetric_search(search.graph(), search);
+    Search search(SearchRun{problem, settings_, seed, on_improvement, extension.get()});
+    return search.run();
   }
 
  private:

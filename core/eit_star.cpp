@@ -13,10 +13,6 @@
 namespace ritstar {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::uint32_t kStart = BidirectionalGraph::kStart;
-constexpr std::uint32_t kGoal = BidirectionalGraph::kGoal;
-
 // Forward key: (effort, lower-bound cost) while the suboptimality factor is infinite (before the
 // first solution), (lower-bound cost, effort) once it is 1 (OMPL eitstar::ForwardQueue::
 // getFrontIter; efforts are integers held exactly in a double).
@@ -25,32 +21,19 @@ using ForwardKey = std::array<double, 2>;
 // [h(s) + c_hat(s, t) + c_hat(x_s, t), h(s) + c_hat(s, t), admissible solution effort].
 using ReverseKey = std::array<double, 3>;
 
-RggSettings rgg_settings(const EitSettings& e) {
-  RggSettings rgg;
-  rgg.use_k_nearest = e.use_k_nearest;
-  rgg.rewire_factor = e.rewire_factor;
-  rgg.prune = e.use_graph_pruning;
-  rgg.rrt_star_radius = false;     // RandomGeometricGraph::computeRadius, the PRM* form of eq. (8)
-  rgg.prune_at_equality = false;   // RandomGeometricGraph::canBePruned (c_best strictly better)
-  return rgg;
-}
-
-class EitSearch {
+class EitSearch final : public AsymmetricSearch {
  public:
-  EitSearch(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
-            const ImprovementCallback& on_improvement, RggExtension* extension)
-      : graph_(problem, settings, rgg_settings(settings.eit), seed, on_improvement, extension), e_(settings.eit) {}
-
-  BidirectionalGraph& graph() noexcept { return graph_; }
-
-  // The steps run_asymmetric_search drives.
-  void begin_batch();
-  bool continue_reverse() const;
-  void reverse_iteration();
-  bool continue_forward() const;
-  void forward_iteration();
+  explicit EitSearch(const SearchRun& run)
+      : AsymmetricSearch(run, RggSettings::from(run.settings.eit, RggFlavour::kEit)), e_(run.settings.eit) {}
 
  private:
+  // A new batch resets the sparse-check level, restarts the reverse search and starts the
+  // forward queue from the start.
+  void begin_batch() override;
+
+  // The reverse search, restarted whenever the forward search finds one of its edges invalid.
+  bool continue_reverse() const override;
+  void reverse_iteration() override;
   // The current reverse search's values; a state outside its tree reads infinite.
   bool member(std::uint32_t x) const noexcept { return member_tag_[x] == tag_; }
   bool closed(std::uint32_t x) const noexcept { return closed_tag_[x] == tag_; }
@@ -64,6 +47,9 @@ class EitSearch {
   ReverseKey reverse_key(std::uint32_t s, std::uint32_t t) const;
   void restart_reverse();
 
+  // The forward search: ordered by effort until the first solution, then by cost.
+  bool continue_forward() const override;
+  void forward_iteration() override;
   ForwardKey forward_key(std::uint32_t u, std::uint32_t v) const;
   void fq_put(std::uint32_t u, std::uint32_t v);
   EdgeQueue<ForwardKey>::Entry fq_pop();
@@ -76,8 +62,6 @@ class EitSearch {
     return lower_bounds_.empty() ? kInf : lower_bounds_.top().key;
   }
 
-
-  BidirectionalGraph graph_;
   const EitSettings& e_;
 
   // The reverse search: an edge-queue search from the goal whose edges cost c_hat and are only
