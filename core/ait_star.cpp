@@ -125,24 +125,20 @@ void AitSearch::reverse_iteration() {
     // Overconsistent: x becomes consistent and may lower its neighbours' rhs (the O(1)-per-edge
     // form of UpdateVertex for a decreased g).
     rg_[x] = rhs_[x];
-    graph_.for_each_successor(x, [&](std::uint32_t y) {
-      if (y == kGoal) return;
-      const double c = rg_[x] + graph_.c_hat(x, y);
-      if (c < rhs_[y]) {
-        const double old_y = h(y);
-        rhs_[y] = c;
-        rparent_[y] = static_cast<std::int32_t>(x);
-        requeue(y, old_y);
-      }
+    const auto lowers = [&](std::uint32_t y) { return y != kGoal && rg_[x] + graph_.c_hat(x, y) < rhs_[y]; };
+    graph_.for_each_successor_if(x, lowers, [&](std::uint32_t y) {
+      const double old_y = h(y);
+      rhs_[y] = rg_[x] + graph_.c_hat(x, y);
+      rparent_[y] = static_cast<std::int32_t>(x);
+      requeue(y, old_y);
     });
     requeue(x, old_h);
   } else {
     // Underconsistent: g(x) = infinity, and x and every vertex that took its rhs through x
     // recompute theirs.
     rg_[x] = kInf;
-    graph_.for_each_successor(x, [&](std::uint32_t y) {
-      if (rparent_[y] == static_cast<std::int32_t>(x)) recompute(y);
-    });
+    const auto child = [&](std::uint32_t y) { return rparent_[y] == static_cast<std::int32_t>(x); };
+    graph_.for_each_successor_if(x, child, [&](std::uint32_t y) { recompute(y); });
     recompute(x);
   }
 }

@@ -122,7 +122,14 @@ class BidirectionalGraph {
   // earlier, denser batch need not be in the current RGG), skipping i, the start (no edge
   // improves it), dead states and edges known to be invalid. A relative may be reported twice.
   template <class F>
-  void for_each_successor(std::uint32_t i, F&& f) const;
+  void for_each_successor(std::uint32_t i, F&& f) const {
+    for_each_successor_if(i, [](std::uint32_t) { return true; }, f);
+  }
+  // The same for the successors j that also pass `wanted(j)` (a side-effect-free test), which is
+  // asked before the invalid-edge lookup: the searches discard most successors by their costs
+  // alone, and the lookup is a cache miss in a large table.
+  template <class Wanted, class F>
+  void for_each_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const;
 
   static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) noexcept {
     const std::uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
@@ -193,10 +200,10 @@ class BidirectionalGraph {
   double c_best_;
 };
 
-template <class F>
-void BidirectionalGraph::for_each_successor(std::uint32_t i, F&& f) const {
+template <class Wanted, class F>
+void BidirectionalGraph::for_each_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const {
   const auto visit = [&](std::uint32_t j) {
-    if (j == i || j == kStart || !live(j) || invalid(i, j)) return;
+    if (j == i || j == kStart || !live(j) || !wanted(j) || invalid(i, j)) return;
     f(j);
   };
   for (const std::uint32_t j : neighbours_[i]) visit(j);

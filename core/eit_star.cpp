@@ -176,12 +176,11 @@ void EitSearch::reverse_iteration() {
     // OMPL: the target's outgoing edges, except the one back to the source and, with a solution,
     // those that cannot lead to a better one.
     bool any = false;
-    graph_.for_each_successor(t, [&](std::uint32_t y) {
-      if (y == s) return;
-      // An edge that cannot lower y's cost-to-go now never will (h only decreases within a
-      // search), so it is not queued: OMPL would pop it, check it sparsely and then discard it
-      // by doesImproveReverseTree. Only collision checks of discarded edges are saved.
-      if (!(h(t) + graph_.c_hat(t, y) < h(y))) return;
+    // An edge that cannot lower y's cost-to-go now never will (h only decreases within a
+    // search), so it is not queued: OMPL would pop it, check it sparsely and then discard it by
+    // doesImproveReverseTree. Only collision checks of discarded edges are saved.
+    const auto improves = [&](std::uint32_t y) { return y != s && h(t) + graph_.c_hat(t, y) < h(y); };
+    graph_.for_each_successor_if(t, improves, [&](std::uint32_t y) {
       const ReverseKey key = reverse_key(t, y);
       if (filter && std::isfinite(graph_.c_best()) && graph_.c_best() < key[0]) return;
       rqueue_.insert_or_update(t, y, key);
