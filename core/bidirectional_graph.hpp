@@ -4,9 +4,10 @@
 // edges known to be valid or invalid, and the keyed edge queues both searches are ordered by.
 // The reverse searches themselves differ (LPA* with repair in AIT*, a restarted edge-queue search
 // with sparse collision checking and effort estimates in EIT*) and live in ait_star.cpp and
-// eit_star.cpp.
+// eit_star.cpp; APT* (Zhang et al., RA-L 2025) is EIT* on this graph with an RggExtension
+// (apt_star.cpp). AsymmetricSearch holds the loop all three share.
 //
-// Geometry: both are baselines, so the heuristic c_hat(a, b) = sqrt(lambda_min) ||a - b||, the
+// Geometry: all are baselines, so the heuristic c_hat(a, b) = sqrt(lambda_min) ||a - b||, the
 // informed set and the neighbour search are Euclidean scaled by sqrt(lambda_min) (Sec. VI-A; the
 // scaling keeps them admissible when G has eigenvalues below 1). Every true edge evaluation goes
 // through the shared EdgeEvaluator (cascade, exact GL-n, collision).

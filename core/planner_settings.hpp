@@ -47,7 +47,8 @@ struct EitSettings {
 };
 // APT* (Zhang et al., RA-L 2025), fields owned by core/apt_star.cpp. Defaults are the authors'
 // (OMPL-based APTstar: APTstar.h, aptstar/TotalForce.h, aptstar/AdaptiveBatchSize.cpp); the
-// largest batch is the shared batch_size (B = 100), the radius factor the RGG's eta = 1.001.
+// largest batch is the shared batch_size (B = 100). APT* extends EIT*, whose settings (eit.*,
+// with the r-disc RGG and eta = 1.001) it uses for everything else.
 struct AptSettings {
   // Adaptive batch-sizing module: m in [min_batch_size, batch_size] from the informed set's
   // hypervolume (the LOG decay with a sigmoid-smoothed ratio, the authors' default).

@@ -163,14 +163,15 @@ const std::vector<SettingEntry>& entries() {
                    RITSTAR_FIELD(eit.use_graph_pruning)), {PlannerFamily::kEit, PlannerFamily::kApt}),
       only(integer("eit.initial_sparse_checks", "sparse collision checks per reverse edge at level 0, n <- 2n + 1 (OMPL)",
                    RITSTAR_FIELD(eit.initial_sparse_checks)), {PlannerFamily::kEit, PlannerFamily::kApt}),
-      // APT* (core/apt_star.cpp); defaults are the authors' (APTstar, aptstar/*).
+      // APT* (core/apt_star.cpp); defaults are the authors' (APTstar, aptstar/*). APT* also takes
+      // the eit.* settings above but eit.use_k_nearest (its neighbourhoods deform the r-disc).
       only(boolean("apt.adaptive_batch_size", "batch size from the informed set's hypervolume, in [m_min, B]",
                    RITSTAR_FIELD(apt.adaptive_batch_size)), {PlannerFamily::kApt}),
       only(integer("apt.min_batch_size", "m_min, the smallest adaptive batch", RITSTAR_FIELD(apt.min_batch_size)),
            {PlannerFamily::kApt}),
       only(number("apt.batch_sigmoid_steepness", "k of the sigmoid 1 / (1 + exp(-k (rho - 1/2))) of the batch decay",
                   RITSTAR_FIELD(apt.batch_sigmoid_steepness)), {PlannerFamily::kApt}),
-      only(boolean("apt.elliptical_neighbours", "r-ball stretched along the Coulomb force; false: BIT*'s ball",
+      only(boolean("apt.elliptical_neighbours", "r-ball stretched along the Coulomb force; false: EIT*'s r-disc ball",
                    RITSTAR_FIELD(apt.elliptical_neighbours)), {PlannerFamily::kApt}),
       only(number("apt.max_charge", "q_max, the charge of the smallest batch", RITSTAR_FIELD(apt.max_charge)),
            {PlannerFamily::kApt}),
@@ -178,7 +179,7 @@ const std::vector<SettingEntry>& entries() {
            {PlannerFamily::kApt}),
       only(number("apt.charge_steepness", "k of the charge's tanh decay tanh(k (m~ - 1/2))",
                   RITSTAR_FIELD(apt.charge_steepness)), {PlannerFamily::kApt}),
-      only(integer("apt.force_passes", "force-direction updates per expansion (kept while the invalid ratio falls)",
+      only(integer("apt.force_passes", "force-direction updates per state and batch (kept while the invalid ratio falls)",
                    RITSTAR_FIELD(apt.force_passes)), {PlannerFamily::kApt}),
   };
   return table;
