@@ -1,9 +1,8 @@
-#include "core/ait_star.hpp"
+#include "core/informed_trees.hpp"
 
 #include <array>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <utility>
 #include <vector>
 
@@ -13,61 +12,54 @@
 namespace ritstar {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::uint32_t kStart = BidirectionalGraph::kStart;
-constexpr std::uint32_t kGoal = BidirectionalGraph::kGoal;
-
 // AIT*'s forward edge key (ICRA 2020 Sec. IV-B; OMPL AITstar::computeSortKey):
 // [g(u) + c_hat(u, v) + h(v), c_hat(u, v) + h(v), g(u)], compared lexicographically.
 using ForwardKey = std::array<double, 3>;
 // The LPA* key (Koenig et al. 2004): [min(g, rhs) + c_hat(x, x_s), min(g, rhs)].
 using ReverseKey = std::array<double, 2>;
 
-RggSettings rgg_settings(const AitSettings& a) {
-  RggSettings rgg;
-  rgg.use_k_nearest = a.use_k_nearest;
-  rgg.rewire_factor = a.rewire_factor;
-  rgg.prune = a.use_graph_pruning;
-  rgg.rrt_star_radius = true;     // OMPL aitstar::ImplicitGraph::computeConnectionRadius
-  rgg.prune_at_equality = true;   // ImplicitGraph::canPossiblyImproveSolution (strictly better)
-  return rgg;
-}
-
-class AitSearch {
+class AitSearch final : public AsymmetricSearch {
  public:
-  AitSearch(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
-            const ImprovementCallback& on_improvement)
-      : graph_(problem, settings, rgg_settings(settings.ait), seed, on_improvement), a_(settings.ait) {}
-
-  PlanResult run() { return run_asymmetric_search(graph_, *this); }
-
-  // The steps run_asymmetric_search drives.
-  void begin_batch();
-  bool continue_reverse() const;
-  void reverse_iteration();
-  bool continue_forward() const;
-  void forward_iteration();
+  explicit AitSearch(const SearchRun& run)
+      : AsymmetricSearch(run, RggSettings::from(run.settings.ait, RggFlavour::kAit)), a_(run.settings.ait) {}
 
  private:
-  // The reverse search's cost-to-go estimate of x, its LPA* key and consistency.
+  // A new batch restarts LPA* (the graph changed) and the forward queue from the start.
+  void begin_batch() override;
+
+  // The reverse search: its cost-to-go estimate of x, its LPA* key and consistency.
+  bool continue_reverse() const override;
+  void reverse_iteration() override;
   double h(std::uint32_t x) const noexcept { return std::min(rg_[x], rhs_[x]); }
   bool consistent(std::uint32_t x) const noexcept { return rg_[x] == rhs_[x]; }
   ReverseKey reverse_key(std::uint32_t x) const noexcept { return {h(x) + graph_.h_start(x), h(x)}; }
-
   void requeue(std::uint32_t x, double old_h);
   void recompute(std::uint32_t x);
+
+  // The forward search, ordered by the reverse search's estimates.
+  bool continue_forward() const override;
+  void forward_iteration() override;
   ForwardKey forward_key(std::uint32_t u, std::uint32_t v) const noexcept;
   void insert_outgoing(std::uint32_t u);
 
-  BidirectionalGraph graph_;
   const AitSettings& a_;
   // LPA* over the RGG with edge costs c_hat, rooted at the goal, restarted with every batch (the
   // graph changed) and repaired within a batch.
   std::vector<double> rg_, rhs_;
   std::vector<std::int32_t> rparent_;
-  std::vector<ReverseKey> rkey_;
-  std::vector<std::uint8_t> rqueued_;
-  std::set<std::pair<ReverseKey, std::uint32_t>> rqueue_;
+  // The LPA* queue of inconsistent vertices, ordered by (key, vertex); position[x] is x's place in
+  // the heap or -1.
+  struct Queued {
+    ReverseKey key;
+    std::uint32_t x;
+    bool operator<(const Queued& o) const noexcept { return key != o.key ? key < o.key : x < o.x; }
+  };
+  struct Positions {
+    std::vector<std::int32_t> position;
+    void set(const Queued& e, std::size_t i) { position[e.x] = static_cast<std::int32_t>(i); }
+    void remove(const Queued& e) { position[e.x] = -1; }
+  };
+  IndexedHeap<Queued, Positions> rqueue_;
   EdgeQueue<ForwardKey> fqueue_;
 };
 
@@ -76,9 +68,8 @@ void AitSearch::begin_batch() {
   rg_.assign(n, kInf);
   rhs_.assign(n, kInf);
   rparent_.assign(n, -1);
-  rkey_.assign(n, ReverseKey{kInf, kInf});
-  rqueued_.assign(n, 0);
   rqueue_.clear();
+  rqueue_.handles().position.assign(n, -1);
   fqueue_.clear();
   fqueue_.reserve_states(n);
   // LPA* initialisation: rhs(goal) = 0, g(goal) = infinity, the goal in the queue.
@@ -91,12 +82,12 @@ void AitSearch::begin_batch() {
 
 void AitSearch::requeue(std::uint32_t x, double old_h) {
   // UpdateVertex's queue part: inconsistent vertices are queued with their current key.
-  if (rqueued_[x]) rqueue_.erase({rkey_[x], x});
-  rqueued_[x] = 0;
+  const std::int32_t at = rqueue_.handles().position[x];
   if (!consistent(x)) {
-    rkey_[x] = reverse_key(x);
-    rqueue_.insert({rkey_[x], x});
-    rqueued_[x] = 1;
+    if (at >= 0) rqueue_.replace(static_cast<std::size_t>(at), Queued{reverse_key(x), x});
+    else rqueue_.push(Queued{reverse_key(x), x});
+  } else if (at >= 0) {
+    rqueue_.erase_at(static_cast<std::size_t>(at));
   }
   // The forward queue's edges into x are keyed by h(x); AIT* updates them at once, since whether
   // the reverse search may be suspended depends on the best forward edge (OMPL
@@ -127,32 +118,27 @@ void AitSearch::recompute(std::uint32_t x) {
 }
 
 void AitSearch::reverse_iteration() {
-  const std::uint32_t x = rqueue_.begin()->second;
-  rqueue_.erase(rqueue_.begin());
-  rqueued_[x] = 0;
+  const std::uint32_t x = rqueue_.top().x;
+  rqueue_.erase_at(0);
   const double old_h = h(x);
   if (rg_[x] > rhs_[x]) {
     // Overconsistent: x becomes consistent and may lower its neighbours' rhs (the O(1)-per-edge
     // form of UpdateVertex for a decreased g).
     rg_[x] = rhs_[x];
-    graph_.for_each_successor(x, [&](std::uint32_t y) {
-      if (y == kGoal) return;
-      const double c = rg_[x] + graph_.c_hat(x, y);
-      if (c < rhs_[y]) {
-        const double old_y = h(y);
-        rhs_[y] = c;
-        rparent_[y] = static_cast<std::int32_t>(x);
-        requeue(y, old_y);
-      }
+    const auto lowers = [&](std::uint32_t y) { return y != kGoal && rg_[x] + graph_.c_hat(x, y) < rhs_[y]; };
+    graph_.for_each_successor_if(x, lowers, [&](std::uint32_t y) {
+      const double old_y = h(y);
+      rhs_[y] = rg_[x] + graph_.c_hat(x, y);
+      rparent_[y] = static_cast<std::int32_t>(x);
+      requeue(y, old_y);
     });
     requeue(x, old_h);
   } else {
     // Underconsistent: g(x) = infinity, and x and every vertex that took its rhs through x
     // recompute theirs.
     rg_[x] = kInf;
-    graph_.for_each_successor(x, [&](std::uint32_t y) {
-      if (rparent_[y] == static_cast<std::int32_t>(x)) recompute(y);
-    });
+    const auto child = [&](std::uint32_t y) { return rparent_[y] == static_cast<std::int32_t>(x); };
+    graph_.for_each_successor_if(x, child, [&](std::uint32_t y) { recompute(y); });
     recompute(x);
   }
 }
@@ -176,7 +162,7 @@ bool AitSearch::continue_reverse() const {
   // inequality), so targets below the reverse queue's top are settled.
   if (rqueue_.empty() || fqueue_.empty()) return false;
   const auto& best = fqueue_.top();
-  return !consistent(best.v) || rqueue_.begin()->first[0] < best.key[0];
+  return !consistent(best.v) || rqueue_.top().key[0] < best.key[0];
 }
 
 bool AitSearch::continue_forward() const {
@@ -224,19 +210,13 @@ void AitSearch::forward_iteration() {
 
 }  // namespace
 
-AdaptivelyInformedTrees::AdaptivelyInformedTrees(PlannerSettings settings, std::string name)
-    : settings_(std::move(settings)), name_(std::move(name)) {
-  validate_settings(settings_);
-  if (!(settings_.ait.rewire_factor > 0.0) || !std::isfinite(settings_.ait.rewire_factor))
+std::unique_ptr<Planner> make_ait_star(PlannerSettings settings, std::string name) {
+  validate_settings(settings);
+  if (!(settings.ait.rewire_factor > 0.0) || !std::isfinite(settings.ait.rewire_factor))
     throw InputError("ait.rewire_factor", "must be positive");
   // Sec. VI-A: the baselines do not use CARM.
-  if (settings_.carm.enabled) throw InputError("carm.enabled", "AIT* does not use CARM (a baseline, Sec. VI-A)");
-}
-
-PlanResult AdaptivelyInformedTrees::solve(const Problem& problem, std::uint64_t seed,
-                                          const ImprovementCallback& on_improvement) {
-  AitSearch search(problem, settings_, seed, on_improvement);
-  return search.run();
+  if (settings.carm.enabled) throw InputError("carm.enabled", "AIT* does not use CARM (a baseline, Sec. VI-A)");
+  return std::make_unique<AsymmetricPlanner<AitSearch>>(std::move(settings), std::move(name));
 }
 
 }  // namespace ritstar

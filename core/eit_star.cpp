@@ -1,11 +1,9 @@
-#include "core/eit_star.hpp"
+#include "core/informed_trees.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-#include <set>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -15,10 +13,6 @@
 namespace ritstar {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::uint32_t kStart = BidirectionalGraph::kStart;
-constexpr std::uint32_t kGoal = BidirectionalGraph::kGoal;
-
 // Forward key: (effort, lower-bound cost) while the suboptimality factor is infinite (before the
 // first solution), (lower-bound cost, effort) once it is 1 (OMPL eitstar::ForwardQueue::
 // getFrontIter; efforts are integers held exactly in a double).
@@ -27,32 +21,19 @@ using ForwardKey = std::array<double, 2>;
 // [h(s) + c_hat(s, t) + c_hat(x_s, t), h(s) + c_hat(s, t), admissible solution effort].
 using ReverseKey = std::array<double, 3>;
 
-RggSettings rgg_settings(const EitSettings& e) {
-  RggSettings rgg;
-  rgg.use_k_nearest = e.use_k_nearest;
-  rgg.rewire_factor = e.rewire_factor;
-  rgg.prune = e.use_graph_pruning;
-  rgg.rrt_star_radius = false;     // RandomGeometricGraph::computeRadius, the PRM* form of eq. (8)
-  rgg.prune_at_equality = false;   // RandomGeometricGraph::canBePruned (c_best strictly better)
-  return rgg;
-}
-
-class EitSearch {
+class EitSearch final : public AsymmetricSearch {
  public:
-  EitSearch(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
-            const ImprovementCallback& on_improvement)
-      : graph_(problem, settings, rgg_settings(settings.eit), seed, on_improvement), e_(settings.eit) {}
-
-  PlanResult run() { return run_asymmetric_search(graph_, *this); }
-
-  // The steps run_asymmetric_search drives.
-  void begin_batch();
-  bool continue_reverse() const;
-  void reverse_iteration();
-  bool continue_forward() const;
-  void forward_iteration();
+  explicit EitSearch(const SearchRun& run)
+      : AsymmetricSearch(run, RggSettings::from(run.settings.eit, RggFlavour::kEit)), e_(run.settings.eit) {}
 
  private:
+  // A new batch resets the sparse-check level, restarts the reverse search and starts the
+  // forward queue from the start.
+  void begin_batch() override;
+
+  // The reverse search, restarted whenever the forward search finds one of its edges invalid.
+  bool continue_reverse() const override;
+  void reverse_iteration() override;
   // The current reverse search's values; a state outside its tree reads infinite.
   bool member(std::uint32_t x) const noexcept { return member_tag_[x] == tag_; }
   bool closed(std::uint32_t x) const noexcept { return closed_tag_[x] == tag_; }
@@ -66,16 +47,21 @@ class EitSearch {
   ReverseKey reverse_key(std::uint32_t s, std::uint32_t t) const;
   void restart_reverse();
 
+  // The forward search: ordered by effort until the first solution, then by cost.
+  bool continue_forward() const override;
+  void forward_iteration() override;
   ForwardKey forward_key(std::uint32_t u, std::uint32_t v) const;
-  double lower_bound(const ForwardKey& key) const noexcept { return infinite_factor_ ? key[1] : key[0]; }
   void fq_put(std::uint32_t u, std::uint32_t v);
   EdgeQueue<ForwardKey>::Entry fq_pop();
   void fq_clear();
   void fq_rebuild();
-  double fq_min_lower_bound() const noexcept { return lower_bounds_.empty() ? kInf : *lower_bounds_.begin(); }
+  // The queued edges' least lower-bound cost: the top's first key once the queue is ordered by
+  // cost, else the top of the lower-bound queue.
+  double fq_min_lower_bound() const noexcept {
+    if (!infinite_factor_) return fqueue_.empty() ? kInf : fqueue_.top().key[0];
+    return lower_bounds_.empty() ? kInf : lower_bounds_.top().key;
+  }
 
-
-  BidirectionalGraph graph_;
   const EitSettings& e_;
 
   // The reverse search: an edge-queue search from the goal whose edges cost c_hat and are only
@@ -90,14 +76,15 @@ class EitSearch {
   // restart caused by an invalid reverse-tree edge, reset with every batch (OMPL EITstar
   // numSparseCollisionChecksCurrentLevel_).
   std::uint64_t level_ = 1;
-  std::unordered_map<std::uint64_t, std::uint64_t> sparse_done_;  // edge -> n of its finest check
+  FlatU64Map<std::uint64_t> sparse_done_;  // edge -> n of its finest check
   std::vector<double> point_;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> segments_;
 
   // The forward search.
   bool infinite_factor_ = true;  // the suboptimality factor: infinite until the first solution
   EdgeQueue<ForwardKey> fqueue_;
-  std::multiset<double> lower_bounds_;  // the queued edges' lower-bound costs
+  // The queued edges' lower-bound costs, kept only while the forward queue is ordered by effort.
+  EdgeQueue<double> lower_bounds_;
   std::size_t open_targets_ = 0;        // queued edges whose target the reverse search has not closed
   std::vector<std::uint32_t> stack_;
 };
@@ -111,9 +98,9 @@ void EitSearch::close(std::uint32_t x) {
 double EitSearch::checks_to_come(std::uint32_t a, std::uint32_t b) const {
   // OMPL estimateEffort: the full-resolution segment count minus the checks already performed.
   if (graph_.valid(a, b)) return 0.0;
-  const auto done = sparse_done_.find(BidirectionalGraph::edge_key(a, b));
+  const std::uint64_t* done = sparse_done_.find(BidirectionalGraph::edge_key(a, b));
   const std::uint64_t full = graph_.full_checks(a, b);
-  const std::uint64_t performed = done == sparse_done_.end() ? 0 : std::min(done->second, full);
+  const std::uint64_t performed = done ? std::min(*done, full) : 0;
   return static_cast<double>(full - performed);
 }
 
@@ -126,8 +113,8 @@ bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t) {
   const std::uint64_t full = graph_.full_checks(s, t);
   const std::uint64_t n = std::min(level_, full > 0 ? full - 1 : 0);
   if (n == 0) return true;
-  const auto done_it = sparse_done_.find(key);
-  const std::uint64_t done = done_it == sparse_done_.end() ? 0 : done_it->second;
+  const std::uint64_t* done_it = sparse_done_.find(key);
+  const std::uint64_t done = done_it ? *done_it : 0;
   if (done >= n) return true;
   const Problem& problem = graph_.problem();
   const int d = problem.dim();
@@ -189,12 +176,11 @@ void EitSearch::reverse_iteration() {
     // OMPL: the target's outgoing edges, except the one back to the source and, with a solution,
     // those that cannot lead to a better one.
     bool any = false;
-    graph_.for_each_successor(t, [&](std::uint32_t y) {
-      if (y == s) return;
-      // An edge that cannot lower y's cost-to-go now never will (h only decreases within a
-      // search), so it is not queued: OMPL would pop it, check it sparsely and then discard it
-      // by doesImproveReverseTree. Only collision checks of discarded edges are saved.
-      if (!(h(t) + graph_.c_hat(t, y) < h(y))) return;
+    // An edge that cannot lower y's cost-to-go now never will (h only decreases within a
+    // search), so it is not queued: OMPL would pop it, check it sparsely and then discard it by
+    // doesImproveReverseTree. Only collision checks of discarded edges are saved.
+    const auto improves = [&](std::uint32_t y) { return y != s && h(t) + graph_.c_hat(t, y) < h(y); };
+    graph_.for_each_successor_if(t, improves, [&](std::uint32_t y) {
       const ReverseKey key = reverse_key(t, y);
       if (filter && std::isfinite(graph_.c_best()) && graph_.c_best() < key[0]) return;
       rqueue_.insert_or_update(t, y, key);
@@ -233,19 +219,14 @@ ForwardKey EitSearch::forward_key(std::uint32_t u, std::uint32_t v) const {
 }
 
 void EitSearch::fq_put(std::uint32_t u, std::uint32_t v) {
-  if (const ForwardKey* old = fqueue_.find(u, v)) {
-    lower_bounds_.erase(lower_bounds_.find(lower_bound(*old)));
-  } else if (!closed(v)) {
-    ++open_targets_;
-  }
   const ForwardKey key = forward_key(u, v);
-  fqueue_.insert_or_update(u, v, key);
-  lower_bounds_.insert(lower_bound(key));
+  if (fqueue_.insert_or_update(u, v, key) && !closed(v)) ++open_targets_;
+  if (infinite_factor_) lower_bounds_.insert_or_update(u, v, key[1]);
 }
 
 EdgeQueue<ForwardKey>::Entry EitSearch::fq_pop() {
   const auto entry = fqueue_.pop();
-  lower_bounds_.erase(lower_bounds_.find(lower_bound(entry.key)));
+  if (infinite_factor_) lower_bounds_.erase(entry.u, entry.v);
   if (!closed(entry.v)) --open_targets_;
   return entry;
 }
@@ -345,6 +326,7 @@ void EitSearch::begin_batch() {
   effort_.resize(n, kInf);
   rqueue_.reserve_states(n);
   fqueue_.reserve_states(n);
+  lower_bounds_.reserve_states(n);
   level_ = static_cast<std::uint64_t>(e_.initial_sparse_checks);
   restart_reverse();
   fq_clear();
@@ -353,20 +335,19 @@ void EitSearch::begin_batch() {
 
 }  // namespace
 
-EffortInformedTrees::EffortInformedTrees(PlannerSettings settings, std::string name)
-    : settings_(std::move(settings)), name_(std::move(name)) {
-  validate_settings(settings_);
-  if (!(settings_.eit.rewire_factor > 0.0) || !std::isfinite(settings_.eit.rewire_factor))
+std::unique_ptr<Planner> make_extended_eit_star(PlannerSettings settings, std::string name,
+                                                RggExtensionFactory extension) {
+  validate_settings(settings);
+  if (!(settings.eit.rewire_factor > 0.0) || !std::isfinite(settings.eit.rewire_factor))
     throw InputError("eit.rewire_factor", "must be positive");
-  if (settings_.eit.initial_sparse_checks < 1) throw InputError("eit.initial_sparse_checks", "must be at least 1");
+  if (settings.eit.initial_sparse_checks < 1) throw InputError("eit.initial_sparse_checks", "must be at least 1");
   // Sec. VI-A: the baselines do not use CARM.
-  if (settings_.carm.enabled) throw InputError("carm.enabled", "EIT* does not use CARM (a baseline, Sec. VI-A)");
+  if (settings.carm.enabled) throw InputError("carm.enabled", "EIT* does not use CARM (a baseline, Sec. VI-A)");
+  return std::make_unique<AsymmetricPlanner<EitSearch>>(std::move(settings), std::move(name), std::move(extension));
 }
 
-PlanResult EffortInformedTrees::solve(const Problem& problem, std::uint64_t seed,
-                                      const ImprovementCallback& on_improvement) {
-  EitSearch search(problem, settings_, seed, on_improvement);
-  return search.run();
+std::unique_ptr<Planner> make_eit_star(PlannerSettings settings, std::string name) {
+  return make_extended_eit_star(std::move(settings), std::move(name), {});
 }
 
 }  // namespace ritstar

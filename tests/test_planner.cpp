@@ -122,6 +122,9 @@ class EveryPlanner : public ::testing::TestWithParam<std::string> {
     settings.max_batches = batches;
     settings.threads = threads;
     settings.carm.scale = carm_scale;
+    // Batch budgets only: under a loaded machine a wall-clock limit would make the outcome depend
+    // on timing.
+    settings.time_limit_s = 1e9;
     auto planner = make_planner(find_planner(GetParam()), settings);
     return planner->solve(problem, seed);
   }
@@ -229,6 +232,8 @@ void expect_same_counts(const Counters& a, const Counters& b) {
 // Threads inside one run (settings.threads: RIT*/BIT* prepare queued edges in parallel) change
 // nothing but the timings, with CARM interpolated and exact alike.
 TEST_P(EveryPlanner, SameResultsAtOneAndTwoThreadsInsideARun) {
+  // Only the batch-informed family has a threads setting (the others are single-threaded).
+  if (find_planner(GetParam()).family != PlannerFamily::kBatchInformed) GTEST_SKIP() << "no threads setting";
   const auto boxes = few_boxes();
   auto p = make_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2), boxes);
   for (const CarmScaleMode mode : {CarmScaleMode::kAutomatic, CarmScaleMode::kExact}) {
