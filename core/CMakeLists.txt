@@ -13,6 +13,7 @@ add_library(ritstar_core STATIC
   planning_support.cpp
   tree.cpp
   problem.cpp
+  planner.cpp
   batch_informed_trees.cpp
   snapshot_recorder.cpp
   apt_star.cpp

@@ -579,15 +579,9 @@ PlanResult Search::run() {
 
 }  // namespace
 
-BatchInformedTrees::BatchInformedTrees(PlannerSettings settings, std::string name)
-    : settings_(std::move(settings)), name_(std::move(name)) {
-  validate_settings(settings_);
-}
-
-PlanResult BatchInformedTrees::solve(const Problem& problem, std::uint64_t seed,
-                                     const ImprovementCallback& on_improvement) {
-  Search search(problem, settings_, seed, on_improvement);
-  return search.run();
+std::unique_ptr<Planner> make_batch_informed_trees(PlannerSettings settings, std::string name) {
+  validate_settings(settings);
+  return make_search_planner<Search>(std::move(name), std::move(settings));
 }
 
 }  // namespace ritstar

@@ -16,17 +16,8 @@
 
 namespace ritstar {
 
-class BatchInformedTrees final : public Planner {
- public:
-  BatchInformedTrees(PlannerSettings settings, std::string name);
-  std::string name() const override { return name_; }
-  PlanResult solve(const Problem& problem, std::uint64_t seed,
-                   const ImprovementCallback& on_improvement = {}) override;
-  const PlannerSettings& settings() const noexcept { return settings_; }
-
- private:
-  PlannerSettings settings_;
-  std::string name_;
-};
+// RIT*/BIT* with these settings (validated here: throws InputError naming a setting that cannot
+// work).
+std::unique_ptr<Planner> make_batch_informed_trees(PlannerSettings settings, std::string name);
 
 }  // namespace ritstar

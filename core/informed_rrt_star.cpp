@@ -41,10 +41,16 @@ enum class EdgeKnowledge : std::uint8_t { kUnchecked, kValid, kInvalid };
 
 // The workspace of one run (the "Data" of a Model/Data split).
 class RrtSearch {
+  // Validated before any member is built from it.
+  static const Problem& checked(const Problem& problem) {
+    validate_problem(problem, "problem");
+    return problem;
+  }
+
  public:
   RrtSearch(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
             const ImprovementCallback& on_improvement)
-      : problem_(problem),
+      : problem_(checked(problem)),
         s_(settings),
         r_(settings.rrt),
         d_(problem.dim()),
@@ -421,16 +427,10 @@ PlanResult RrtSearch::run() {
 
 }  // namespace
 
-InformedRrtStar::InformedRrtStar(PlannerSettings settings, std::string name)
-    : settings_(std::move(settings)), name_(std::move(name)) {
-  validate_settings(settings_);
-  validate_informed_rrt_settings(settings_.rrt);
-}
-
-PlanResult InformedRrtStar::solve(const Problem& problem, std::uint64_t seed, const ImprovementCallback& on_improvement) {
-  validate_problem(problem, "problem");
-  RrtSearch search(problem, settings_, seed, on_improvement);
-  return search.run();
+std::unique_ptr<Planner> make_informed_rrt_star(PlannerSettings settings, std::string name) {
+  validate_settings(settings);
+  validate_informed_rrt_settings(settings.rrt);
+  return make_search_planner<RrtSearch>(std::move(name), std::move(settings));
 }
 
 }  // namespace ritstar

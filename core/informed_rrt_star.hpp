@@ -6,6 +6,7 @@
 // sqrt(lambda_min) so that they stay admissible under G, and evaluates every edge with the shared
 // cascade and the GL-n cost of eq. (9). One iteration per sample; T batches of B samples are
 // T * B iterations.
+#include <memory>
 #include <string>
 
 #include "core/planner.hpp"
@@ -13,19 +14,8 @@
 
 namespace ritstar {
 
-class InformedRrtStar final : public Planner {
- public:
-  // Throws InputError for settings that cannot work (shared ones and the rrt.* fields).
-  InformedRrtStar(PlannerSettings settings, std::string name);
-  std::string name() const override { return name_; }
-  PlanResult solve(const Problem& problem, std::uint64_t seed,
-                   const ImprovementCallback& on_improvement = {}) override;
-  const PlannerSettings& settings() const noexcept { return settings_; }
-
- private:
-  PlannerSettings settings_;
-  std::string name_;
-};
+// Throws InputError for settings that cannot work (shared ones and the rrt.* fields).
+std::unique_ptr<Planner> make_informed_rrt_star(PlannerSettings settings, std::string name);
 
 // Throws InputError naming the rrt.* setting that cannot work.
 void validate_informed_rrt_settings(const InformedRrtSettings& settings);

@@ -354,9 +354,9 @@ std::unique_ptr<Planner> make_planner(const PlannerSpec& planner, const PlannerS
     case PlannerFamily::kEit:
       return make_eit_star(settings, planner.name);
     case PlannerFamily::kBatchInformed:
-      return std::make_unique<BatchInformedTrees>(settings, planner.name);
+      return make_batch_informed_trees(settings, planner.name);
     case PlannerFamily::kInformedRrt:
-      return std::make_unique<InformedRrtStar>(settings, planner.name);
+      return make_informed_rrt_star(settings, planner.name);
     case PlannerFamily::kOmpl:
 #ifdef RITSTAR_HAVE_OMPL
       return make_ompl_planner(planner.name, settings);

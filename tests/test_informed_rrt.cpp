@@ -152,7 +152,7 @@ PlannerSettings rrt_defaults(int max_batches = 200) {
 }
 
 PlanResult plan(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed) {
-  return InformedRrtStar(settings, "informed_rrt").solve(problem, seed);
+  return make_informed_rrt_star(settings, "informed_rrt")->solve(problem, seed);
 }
 
 double longest_segment(const Path& path) {
@@ -197,7 +197,7 @@ TEST(InformedRrt, RejectsSettingsThatCannotWork) {
   const auto rejects = [](auto change) {
     PlannerSettings s = rrt_defaults();
     change(s.rrt);
-    EXPECT_THROW(InformedRrtStar(s, "x"), InputError);
+    EXPECT_THROW(make_informed_rrt_star(s, "x"), InputError);
   };
   rejects([](InformedRrtSettings& r) { r.goal_bias = 1.5; });
   rejects([](InformedRrtSettings& r) { r.goal_bias = -0.1; });
@@ -207,7 +207,7 @@ TEST(InformedRrt, RejectsSettingsThatCannotWork) {
   rejects([](InformedRrtSettings& r) { r.sampling_attempts = 0; });
   PlannerSettings s = rrt_defaults();
   s.batch_size = 0;
-  EXPECT_THROW(InformedRrtStar(s, "x"), InputError);
+  EXPECT_THROW(make_informed_rrt_star(s, "x"), InputError);
 }
 
 // Sec. VI-A: T batches of B samples are T * B iterations, one sample each. In free space every
