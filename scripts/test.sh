@@ -12,7 +12,11 @@ cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"
 
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer build and tests =="
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRITSTAR_SANITIZE=ON -DRITSTAR_BUILD_BENCH=OFF > /dev/null
+# -O1 -g1 (line tables only) keeps the instrumented build and its runs within CI's budget and the
+# reports readable; OMPL's planners are tested in the Release pass only (see below), so the bridge
+# is not built here.
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" -DRITSTAR_SANITIZE=ON \
+  -DRITSTAR_BUILD_BENCH=OFF -DRITSTAR_WITH_OMPL=OFF > /dev/null
 cmake --build build-sanitize -j"$jobs"
 # Under the sanitizers code runs about ten times slower. The abstract planner suite of the slow
 # baselines, OMPL's planners (an uninstrumented library at OMPL's speed) and the quick runs of every
