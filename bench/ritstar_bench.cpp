@@ -13,6 +13,7 @@
 #include "experiments/planners.hpp"
 #include "experiments/runner.hpp"
 #include "geometry/metrics.hpp"
+#include "geometry/robot_kinematics.hpp"
 #include "kernels/gauss_legendre.hpp"
 #include "kernels/kde.hpp"
 #include "kernels/quadrature.hpp"
@@ -103,6 +104,34 @@ BENCHMARK_CAPTURE(BM_PlannerRun, diagonal_3d, "diagonal_3d", 50)->Arg(1)->Arg(2)
 BENCHMARK_CAPTURE(BM_PlannerRun, varying_3d, "varying_3d", 50)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PlannerRun, ur10_drill_6d, "ur10_drill_6d", 30)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PlannerRun, tiago_bimanual_14d, "tiago_bimanual_14d", 30)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The joint-space inertia M(q) by the composite-rigid-body algorithm (geometry/robot_kinematics):
+// the full matrix and the diagonal RIT*'s cache and L3 evaluate (Sec. VI-A), per configuration.
+void BM_MassMatrix(benchmark::State& state, const char* env_name, bool diagonal_only) {
+  use_shipped_environments();
+  auto env = load_environment(env_name, {});
+  const KinematicTree& robot = *env->robot;
+  const int d = robot.dof();
+  RandomStream rng(4, StreamId::kTesting);
+  std::vector<double> qs(static_cast<std::size_t>(64 * d));
+  for (int i = 0; i < 64; ++i)
+    for (int k = 0; k < d; ++k) qs[static_cast<std::size_t>(i * d + k)] = rng.uniform(robot.lower(k), robot.upper(k));
+  std::vector<double> out(static_cast<std::size_t>(d * d));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double* q = qs.data() + static_cast<std::size_t>(d) * (i++ % 64);
+    if (diagonal_only) {
+      robot.mass_diagonal(q, out.data());
+    } else {
+      robot.mass_matrix(q, out.data());
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK_CAPTURE(BM_MassMatrix, ur10_full, "ur10_drill_6d", false);
+BENCHMARK_CAPTURE(BM_MassMatrix, ur10_diagonal, "ur10_drill_6d", true);
+BENCHMARK_CAPTURE(BM_MassMatrix, tiago_full, "tiago_bimanual_14d", false);
+BENCHMARK_CAPTURE(BM_MassMatrix, tiago_diagonal, "tiago_bimanual_14d", true);
 
 // A campaign through the real runner (run_bench: trials in parallel over --threads, per-trial
 // files written atomically): 8 trials of RIT* on diagonal_3d, T = 100, at state.range(0) threads.
