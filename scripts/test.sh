@@ -20,8 +20,9 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1"
 cmake --build build-sanitize -j"$jobs"
 # Under the sanitizers code runs about ten times slower. The abstract planner suite of the slow
 # baselines, OMPL's planners (an uninstrumented library at OMPL's speed) and the quick runs of every
-# config already ran in the Release pass above; everything else, including the abstract suite of
+# config already ran in the Release pass above, as did the abstract suite of RIT*'s ablation variants
+# (the same planner with one setting changed); everything else, including the abstract suite of
 # RIT* and BIT*, runs again here.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j"$jobs" \
-  -E "^Planners/EveryPlanner[.].*/(informed_rrt|ait|eit|apt)( |\$)|Ompl|ConfigsQuick"
+  -E "^Planners/EveryPlanner[.].*/(informed_rrt|ait|eit|apt|rit_euclidean_sampling|rit_no_cascade|rit_no_carm)( |\$)|Ompl|ConfigsQuick"

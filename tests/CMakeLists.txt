@@ -8,7 +8,13 @@ foreach(source ${RITSTAR_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     RITSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RITSTAR_BINARY="$<TARGET_FILE:ritstar>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RITSTAR_DATA_DIR}")
+  # The abstract planner suite holds the longest cases (the baselines' 200-batch runs): a high
+  # COST makes ctest start them first on a fresh build, which has no timing history.
+  set(cost 1)
+  if(name STREQUAL "test_planner")
+    set(cost 1000)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RITSTAR_DATA_DIR}" COST ${cost})
 endforeach()
 
 # orocos KDL is a test-only dependency: test_robots checks our CRBA mass matrix against
