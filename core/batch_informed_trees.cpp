@@ -110,6 +110,21 @@ class Search {
     return std::min(c_best_ - tree_.cost_to_come(u) - h_hat_[v], tree_.cost_to_come(v) - tree_.cost_to_come(u));
   }
   void discard_speculation();
+  // Work prepared ahead that was never decided still took time.
+  void count_unused_time(const PreparedEdge& prepared) noexcept {
+    counters_.time_metric_s += prepared.metric_seconds;
+    counters_.time_collision_s += prepared.collision_seconds;
+  }
+  // A queue entry whose source still has the cost it was queued with.
+  bool is_live(const EdgeEntry& e) const noexcept {
+    return e.generation == generation_[e.source] && is(e.source, Status::kVertex);
+  }
+  // BIT*'s tests before an edge is evaluated: its target can still improve (g(u) + c_hat < g(v))
+  // and the edge is not known to be in collision.
+  bool worth_evaluating(const EdgeEntry& e) const {
+    return !is(e.target, Status::kDead) && e.key_cost < tree_.cost_to_come(e.target) &&
+           !invalid_edges_.count(edge_key(e.source, e.target));
+  }
   void connect(std::uint32_t parent, std::uint32_t child, double edge_cost);
   void carm_update();
   void check_improvement();
@@ -377,11 +392,7 @@ bool Search::time_up() {
 }
 
 void Search::discard_speculation() {
-  // Work done ahead that was never needed still took time.
-  for (const auto& [key, spec] : speculated_) {
-    counters_.time_metric_s += spec.prepared.metric_seconds;
-    counters_.time_collision_s += spec.prepared.collision_seconds;
-  }
+  for (const auto& [key, spec] : speculated_) count_unused_time(spec.prepared);
   speculated_.clear();
 }
 
@@ -397,8 +408,7 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
     // rewiring, so the threshold is checked rather than assumed.
     if (spec.generation == edge.generation && threshold <= spec.prepared.threshold)
       return evaluator_.decide(spec.prepared, threshold, hit_.data(), counters_);
-    counters_.time_metric_s += spec.prepared.metric_seconds;
-    counters_.time_collision_s += spec.prepared.collision_seconds;
+    count_unused_time(spec.prepared);
   }
   if (workers_.threads() <= 1) return evaluator_.evaluate(x(u), x(v), threshold, s_.cascade, hit_.data(), counters_);
   // Prepare this edge together with the next ones the queue would process, as far as they pass
@@ -414,9 +424,7 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
     popped_.push_back(next);
     if (!(next.key < c_best_)) break;  // the batch ends there
     const std::uint32_t a = next.source, b = next.target;
-    if (next.generation != generation_[a] || !is(a, Status::kVertex)) continue;
-    if (is(b, Status::kDead) || !(next.key_cost < tree_.cost_to_come(b))) continue;
-    if (invalid_edges_.count(edge_key(a, b))) continue;
+    if (!is_live(next) || !worth_evaluating(next)) continue;
     if (speculated_.count((static_cast<std::uint64_t>(a) << 32) | b)) continue;
     lookahead_.push_back(next);
     lookahead_thresholds_.push_back(edge_threshold(a, b));
@@ -483,16 +491,14 @@ void Search::process_batch() {
     edge_queue_.pop();
     const std::uint32_t u = edge.source;
     const std::uint32_t v = edge.target;
-    if (edge.generation != generation_[u] || !is(u, Status::kVertex)) continue;  // stale
+    if (!is_live(edge)) continue;  // stale
     if (!(edge.key < c_best_)) {
       // Nothing left in this batch can improve the solution.
       edge_queue_ = {};
       vertex_queue_ = {};
       return;
     }
-    const double g_v = tree_.cost_to_come(v);
-    if (is(v, Status::kDead) || !(edge.key_cost < g_v)) continue;
-    if (invalid_edges_.count(edge_key(u, v))) continue;
+    if (!worth_evaluating(edge)) continue;
     // Algorithm 1, line 12: the cascade.
     const EdgeEvaluation eval = evaluate_edge(edge, edge_threshold(u, v));
     if (eval.outcome == EdgeOutcome::kInCollision) {
