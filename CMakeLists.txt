@@ -15,6 +15,12 @@ option(RITSTAR_BUILD_BENCH "Build the Google Benchmark executable" ON)
 
 # Warnings are part of the build contract: -Wall -Wextra must stay silent.
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No contraction of a * b + c into a fused multiply-add: GCC's default (-ffp-contract=fast) fuses
+# wherever the target has FMA, which Highway's AVX2/AVX-512 code paths do, and a fused result
+# rounds differently. The cascade's SIMD kernels promise their scalar references' results bit for
+# bit (kernels/simd_quadrature.cpp), on every target; this keeps that promise under an opt-in
+# -march preset as well. The baseline x86-64 build has no FMA, so scalar code is unaffected.
+add_compile_options(-ffp-contract=off)
 if(RITSTAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

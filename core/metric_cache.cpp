@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "kernels/quadrature.hpp"
+#include "kernels/simd_quadrature.hpp"
 
 namespace ritstar {
 
@@ -157,6 +158,8 @@ double MetricCache::unscaled_quadratic_form(const double* x, const double* delta
     }
     return sum;
   }
+  // The arithmetic the SIMD kernel reproduces bit for bit (quadratic_forms below).
+  if (diagonal_) return kernels::diagonal_grid_form(grid(), node_values_.data(), x, delta);
   constexpr int kMaxCorners = 1 << 16;
   thread_local std::vector<std::size_t> nodes(kMaxCorners);
   thread_local std::vector<double> weights(kMaxCorners);
@@ -164,11 +167,30 @@ double MetricCache::unscaled_quadratic_form(const double* x, const double* delta
   double sum = 0.0;
   for (int c = 0; c < corners; ++c) {
     const double* values = node_values_.data() + nodes[static_cast<std::size_t>(c)] * static_cast<std::size_t>(values_per_node_);
-    const double q = diagonal_ ? kernels::quadratic_form_diagonal(values, delta, dim_)
-                               : kernels::quadratic_form(values, delta, dim_);
-    sum += weights[static_cast<std::size_t>(c)] * q;
+    sum += weights[static_cast<std::size_t>(c)] * kernels::quadratic_form(values, delta, dim_);
   }
   return sum;
+}
+
+bool MetricCache::has_simd_forms() const noexcept {
+  return diagonal_ && !factored_ && dim_ <= kernels::kMaxDiagonalGridDim && !(carm_ != nullptr && carm_->exact());
+}
+
+void MetricCache::quadratic_forms(const double* points, const double* delta, std::size_t stride, std::size_t n,
+                                  double* out) const noexcept {
+  if (has_simd_forms()) {
+    kernels::simd::diagonal_grid_quadratic_forms(grid(), node_values_.data(), points, delta, stride, n, out);
+    return;
+  }
+  constexpr int kMaxDim = 32;
+  double x[kMaxDim], dl[kMaxDim];
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < dim_; ++k) {
+      x[k] = points[static_cast<std::size_t>(k) * stride + i];
+      dl[k] = delta[static_cast<std::size_t>(k) * stride + i];
+    }
+    out[i] = quadratic_form(x, dl);
+  }
 }
 
 double MetricCache::deflation(const double* u, const double* v) const noexcept {

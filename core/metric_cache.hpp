@@ -26,6 +26,15 @@ class MetricCache {
   // With an exact CARM scale, quadratic_form(x, delta) = s(x) * unscaled_quadratic_form(x,
   // delta): the cascade bounds with the unscaled value first (s >= 1) and computes the scales of
   // an edge's three points in one pass (CollisionAdaptiveMetric::l3_scales).
+  // quadratic_form for n points at once, structure-of-arrays (coordinate k of point i at
+  // points[k * stride + i], of its delta at delta[k * stride + i]), bit for bit the same values.
+  // A full diagonal grid without an exact CARM scale (every 2-D/3-D benchmark) goes through the
+  // SIMD kernel (kernels::simd::diagonal_grid_quadratic_forms, whose arithmetic is
+  // kernels::diagonal_grid_form's); has_simd_forms() says so. Other caches loop over the points.
+  void quadratic_forms(const double* points, const double* delta, std::size_t stride, std::size_t n,
+                       double* out) const noexcept;
+  bool has_simd_forms() const noexcept;
+
   bool scale_is_exact() const noexcept { return carm_ != nullptr && carm_->exact(); }
   double unscaled_quadratic_form(const double* x, const double* delta) const noexcept;
   const CollisionAdaptiveMetric* carm() const noexcept { return carm_; }

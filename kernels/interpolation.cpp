@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "kernels/quadrature.hpp"
+
 namespace ritstar::kernels {
 
 std::size_t grid_node_count(const RegularGrid& grid) noexcept {
@@ -76,6 +78,38 @@ int multilinear_stencil(const RegularGrid& grid, const double* x, std::size_t* n
     weights[c] = w;
   }
   return corners;
+}
+
+double diagonal_grid_form(const RegularGrid& grid, const double* values, const double* x,
+                          const double* delta) noexcept {
+  constexpr int kMaxDim = 32;
+  int cell[kMaxDim];
+  double local[kMaxDim];
+  std::size_t stride[kMaxDim];
+  double interpolated[kMaxDim] = {};
+  const int d = grid.dim;
+  grid_locate(grid, x, cell, local);
+  std::size_t s = 1;
+  for (int i = d - 1; i >= 0; --i) {
+    stride[i] = s;
+    s *= static_cast<std::size_t>(grid.res);
+  }
+  const std::size_t base = grid_corner_node(grid, cell);
+  for (int c = 0; c < 1 << d; ++c) {
+    std::size_t node = base;
+    double w = 1.0;  // multilinear_stencil's weight, factor by factor
+    for (int i = 0; i < d; ++i) {
+      if ((c >> (d - 1 - i)) & 1) {
+        node += stride[i];
+        w *= local[i];
+      } else {
+        w *= 1.0 - local[i];
+      }
+    }
+    const double* corner = values + node * static_cast<std::size_t>(d);
+    for (int a = 0; a < d; ++a) interpolated[a] += w * corner[a];
+  }
+  return quadratic_form_diagonal(interpolated, delta, d);
 }
 
 }  // namespace ritstar::kernels

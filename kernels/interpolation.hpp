@@ -31,4 +31,13 @@ std::size_t grid_cell_index(const RegularGrid& grid, const int* cell) noexcept;
 int multilinear_stencil(const RegularGrid& grid, const double* x, std::size_t* nodes,
                         double* weights) noexcept;
 
+// Delta^T G~(x) Delta for a diagonal field stored per node (values[node * dim + a] = G_aa, nodes
+// as above), G~ its multilinear interpolation. Each diagonal entry is interpolated first, over
+// the corners in multilinear_stencil's order with its weights, and the form is then
+// quadratic_form_diagonal's. This exact sequence of IEEE operations is the contract that the
+// SIMD kernels of simd_quadrature.hpp reproduce bit for bit on every target, so that a batch of
+// edges and one edge at a time reach the same cascade decisions (Sec. IV-C).
+double diagonal_grid_form(const RegularGrid& grid, const double* values, const double* x,
+                          const double* delta) noexcept;
+
 }  // namespace ritstar::kernels

@@ -76,13 +76,19 @@ using detail::kMaxEdgeDim;
 using DTag = hn::ScalableTag<double>;
 using V = hn::Vec<DTag>;
 
-// Delta^T G Delta for a constant row-major G, one edge per lane.
+// Every kernel here performs, per lane, the IEEE operations of its scalar reference in the same
+// order: separate multiplies and adds, never MulAdd (a fused multiply-add rounds once where the
+// reference rounds twice), and the build passes -ffp-contract=off so the compiler does not fuse
+// them either. A result then does not depend on the target, the batch it came in or its lane,
+// which is what lets a planner evaluate edges a batch at a time without changing a decision.
+
+// Delta^T G Delta for a constant row-major G, one edge per lane: kernels::quadratic_form.
 HWY_INLINE V ConstantForm(DTag tag, const double* matrix, const V* delta, int d) {
   V sum = hn::Zero(tag);
   for (int r = 0; r < d; ++r) {
     V row = hn::Zero(tag);
-    for (int c = 0; c < d; ++c) row = hn::MulAdd(hn::Set(tag, matrix[r * d + c]), delta[c], row);
-    sum = hn::MulAdd(delta[r], row, sum);
+    for (int c = 0; c < d; ++c) row = hn::Add(row, hn::Mul(hn::Set(tag, matrix[r * d + c]), delta[c]));
+    sum = hn::Add(sum, hn::Mul(delta[r], row));
   }
   return sum;
 }
@@ -110,7 +116,7 @@ void ConstantDiagonalEdgeCosts(const double* diagonal, const double* delta, std:
                  V q = hn::Zero(tag);
                  for (int a = 0; a < d; ++a) {
                    const V dl = hn::LoadU(tag, in[0] + static_cast<std::size_t>(a) * s);
-                   q = hn::MulAdd(hn::Mul(hn::Set(tag, diagonal[a]), dl), dl, q);
+                   q = hn::Add(q, hn::Mul(hn::Mul(hn::Set(tag, diagonal[a]), dl), dl));
                  }
                  hn::StoreU(hn::Sqrt(ClampNonNegative(q)), tag, o[0]);
                });
@@ -139,7 +145,7 @@ HWY_INLINE void Locate(DTag tag, const DiagonalGridSetup& g, const V* x, Located
     const V c = hn::Min(hn::Floor(s), last_cell);
     at.high[a] = hn::Sub(s, c);
     at.low[a] = hn::Sub(one, at.high[a]);
-    at.base = hn::MulAdd(c, hn::Set(tag, g.value_stride[a]), at.base);
+    at.base = hn::MulAdd(c, hn::Set(tag, g.value_stride[a]), at.base);  // integers: exact either way
   }
 }
 
@@ -151,25 +157,26 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<DTag>> ToIndex(DTag tag, V integer) {
   return hn::Sub(hn::BitCast(itag, hn::Add(integer, magic)), hn::BitCast(itag, magic));
 }
 
-// Delta^T G~(x) Delta with G~ the multilinear interpolation of the diagonal node values, one
-// lane per point, SIMD across the batch: the d values of each of the 2^d corners are gathered,
-// each corner's form weighted by its multilinear weight. dd[a] = Delta_a^2 per lane.
+// kernels::diagonal_grid_form, one lane per point, SIMD across the batch: the d values of each
+// of the 2^d corners are gathered and accumulated, with the corner's multilinear weight, into
+// the d interpolated entries of G~(x); then the form with Delta (dl, per lane).
 HWY_INLINE V GatheredForm(DTag tag, const DiagonalGridSetup& g, const double* values, const Located& at,
-                          const V* dd) {
+                          const V* dl) {
   const auto index = ToIndex(tag, at.base);
-  V q = hn::Zero(tag);
+  V entry[kMaxDiagonalGridDim];
+  for (int a = 0; a < g.dim; ++a) entry[a] = hn::Zero(tag);
   for (int c = 0; c < 1 << g.dim; ++c) {
     V w = ((c >> (g.dim - 1)) & 1) ? at.high[0] : at.low[0];
     for (int a = 1; a < g.dim; ++a) w = hn::Mul(w, ((c >> (g.dim - 1 - a)) & 1) ? at.high[a] : at.low[a]);
     const double* node = values + g.corner_offset[c];
-    V form = hn::Mul(dd[0], hn::GatherIndex(tag, node, index));
-    for (int a = 1; a < g.dim; ++a) form = hn::MulAdd(dd[a], hn::GatherIndex(tag, node + a, index), form);
-    q = hn::MulAdd(w, form, q);
+    for (int a = 0; a < g.dim; ++a) entry[a] = hn::Add(entry[a], hn::Mul(w, hn::GatherIndex(tag, node + a, index)));
   }
+  V q = hn::Zero(tag);
+  for (int a = 0; a < g.dim; ++a) q = hn::Add(q, hn::Mul(hn::Mul(entry[a], dl[a]), dl[a]));
   return q;
 }
 
-// Entries of Delta^2 per lane laid out along the axes, zero-padded to whole axis vectors.
+// Entries of Delta per lane laid out along the axes, zero-padded to whole axis vectors.
 constexpr std::size_t kAxisPad = 16;
 // The corner-weight table of AxisVectorForm holds 2^d vectors.
 constexpr int kMaxTableDim = 7;
@@ -178,10 +185,12 @@ constexpr int kMaxTableDim = 7;
 // (SIMD across the batch), each lane's 2^d corner weights are tabulated and every corner's d
 // contiguous values are read with one unaligned load (SIMD across the axes) instead of d gathers.
 // Gathers cost about one load per element on this hardware, so for d >= 3 this reads ~d times
-// fewer words; the lanes' forms are reduced at the end. dd_lane[j * kAxisPad + a] = Delta_a^2.
+// fewer words. Each axis still sums its corners in order, so the interpolated entries are
+// GatheredForm's; the form of each lane is then quadratic_form_diagonal itself.
+// delta_lane[j * kAxisPad + a] = Delta_a of lane j.
 template <class ATag>
 HWY_INLINE V AxisVectorForm(DTag tag, const DiagonalGridSetup& g, const double* values, const Located& at,
-                            const double* dd_lane) {
+                            const double* delta_lane) {
   const std::size_t lanes = hn::Lanes(tag);
   const int d = g.dim;
   const int corners = 1 << d;
@@ -204,21 +213,21 @@ HWY_INLINE V AxisVectorForm(DTag tag, const DiagonalGridSetup& g, const double* 
   using VA = hn::Vec<ATag>;
   const std::size_t width = hn::Lanes(atag);
   const int chunks = static_cast<int>((static_cast<std::size_t>(d) + width - 1) / width);
-  const auto last_mask = hn::FirstN(atag, static_cast<std::size_t>(d) - static_cast<std::size_t>(chunks - 1) * width);
   HWY_ALIGN double q[kBatchMaxLanes];
+  HWY_ALIGN double entry[kAxisPad];
   for (std::size_t j = 0; j < lanes; ++j) {
     VA acc[kAxisPad];
     for (int ch = 0; ch < chunks; ++ch) acc[ch] = hn::Zero(atag);
     const std::size_t first = static_cast<std::size_t>(base[j]);
     // The last chunk of the highest corner may read past the node's d values: into the next
-    // node's (harmless, masked below) or, at the very end of the array, past it, which only
-    // a padded copy may do.
+    // node's (harmless: those lanes are never read) or, at the very end of the array, past it,
+    // which only a padded copy may do.
     if (first + g.max_corner_offset + static_cast<std::size_t>(chunks) * width <= g.value_count) {
       for (int c = 0; c < corners; ++c) {
         const VA wc = hn::Set(atag, w[static_cast<std::size_t>(c) * lanes + j]);
         const double* node = values + first + g.corner_offset[c];
         for (int ch = 0; ch < chunks; ++ch) {
-          acc[ch] = hn::MulAdd(wc, hn::LoadU(atag, node + static_cast<std::size_t>(ch) * width), acc[ch]);
+          acc[ch] = hn::Add(acc[ch], hn::Mul(wc, hn::LoadU(atag, node + static_cast<std::size_t>(ch) * width)));
         }
       }
     } else {
@@ -228,16 +237,12 @@ HWY_INLINE V AxisVectorForm(DTag tag, const DiagonalGridSetup& g, const double* 
         const double* node = values + first + g.corner_offset[c];
         for (int a = 0; a < d; ++a) padded[a] = node[a];
         for (int ch = 0; ch < chunks; ++ch) {
-          acc[ch] = hn::MulAdd(wc, hn::LoadU(atag, padded + static_cast<std::size_t>(ch) * width), acc[ch]);
+          acc[ch] = hn::Add(acc[ch], hn::Mul(wc, hn::LoadU(atag, padded + static_cast<std::size_t>(ch) * width)));
         }
       }
     }
-    acc[chunks - 1] = hn::IfThenElseZero(last_mask, acc[chunks - 1]);
-    VA form = hn::Zero(atag);
-    for (int ch = 0; ch < chunks; ++ch) {
-      form = hn::MulAdd(acc[ch], hn::LoadU(atag, dd_lane + j * kAxisPad + static_cast<std::size_t>(ch) * width), form);
-    }
-    q[j] = hn::GetLane(hn::SumOfLanes(atag, form));
+    for (int ch = 0; ch < chunks; ++ch) hn::Store(acc[ch], atag, entry + static_cast<std::size_t>(ch) * width);
+    q[j] = quadratic_form_diagonal(entry, delta_lane + j * kAxisPad, d);
   }
   return hn::Load(tag, q);
 }
@@ -249,25 +254,25 @@ class DiagonalGridInterpolator {
   DiagonalGridInterpolator(DTag tag, const DiagonalGridSetup& g, const double* values, const V* delta)
       : tag_(tag), g_(g), values_(values) {
     const std::size_t lanes = hn::Lanes(tag);
-    for (int a = 0; a < g.dim; ++a) dd_[a] = hn::Mul(delta[a], delta[a]);
+    for (int a = 0; a < g.dim; ++a) delta_[a] = delta[a];
     if (!axis_vectors()) return;
     HWY_ALIGN double row[kBatchMaxLanes];
     for (std::size_t j = 0; j < lanes; ++j) {
-      for (std::size_t a = 0; a < kAxisPad; ++a) dd_lane_[j * kAxisPad + a] = 0.0;
+      for (std::size_t a = 0; a < kAxisPad; ++a) delta_lane_[j * kAxisPad + a] = 0.0;
     }
     for (int a = 0; a < g.dim; ++a) {
-      hn::Store(dd_[a], tag, row);
-      for (std::size_t j = 0; j < lanes; ++j) dd_lane_[j * kAxisPad + static_cast<std::size_t>(a)] = row[j];
+      hn::Store(delta_[a], tag, row);
+      for (std::size_t j = 0; j < lanes; ++j) delta_lane_[j * kAxisPad + static_cast<std::size_t>(a)] = row[j];
     }
   }
 
   V Form(const V* x) const {
     Located at;
     Locate(tag_, g_, x, at);
-    if (!axis_vectors()) return GatheredForm(tag_, g_, values_, at, dd_);
-    if (g_.dim <= 2) return AxisVectorForm<hn::CappedTag<double, 2>>(tag_, g_, values_, at, dd_lane_);
-    if (g_.dim <= 4) return AxisVectorForm<hn::CappedTag<double, 4>>(tag_, g_, values_, at, dd_lane_);
-    return AxisVectorForm<hn::CappedTag<double, 8>>(tag_, g_, values_, at, dd_lane_);
+    if (!axis_vectors()) return GatheredForm(tag_, g_, values_, at, delta_);
+    if (g_.dim <= 2) return AxisVectorForm<hn::CappedTag<double, 2>>(tag_, g_, values_, at, delta_lane_);
+    if (g_.dim <= 4) return AxisVectorForm<hn::CappedTag<double, 4>>(tag_, g_, values_, at, delta_lane_);
+    return AxisVectorForm<hn::CappedTag<double, 8>>(tag_, g_, values_, at, delta_lane_);
   }
 
  private:
@@ -280,8 +285,8 @@ class DiagonalGridInterpolator {
   DTag tag_;
   const DiagonalGridSetup& g_;
   const double* values_;
-  V dd_[kMaxDiagonalGridDim];
-  HWY_ALIGN double dd_lane_[kBatchMaxLanes * kAxisPad];
+  V delta_[kMaxDiagonalGridDim];
+  HWY_ALIGN double delta_lane_[kBatchMaxLanes * kAxisPad];
 };
 
 // Loads a block's d rows of a SoA operand.
@@ -329,9 +334,9 @@ void DiagonalGridEdgeCosts(const RegularGrid& grid, const double* values, const 
                      V cost = hn::Zero(tag);
                      for (int k = 0; k < count; ++k) {  // eq. (9): sum_k w_k sqrt(q(u + t_k Delta))
                        const V t = hn::Set(tag, nodes[k]);
-                       for (int a = 0; a < d; ++a) x[a] = hn::MulAdd(t, dl[a], u[a]);
-                       cost = hn::MulAdd(hn::Set(tag, weights[k]), hn::Sqrt(ClampNonNegative(interpolator.Form(x))),
-                                         cost);
+                       for (int a = 0; a < d; ++a) x[a] = hn::Add(u[a], hn::Mul(t, dl[a]));  // edge_points
+                       cost = hn::Add(cost, hn::Mul(hn::Set(tag, weights[k]),
+                                                    hn::Sqrt(ClampNonNegative(interpolator.Form(x)))));
                      }
                      return cost;
                    });
@@ -355,14 +360,14 @@ void FieldEdgeCosts(BatchQuadraticForms fn, void* context, const double* start, 
       ForEachBlock(n, {InRows{start + row * stride, 1}, InRows{delta + row * stride, 1}}, 0,
                    {OutRows{points + row * n, 1}}, 0,
                    [&](const double* const* in, std::size_t, double* const* o, std::size_t, std::size_t, std::size_t) {
-                     hn::StoreU(hn::MulAdd(t, hn::LoadU(tag, in[1]), hn::LoadU(tag, in[0])), tag, o[0]);
+                     hn::StoreU(hn::Add(hn::LoadU(tag, in[0]), hn::Mul(t, hn::LoadU(tag, in[1]))), tag, o[0]);
                    });
     }
     fn(context, points, n, delta, stride, n, d, q);
     const V w = hn::Set(tag, weights[k]);
     ForEachBlock(n, {InRows{q, 1}, InRows{out, 1}}, 0, {OutRows{out, 1}}, 0,
                  [&](const double* const* in, std::size_t, double* const* o, std::size_t, std::size_t, std::size_t) {
-                   const V sum = hn::MulAdd(w, hn::Sqrt(ClampNonNegative(hn::LoadU(tag, in[0]))), hn::LoadU(tag, in[1]));
+                   const V sum = hn::Add(hn::LoadU(tag, in[1]), hn::Mul(w, hn::Sqrt(ClampNonNegative(hn::LoadU(tag, in[0])))));
                    hn::StoreU(sum, tag, o[0]);
                  });
   }
@@ -467,20 +472,6 @@ void gather_item(const double* soa, std::size_t stride, std::size_t i, int d, do
   for (int a = 0; a < d; ++a) item[a] = soa[static_cast<std::size_t>(a) * stride + i];
 }
 
-// What MetricCache::quadratic_form computes for a full diagonal grid.
-double interpolated_form(const RegularGrid& grid, const double* values, const double* x,
-                         const double* delta) noexcept {
-  constexpr std::size_t kCorners = std::size_t{1} << kMaxDiagonalGridDim;
-  std::size_t nodes[kCorners];
-  double weights[kCorners];
-  const int corners = multilinear_stencil(grid, x, nodes, weights);
-  double q = 0.0;
-  for (int c = 0; c < corners; ++c) {
-    q += weights[c] * quadratic_form_diagonal(values + nodes[c] * static_cast<std::size_t>(grid.dim), delta, grid.dim);
-  }
-  return q;
-}
-
 }  // namespace
 
 void constant_metric_edge_costs(const double* matrix, const double* delta, std::size_t stride, std::size_t n,
@@ -510,7 +501,7 @@ void diagonal_grid_quadratic_forms(const RegularGrid& grid, const double* values
   for (std::size_t i = 0; i < n; ++i) {
     gather_item(points, stride, i, grid.dim, x);
     gather_item(delta, stride, i, grid.dim, dl);
-    out[i] = interpolated_form(grid, values, x, dl);
+    out[i] = diagonal_grid_form(grid, values, x, dl);
   }
 }
 
@@ -527,7 +518,7 @@ void diagonal_grid_edge_costs(const RegularGrid& grid, const double* values, con
     gather_item(delta, stride, i, d, dl);
     for (int k = 0; k < count && k < 256; ++k) {
       edge_points(u, dl, d, rule.nodes.data() + k, 1, x);
-      q[k] = interpolated_form(grid, values, x, dl);
+      q[k] = diagonal_grid_form(grid, values, x, dl);
     }
     out[i] = gauss_legendre_sum(rule.weights.data(), q, count < 256 ? count : 256);  // eq. (9)
   }

@@ -91,10 +91,13 @@ struct EdgeBatch {
         delta(uniform_values(stride * rows(d), seed + 1000, -0.5, 0.5)) {}
 };
 
-void expect_close(const std::vector<double>& simd_out, const std::vector<double>& scalar_out, std::size_t n,
-                  double rel, const char* what, int d) {
+// The quadrature kernels promise their scalar references' results bit for bit on every target
+// (kernels/simd_quadrature.cpp): that is what lets a planner batch its edges without changing a
+// decision, so these comparisons are exact.
+void expect_identical(const std::vector<double>& simd_out, const std::vector<double>& scalar_out, std::size_t n,
+                      const char* what, int d) {
   for (std::size_t i = 0; i < n; ++i) {
-    ASSERT_NEAR(simd_out[i], scalar_out[i], rel * (1.0 + std::abs(scalar_out[i]))) << what << " d=" << d << " n=" << n << " i=" << i;
+    ASSERT_EQ(simd_out[i], scalar_out[i]) << what << " d=" << d << " n=" << n << " i=" << i;
   }
   EXPECT_EQ(simd_out[n], kGuard) << what << " wrote past the batch, d=" << d << " n=" << n;
   EXPECT_EQ(scalar_out[n], kGuard) << what << " (scalar) wrote past the batch, d=" << d << " n=" << n;
@@ -123,12 +126,12 @@ TEST(SimdQuadrature, ConstantMetricsMatchScalarReference) {
         std::vector<double> simd_out(n + 1, kGuard), scalar_out(n + 1, kGuard);
         kernels::simd::constant_metric_edge_costs(matrix.data(), batch.delta.data(), batch.stride, n, d, simd_out.data());
         kernels::scalar::constant_metric_edge_costs(matrix.data(), batch.delta.data(), batch.stride, n, d, scalar_out.data());
-        expect_close(simd_out, scalar_out, n, 1e-13, "full", d);
+        expect_identical(simd_out, scalar_out, n, "full", d);
         std::fill(simd_out.begin(), simd_out.end(), kGuard);
         std::fill(scalar_out.begin(), scalar_out.end(), kGuard);
         kernels::simd::constant_diagonal_edge_costs(diagonal.data(), batch.delta.data(), batch.stride, n, d, simd_out.data());
         kernels::scalar::constant_diagonal_edge_costs(diagonal.data(), batch.delta.data(), batch.stride, n, d, scalar_out.data());
-        expect_close(simd_out, scalar_out, n, 1e-13, "diagonal", d);
+        expect_identical(simd_out, scalar_out, n, "diagonal", d);
       }
     }
   });
@@ -166,14 +169,14 @@ TEST(SimdQuadrature, DiagonalGridMatchesScalarReference) {
           EXPECT_EQ(simd_out[n], kGuard);
           continue;
         }
-        expect_close(simd_out, scalar_out, n, 1e-12, "forms", d);
+        expect_identical(simd_out, scalar_out, n, "forms", d);
         std::fill(simd_out.begin(), simd_out.end(), kGuard);
         std::fill(scalar_out.begin(), scalar_out.end(), kGuard);
         kernels::simd::diagonal_grid_edge_costs(field.grid, field.values.data(), batch.start.data(), batch.delta.data(),
                                                 batch.stride, n, rule, simd_out.data());
         kernels::scalar::diagonal_grid_edge_costs(field.grid, field.values.data(), batch.start.data(),
                                                   batch.delta.data(), batch.stride, n, rule, scalar_out.data());
-        expect_close(simd_out, scalar_out, n, 1e-12, "GL-10", d);
+        expect_identical(simd_out, scalar_out, n, "GL-10", d);
       }
     }
   });
@@ -214,7 +217,7 @@ TEST(SimdQuadrature, DiagonalGridLayoutIsMetricCaches) {
         x[a] = points[rows(a) * n + i];
         dl[a] = delta[rows(a) * n + i];
       }
-      ASSERT_NEAR(q[i], cache.quadratic_form(x, dl), 1e-12 * (1.0 + q[i])) << i;
+      ASSERT_EQ(q[i], cache.quadratic_form(x, dl)) << i;
     }
   });
 }
@@ -248,7 +251,7 @@ TEST(SimdQuadrature, FieldCallbackMatchesScalarReference) {
         EXPECT_EQ(calls, 10) << "one call per quadrature node";
         kernels::scalar::field_edge_costs(growing_diagonal_forms, &calls, batch.start.data(), batch.delta.data(),
                                           batch.stride, n, d, rule, scratch.data(), scalar_out.data());
-        expect_close(simd_out, scalar_out, n, 1e-13, "field", d);
+        expect_identical(simd_out, scalar_out, n, "field", d);
         // And eq. (9) edge by edge, as EdgeEvaluator::exact_cost sums it.
         for (std::size_t i = 0; i < n; i += 97) {
           double cost = 0.0;
@@ -261,7 +264,7 @@ TEST(SimdQuadrature, FieldCallbackMatchesScalarReference) {
             }
             cost += rule.weights[k] * std::sqrt(q);
           }
-          EXPECT_NEAR(simd_out[i], cost, 1e-13 * (1.0 + cost));
+          EXPECT_EQ(simd_out[i], cost);
         }
       }
     }
