@@ -105,6 +105,26 @@ BENCHMARK_CAPTURE(BM_PlannerRun, varying_3d, "varying_3d", 50)->Arg(1)->Arg(2)->
 BENCHMARK_CAPTURE(BM_PlannerRun, ur10_drill_6d, "ur10_drill_6d", 30)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PlannerRun, tiago_bimanual_14d, "tiago_bimanual_14d", 30)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// One RIT* run (T = 50) at one thread with edge_batch = state.range(0) queued edges prepared
+// together (the SIMD cascade and Embree packets, then decided in queue order): 1 is one edge at
+// a time, the automatic choice (edge_batch = 0) at one thread. Every result is the same at any
+// value (tests/test_planner.cpp), so this measures only speed, in CPU time: one thread works,
+// and CPU time is steadier than wall time on a shared host.
+void BM_EdgeBatch(benchmark::State& state, const char* env_name) {
+  use_shipped_environments();
+  auto env = load_environment(env_name, {});
+  const PlannerSpec& spec = find_planner("rit");
+  PlannerSettings settings = resolve_settings(
+      spec, *env, {{"max_batches", "50"}, {"threads", "1"}, {"edge_batch", std::to_string(state.range(0))}});
+  for (auto _ : state) {
+    auto planner = make_planner(spec, settings);
+    benchmark::DoNotOptimize(planner->solve(env->problem, 60).final_cost);
+  }
+}
+BENCHMARK_CAPTURE(BM_EdgeBatch, random_world_2d, "random_world_2d")->Arg(1)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EdgeBatch, diagonal_3d, "diagonal_3d")->Arg(1)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EdgeBatch, varying_3d, "varying_3d")->Arg(1)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+
 // The joint-space inertia M(q) by the composite-rigid-body algorithm (geometry/robot_kinematics):
 // the full matrix and the diagonal RIT*'s cache and L3 evaluate (Sec. VI-A), per configuration.
 void BM_MassMatrix(benchmark::State& state, const char* env_name, bool diagonal_only) {

@@ -40,6 +40,8 @@ void validate_settings(const PlannerSettings& s) {
     throw InputError("report.quadrature_nodes", "must be in [1, 256]");
   if (s.report.subdivisions < 1) throw InputError("report.subdivisions", "must be at least 1");
   if (s.threads < 0) throw InputError("threads", "must be 0 (all cores) or positive, got " + std::to_string(s.threads));
+  if (s.edge_batch < 0 || s.edge_batch > 4096)
+    throw InputError("edge_batch", "must be in [0, 4096] (0: automatic), got " + std::to_string(s.edge_batch));
 }
 
 namespace {
@@ -175,9 +177,10 @@ class Search {
   std::vector<std::uint32_t> neighbours_;
   std::vector<double> hit_;
 
-  // Edges prepared ahead of their turn, in parallel (EdgeEvaluator::prepare): the queue is
-  // still processed one edge at a time and decide() reproduces evaluate() exactly, so results
-  // are the same at any thread count. Keyed by directed (source, target).
+  // Edges prepared ahead of their turn, edge_batch at a time (EdgeEvaluator::prepare_costs,
+  // then prepare_collisions): the queue is still processed one edge at a time and decide()
+  // reproduces evaluate() exactly, so results are the same at any thread count and batch size.
+  // Keyed by directed (source, target).
   ParallelWorkers workers_;
   struct Speculated {
     std::uint32_t generation;
@@ -189,7 +192,7 @@ class Search {
   std::vector<PreparedEdge> prepared_;
   std::vector<double> recost_;
   std::vector<Counters> recost_counters_;
-  std::vector<const double*> check_from_, check_to_;
+  std::vector<const double*> batch_from_, batch_to_, check_from_, check_to_;
   std::vector<PreparedEdge*> check_edges_;
 
   double c_best_ = kInf;         // internal best cost (current metric)
@@ -410,11 +413,13 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
       return evaluator_.decide(spec.prepared, threshold, hit_.data(), counters_);
     count_unused_time(spec.prepared);
   }
-  if (workers_.threads() <= 1) return evaluator_.evaluate(x(u), x(v), threshold, s_.cascade, hit_.data(), counters_);
   // Prepare this edge together with the next ones the queue would process, as far as they pass
   // the same cheap tests now; the entries go back into the queue unchanged (EdgeOrder is a total
   // order, so the processing order is unaffected).
-  const std::size_t lookahead = 8 * static_cast<std::size_t>(workers_.threads());
+  const std::size_t threads = static_cast<std::size_t>(std::max(1, workers_.threads()));
+  const std::size_t lookahead =
+      s_.edge_batch > 0 ? static_cast<std::size_t>(s_.edge_batch) : (threads == 1 ? 1 : 8 * threads);
+  if (lookahead <= 1) return evaluator_.evaluate(x(u), x(v), threshold, s_.cascade, hit_.data(), counters_);
   lookahead_.assign(1, edge);
   lookahead_thresholds_.assign(1, threshold);
   popped_.clear();
@@ -430,10 +435,22 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
     lookahead_thresholds_.push_back(edge_threshold(a, b));
   }
   for (const EdgeEntry& e : popped_) edge_queue_.push(e);
-  prepared_.resize(lookahead_.size());
-  workers_.for_each_index(lookahead_.size(), [&](std::size_t i) {
-    evaluator_.prepare_cost(x(lookahead_[i].source), x(lookahead_[i].target), lookahead_thresholds_[i], s_.cascade,
-                            prepared_[i]);
+  // The batch goes through the cascade kernels (EdgeEvaluator::prepare_costs) in one contiguous
+  // share per worker; an edge's values do not depend on its share or its position in it.
+  const std::size_t count = lookahead_.size();
+  prepared_.resize(count);
+  batch_from_.resize(count);
+  batch_to_.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    batch_from_[i] = x(lookahead_[i].source);
+    batch_to_[i] = x(lookahead_[i].target);
+  }
+  const std::size_t share = (count + threads - 1) / threads;
+  workers_.for_each_index((count + share - 1) / share, [&](std::size_t part) {
+    const std::size_t begin = part * share;
+    evaluator_.prepare_costs(batch_from_.data() + begin, batch_to_.data() + begin,
+                             lookahead_thresholds_.data() + begin, static_cast<int>(std::min(share, count - begin)),
+                             s_.cascade, prepared_.data() + begin);
   });
   // The edges that passed L3 are collision-checked in groups of 16 (one Embree packet each for
   // a point robot), the groups split over the workers.

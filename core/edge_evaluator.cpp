@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "kernels/quadrature.hpp"
+#include "kernels/simd_quadrature.hpp"
 
 namespace ritstar {
 namespace {
@@ -133,6 +134,70 @@ void EdgeEvaluator::prepare_collisions(const double* const* u, const double* con
   }
 }
 
+void EdgeEvaluator::prepare_costs(const double* const* u, const double* const* v, const double* thresholds,
+                                  int count, bool use_cascade, PreparedEdge* out) const noexcept {
+  if (!use_cascade || cache_ == nullptr || !cache_->has_simd_forms()) {
+    for (int i = 0; i < count; ++i) prepare_cost(u[i], v[i], thresholds[i], use_cascade, out[i]);
+    return;
+  }
+  // Blocks of kBlock edges, structure-of-arrays: row k of a point set holds coordinate k.
+  constexpr int kBlock = 16;
+  constexpr int kMaxDim = kernels::kMaxDiagonalGridDim;  // has_simd_forms() bounds the dimension
+  constexpr std::size_t kStride = kBlock;
+  double start[kMaxDim * kBlock], mid[kMaxDim * kBlock], end[kMaxDim * kBlock], delta[kMaxDim * kBlock];
+  double q_start[kBlock], q_mid[kBlock], q_end[kBlock], eta[kBlock], l1[kBlock], l2[kBlock];
+  kernels::CascadeOutcome outcome[kBlock];
+  for (int begin = 0; begin < count; begin += kBlock) {
+    const int n = std::min(kBlock, count - begin);
+    const auto clock = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) {
+      const double* a = u[begin + i];
+      const double* b = v[begin + i];
+      for (int k = 0; k < dim_; ++k) {
+        const std::size_t at = static_cast<std::size_t>(k) * kStride + static_cast<std::size_t>(i);
+        start[at] = a[k];
+        end[at] = b[k];
+        delta[at] = b[k] - a[k];        // prepare_cost's arithmetic, operand for operand
+        mid[at] = 0.5 * (a[k] + b[k]);
+      }
+      eta[i] = cache_->deflation(a, b);
+    }
+    const auto m = static_cast<std::size_t>(n);
+    cache_->quadratic_forms(mid, delta, kStride, m, q_mid);
+    cache_->quadratic_forms(start, delta, kStride, m, q_start);
+    cache_->quadratic_forms(end, delta, kStride, m, q_end);
+    kernels::simd::cascade_l1_l2(q_start, q_mid, q_end, eta, thresholds + begin, m, l1, l2, outcome);
+    // The cascade's share of the block's time, split evenly: counters are sums, and an edge's
+    // own share is not measurable at this grain.
+    const double share = seconds_since(clock) / n;
+    for (int i = 0; i < n; ++i) {
+      PreparedEdge& e = out[begin + i];
+      e = PreparedEdge{};
+      e.threshold = thresholds[begin + i];
+      e.cascade = true;
+      e.metric_seconds = share;
+      e.l1_bound = l1[i] / eta[i];  // eq. (9')
+      if (outcome[i] == kernels::CascadeOutcome::kRejectedL1) continue;
+      e.l2_bound = l2[i] / eta[i];  // eq. (10)
+      if (outcome[i] == kernels::CascadeOutcome::kRejectedL2) continue;
+      Counters timing;  // only its time fields are read
+      finish_cost(u[begin + i], v[begin + i], e.threshold, timing, e);
+    }
+  }
+}
+
+void EdgeEvaluator::finish_cost(const double* u, const double* v, double threshold, Counters& timing,
+                                PreparedEdge& out) const noexcept {
+  const L3Cost l3 = l3_cost(u, v, threshold, timing);
+  out.metric_seconds += timing.time_metric_s;
+  out.l3_known = true;
+  out.cost = l3.cost;
+  out.cost_is_lower_bound = l3.lower_bound;
+  out.scaled = l3.scaled;
+  out.base_cost = l3.base_cost;
+  out.needs_collision = l3.cost < threshold;
+}
+
 void EdgeEvaluator::prepare_cost(const double* u, const double* v, double threshold, bool use_cascade,
                                  PreparedEdge& out) const noexcept {
   // Each stage is computed only when the previous one passes at `threshold`; decide() at any
@@ -192,14 +257,7 @@ void EdgeEvaluator::prepare_cost(const double* u, const double* v, double thresh
     out.metric_seconds = seconds_since(start);
     if (rejected) return;
   }
-  const L3Cost l3 = l3_cost(u, v, threshold, timing);
-  out.metric_seconds += timing.time_metric_s;
-  out.l3_known = true;
-  out.cost = l3.cost;
-  out.cost_is_lower_bound = l3.lower_bound;
-  out.scaled = l3.scaled;
-  out.base_cost = l3.base_cost;
-  out.needs_collision = l3.cost < threshold;
+  finish_cost(u, v, threshold, timing, out);
 }
 
 EdgeEvaluation EdgeEvaluator::decide(const PreparedEdge& prepared, double threshold, double* hit,

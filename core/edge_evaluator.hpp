@@ -85,6 +85,13 @@ class EdgeEvaluator {
                     PreparedEdge& out) const noexcept;
   void prepare_collisions(const double* const* u, const double* const* v, PreparedEdge* const* edges,
                           int count) const noexcept;
+  // prepare_cost() for count edges u[i]-v[i] at thresholds[i], a batch at a time: where the
+  // cache has SIMD forms (MetricCache::has_simd_forms) the three forms of every edge come from
+  // one kernel call per point set and L1/L2 from the cascade kernel (kernels::simd::cascade_l1_l2);
+  // L3 follows edge by edge for the survivors. Every out[i] equals what prepare_cost() writes,
+  // bit for bit (the kernels repeat the scalar arithmetic), so batching changes no result.
+  void prepare_costs(const double* const* u, const double* const* v, const double* thresholds, int count,
+                     bool use_cascade, PreparedEdge* out) const noexcept;
 
   const MotionCheckSettings& motion_settings() const noexcept { return motion_; }
 
@@ -98,6 +105,9 @@ class EdgeEvaluator {
   // Eq. (9) under G_eff; with CARM active, stops at the base-metric cost when that alone reaches
   // threshold.
   L3Cost l3_cost(const double* u, const double* v, double threshold, Counters& counters) const noexcept;
+  // The L3 stage of prepare_cost(): the cost and whether the motion is still to be checked.
+  void finish_cost(const double* u, const double* v, double threshold, Counters& timing,
+                   PreparedEdge& out) const noexcept;
 
   const MetricField& base_;
   const ValidityChecker& validity_;

@@ -97,6 +97,12 @@ struct PlannerSettings {
   // sums by index, so every result is the same at any value. Campaigns parallelise over trials
   // instead, hence the default of 1.
   int threads = 1;
+  // Queued edges RIT*/BIT* prepare together: their cascade runs through the SIMD kernels a
+  // batch at a time and their motions are checked in Embree packets, split over the threads,
+  // then they are decided one by one in queue order. 0: automatic, one edge at a time at one
+  // thread and 8 per thread above (at one thread the look-ahead's speculative work outweighs
+  // what the kernels save: BM_EdgeBatch in bench/README.md). Results are identical at any value.
+  int edge_batch = 0;
   // Each baseline's own parameters, with its paper's published defaults.
   InformedRrtSettings rrt;
   AitSettings ait;

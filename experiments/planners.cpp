@@ -90,6 +90,8 @@ const std::vector<SettingEntry>& entries() {
       number("time_limit", "per-run timeout in seconds (Sec. VI-A)", RITSTAR_FIELD(time_limit_s)),
       only(integer("threads", "threads inside one run (0: all cores); results are identical at any value",
                     RITSTAR_FIELD(threads)), {kBatch}),
+      only(integer("edge_batch", "queued edges prepared together (SIMD cascade, Embree packets; 0: 1 at one thread, 8 per thread above); results are identical at any value",
+                    RITSTAR_FIELD(edge_batch)), {kBatch}),
       only(boolean("riemannian_sampling", "sample the whitened Riemannian informed set (Sec. IV-A); false: Euclidean",
               RITSTAR_FIELD(riemannian_sampling)), {kBatch}),
       only(integer("mean_metric_points", "N_seg, points averaged into G_bar (Sec. IV-A)", RITSTAR_FIELD(mean_metric_points)), {kBatch}),

@@ -905,7 +905,22 @@ struct PropertyTally {
   long evaluated = 0;
   long rejected_cascade = 0;
   long undeflated_overestimates = 0;  // an estimate above the exact cost: deflation was needed
+  long batched_with_simd_forms = 0;   // edges prepare_costs sent through the SIMD kernels
 };
+
+// Everything prepare_cost() decides from, field by field (the timings aside).
+void expect_same_prepared(const PreparedEdge& a, const PreparedEdge& b, const std::string& what) {
+  EXPECT_EQ(a.threshold, b.threshold) << what;
+  EXPECT_EQ(a.cascade, b.cascade) << what;
+  EXPECT_EQ(a.l1_bound, b.l1_bound) << what;
+  EXPECT_EQ(a.l2_bound, b.l2_bound) << what;
+  EXPECT_EQ(a.l3_known, b.l3_known) << what;
+  EXPECT_EQ(a.cost, b.cost) << what;
+  EXPECT_EQ(a.cost_is_lower_bound, b.cost_is_lower_bound) << what;
+  EXPECT_EQ(a.scaled, b.scaled) << what;
+  EXPECT_EQ(a.base_cost, b.base_cost) << what;
+  EXPECT_EQ(a.needs_collision, b.needs_collision) << what;
+}
 
 void run_cascade_property(CarmMode mode, MetricKind kind, std::uint64_t seed, int scenarios, PropertyTally& tally) {
   RandomStream rng(seed, StreamId::kTesting);
@@ -917,6 +932,9 @@ void run_cascade_property(CarmMode mode, MetricKind kind, std::uint64_t seed, in
     evaluator.set_carm(s->carm.get());
     Counters counters;
     std::vector<double> hit(static_cast<std::size_t>(s->d));
+    // Every (edge, threshold) pair, for the batched preparation at the end.
+    std::vector<VectorX> batch_u, batch_v;
+    std::vector<double> batch_thresholds;
     for (int e = 0; e < 50; ++e) {
       VectorX u, v;
       random_edge(rng, *s, u, v);
@@ -942,6 +960,9 @@ void run_cascade_property(CarmMode mode, MetricKind kind, std::uint64_t seed, in
         if (!(threshold > 0.0)) continue;
         const EdgeEvaluation r = evaluator.evaluate(u.data(), v.data(), threshold, true, hit.data(), counters);
         ++tally.evaluated;
+        batch_u.push_back(u);
+        batch_v.push_back(v);
+        batch_thresholds.push_back(threshold);
         if (r.outcome == EdgeOutcome::kRejectedL1 || r.outcome == EdgeOutcome::kRejectedL2) {
           ++tally.rejected_cascade;
           EXPECT_GE(exact, threshold * (1 - 1e-12))
@@ -993,6 +1014,23 @@ void run_cascade_property(CarmMode mode, MetricKind kind, std::uint64_t seed, in
         }
       }
     }
+    // A batch (hundreds of edges: whole blocks and a remainder) prepares every edge exactly as
+    // prepare_cost() does one at a time: how RIT*/BIT* run the cascade (edge_batch).
+    std::vector<const double*> from, to;
+    for (std::size_t i = 0; i < batch_u.size(); ++i) {
+      from.push_back(batch_u[i].data());
+      to.push_back(batch_v[i].data());
+    }
+    std::vector<PreparedEdge> batched(from.size());
+    evaluator.prepare_costs(from.data(), to.data(), batch_thresholds.data(), static_cast<int>(from.size()), true,
+                            batched.data());
+    if (s->cache->has_simd_forms()) tally.batched_with_simd_forms += static_cast<long>(from.size());
+    for (std::size_t i = 0; i < from.size(); ++i) {
+      PreparedEdge single;
+      evaluator.prepare_cost(from[i], to[i], batch_thresholds[i], true, single);
+      expect_same_prepared(batched[i], single, s->description + ", batched edge " + std::to_string(i));
+      if (::testing::Test::HasFailure()) return;
+    }
   }
 }
 
@@ -1003,6 +1041,8 @@ TEST(CascadeProperty, NeverRejectsAnEdgeFullEvaluationWouldAcceptWithoutCarm) {
   // The undeflated estimates overshoot the exact cost on a sizeable share of edges, so the test
   // would catch a missing or too-small deflation.
   EXPECT_GT(tally.undeflated_overestimates, 200);
+  // Radial fields on a diagonal G0 have a full diagonal grid: the SIMD batch path ran.
+  EXPECT_GT(tally.batched_with_simd_forms, 1000);
 }
 
 TEST(CascadeProperty, NeverRejectsAnEdgeFullEvaluationWouldAcceptWithInterpolatedCarm) {
@@ -1010,6 +1050,8 @@ TEST(CascadeProperty, NeverRejectsAnEdgeFullEvaluationWouldAcceptWithInterpolate
   run_cascade_property(CarmMode::kInterpolated, MetricKind::kRadial, 1002, 120, tally);
   EXPECT_GT(tally.rejected_cascade, tally.evaluated / 10);
   EXPECT_GT(tally.undeflated_overestimates, 200);
+  // Radial fields on a diagonal G0 have a full diagonal grid: the SIMD batch path ran.
+  EXPECT_GT(tally.batched_with_simd_forms, 1000);
 }
 
 TEST(CascadeProperty, NeverRejectsAnEdgeFullEvaluationWouldAcceptWithExactCarm) {

@@ -32,10 +32,16 @@ struct TestProblem {
 };
 
 std::unique_ptr<TestProblem> make_problem(const VectorX& lower, const VectorX& upper, const VectorX& start,
-                                          const VectorX& goal, const MatrixX& g, const std::vector<Box2>& boxes) {
+                                          const VectorX& goal, const MatrixX& g, const std::vector<Box2>& boxes,
+                                          double beta = 0.0) {
   auto p = std::make_unique<TestProblem>();
   const int d = static_cast<int>(lower.size());
-  p->metric = std::make_unique<ConstantMetric>(g);
+  // beta > 0: G(x) = g (1 + beta ||x - c||^2) about the centre c of the bounds (Sec. IV-A).
+  if (beta > 0.0) {
+    p->metric = std::make_unique<RadialConformalMetric>(g, 0.5 * (lower + upper), beta);
+  } else {
+    p->metric = std::make_unique<ConstantMetric>(g);
+  }
   auto scene = std::make_unique<EmbreeScene>();
   for (const auto& b : boxes) scene->add_mesh(make_box({b.x0, b.y0, -1.0}, {b.x1, b.y1, 1.0}));
   scene->commit();
@@ -117,10 +123,11 @@ std::vector<Box2> few_boxes() {
 class EveryPlanner : public ::testing::TestWithParam<std::string> {
  protected:
   PlanResult plan(const Problem& problem, std::uint64_t seed, int batches, int threads = 1,
-                  CarmScaleMode carm_scale = CarmScaleMode::kAutomatic) {
+                  CarmScaleMode carm_scale = CarmScaleMode::kAutomatic, int edge_batch = 0) {
     PlannerSettings settings = find_planner(GetParam()).defaults;
     settings.max_batches = batches;
     settings.threads = threads;
+    settings.edge_batch = edge_batch;
     settings.carm.scale = carm_scale;
     // Batch budgets only: under a loaded machine a wall-clock limit would make the outcome depend
     // on timing.
@@ -231,21 +238,36 @@ void expect_same_counts(const Counters& a, const Counters& b) {
 
 // Threads inside one run (settings.threads: RIT*/BIT* prepare queued edges in parallel) change
 // nothing but the timings, with CARM interpolated and exact alike.
+void expect_same_run(const PlanResult& one, const PlanResult& other) {
+  EXPECT_EQ(one.final_cost, other.final_cost);
+  EXPECT_EQ(one.initial_cost, other.initial_cost);
+  EXPECT_EQ(one.path.waypoints, other.path.waypoints);
+  ASSERT_EQ(one.progress.size(), other.progress.size());
+  for (std::size_t i = 0; i < one.progress.size(); ++i) EXPECT_EQ(one.progress[i].best_cost, other.progress[i].best_cost);
+  expect_same_counts(one.counters, other.counters);
+}
+
 TEST_P(EveryPlanner, SameResultsAtOneAndTwoThreadsInsideARun) {
   // Only the batch-informed family has a threads setting (the others are single-threaded).
   if (find_planner(GetParam()).family != PlannerFamily::kBatchInformed) GTEST_SKIP() << "no threads setting";
   const auto boxes = few_boxes();
-  auto p = make_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2), boxes);
+  // A radial field on a diagonal base: the cache is a full diagonal grid, so a batch of queued
+  // edges goes through the SIMD cascade kernels (MetricCache::has_simd_forms) while one edge at
+  // a time goes through the scalar path, and the two must agree.
+  auto p = make_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2), boxes,
+                        2.0);
   for (const CarmScaleMode mode : {CarmScaleMode::kAutomatic, CarmScaleMode::kExact}) {
-    const PlanResult one = plan(p->problem, 7, 40, 1, mode);
-    const PlanResult two = plan(p->problem, 7, 40, 2, mode);
+    SCOPED_TRACE(std::string("carm.scale ") + carm_scale_mode_name(mode));
+    const PlanResult one = plan(p->problem, 7, 40, 1, mode);  // one edge at a time
     ASSERT_TRUE(one.success);
-    EXPECT_EQ(one.final_cost, two.final_cost);
-    EXPECT_EQ(one.initial_cost, two.initial_cost);
-    EXPECT_EQ(one.path.waypoints, two.path.waypoints);
-    ASSERT_EQ(one.progress.size(), two.progress.size());
-    for (std::size_t i = 0; i < one.progress.size(); ++i) EXPECT_EQ(one.progress[i].best_cost, two.progress[i].best_cost);
-    expect_same_counts(one.counters, two.counters);
+    {
+      SCOPED_TRACE("threads 2");
+      expect_same_run(one, plan(p->problem, 7, 40, 2, mode));
+    }
+    {
+      SCOPED_TRACE("one thread, edge_batch 13");  // blocks of the kernels and a remainder
+      expect_same_run(one, plan(p->problem, 7, 40, 1, mode, 13));
+    }
   }
 }
 
