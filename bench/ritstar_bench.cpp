@@ -126,7 +126,7 @@ BENCHMARK_CAPTURE(BM_EdgeBatch, diagonal_3d, "diagonal_3d")->Arg(1)->Arg(8)->Arg
 BENCHMARK_CAPTURE(BM_EdgeBatch, varying_3d, "varying_3d")->Arg(1)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
 // The joint-space inertia M(q) by the composite-rigid-body algorithm (geometry/robot_kinematics):
-// the full matrix and the diagonal RIT*'s cache and L3 evaluate (Sec. VI-A), per configuration.
+// the full matrix and the diagonal RIT*'s cache and L3 evaluate (Sec. V-A), per configuration.
 void BM_MassMatrix(benchmark::State& state, const char* env_name, bool diagonal_only) {
   use_shipped_environments();
   auto env = load_environment(env_name, {});

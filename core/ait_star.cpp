@@ -184,7 +184,7 @@ void AitSearch::forward_iteration() {
   const double g_u = graph_.g(u);
   // The edge cannot improve v's cost-to-come even at the heuristic cost.
   if (!(g_u + graph_.c_hat(u, v) < graph_.g(v))) return;
-  // The shared cascade (Sec. IV-C, applied to every planner, Sec. VI-A): the edge is only of use
+  // The shared cascade (Sec. IV-C, applied to every planner, Sec. V-A): the edge is only of use
   // if it improves v's cost-to-come and, through the a-priori admissible c_hat(v, x_g), could
   // still improve the solution.
   const double threshold = std::min(graph_.c_best() - g_u - graph_.h_goal(v), graph_.g(v) - g_u);
@@ -214,8 +214,8 @@ std::unique_ptr<Planner> make_ait_star(PlannerSettings settings, std::string nam
   validate_settings(settings);
   if (!(settings.ait.rewire_factor > 0.0) || !std::isfinite(settings.ait.rewire_factor))
     throw InputError("ait.rewire_factor", "must be positive");
-  // Sec. VI-A: the baselines do not use CARM.
-  if (settings.carm.enabled) throw InputError("carm.enabled", "AIT* does not use CARM (a baseline, Sec. VI-A)");
+  // Sec. V-A: the baselines do not use CARM.
+  if (settings.carm.enabled) throw InputError("carm.enabled", "AIT* does not use CARM (a baseline, Sec. V-A)");
   return std::make_unique<AsymmetricPlanner<AitSearch>>(std::move(settings), std::move(name));
 }
 

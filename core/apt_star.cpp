@@ -204,7 +204,7 @@ class AptExtension final : public RggExtension {
 
 PlannerSettings apt_settings(PlannerSettings s) {
   // APT* is a baseline on EIT*'s graph: Euclidean informed set, neighbours and heuristic scaled
-  // by sqrt(lambda_min) (Sec. VI-A), no CARM. Its neighbourhoods deform the r-disc ("elliptical
+  // by sqrt(lambda_min) (Sec. V-A), no CARM. Its neighbourhoods deform the r-disc ("elliptical
   // r-nearest neighbours"), so the RGG is EIT*'s r-disc model, never k-nearest.
   s.eit.use_k_nearest = false;
   s.carm.enabled = false;

@@ -6,7 +6,7 @@
 // r-nearest neighbours, whose r-ball is stretched into a prolate ellipsoid along the virtual
 // Coulomb force that valid (attractive) and invalid (repulsive) samples exert on the state, with
 // a charge that follows the batch size. Everything else -- the searches, sparse collision
-// checking, pruning, edge evaluation (the cascade of Sec. VI-A), solution tracking -- is EIT*'s,
+// checking, pruning, edge evaluation (the cascade of Sec. V-A), solution tracking -- is EIT*'s,
 // with its Euclidean geometry scaled by sqrt(lambda_min). The planner itself is make_apt_star
 // (core/informed_trees.hpp); this header exposes the modules for tests.
 #include <cstdint>

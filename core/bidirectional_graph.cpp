@@ -28,7 +28,7 @@ BidirectionalGraph::BidirectionalGraph(const Problem& problem, const PlannerSett
       solutions_(problem, settings.report, on_improvement),
       c_best_(kInf) {
   hit_.assign(static_cast<std::size_t>(d_), 0.0);
-  // Sec. VI-A: the baselines keep their Euclidean informed sets, neighbour metric and heuristic,
+  // Sec. V-A: the baselines keep their Euclidean informed sets, neighbour metric and heuristic,
   // scaled by sqrt(lambda_min) so that they stay admissible; the cascade and GL-n cost are shared.
   geometry_ = make_heuristic_geometry(problem, /*riemannian=*/false);
   sampler_.set_whitening(geometry_.matrix);
@@ -160,7 +160,7 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
       const double k_rgg = std::exp(1.0) + std::exp(1.0) / d_;
       k = static_cast<std::size_t>(std::ceil(rgg_.rewire_factor * s_.radius_factor * k_rgg * std::log(double(n))));
     } else {
-      // The r-disc radius over the informed measure in the scaled coordinates (Sec. VI-A: the
+      // The r-disc radius over the informed measure in the scaled coordinates (Sec. V-A: the
       // baselines' own Euclidean radii, scaled by sqrt(lambda_min) like the costs).
       radius = connection_radius(d_, sampler_.informed_measure(c_best_), n, rgg_.rewire_factor * s_.radius_factor);
       if (rgg_.rrt_star_radius) radius *= std::pow(2.0, 1.0 / d_) / 2.0;

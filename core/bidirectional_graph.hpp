@@ -8,7 +8,7 @@
 // (apt_star.cpp). AsymmetricSearch holds the loop all three share.
 //
 // Geometry: all are baselines, so the heuristic c_hat(a, b) = sqrt(lambda_min) ||a - b||, the
-// informed set and the neighbour search are Euclidean scaled by sqrt(lambda_min) (Sec. VI-A; the
+// informed set and the neighbour search are Euclidean scaled by sqrt(lambda_min) (Sec. V-A; the
 // scaling keeps them admissible when G has eigenvalues below 1). Every true edge evaluation goes
 // through the shared EdgeEvaluator (cascade, exact GL-n, collision).
 #include <array>

@@ -13,7 +13,7 @@ class ParallelWorkers;
 // How L3 (and, through the cache, L1/L2) evaluates s(x).
 enum class CarmScaleMode {
   // Interpolated where the cache grid resolves the kernel (node spacing <= sigma on every axis),
-  // exact elsewhere. At res = 3 in 6-D/14-D (Sec. VI-A) the nodes lie ~1-3 rad apart against
+  // exact elsewhere. At res = 3 in 6-D/14-D (Sec. V-A) the nodes lie ~1-3 rad apart against
   // sigma = 0.1, so the interpolant of eq. (13) is ~0 away from the nodes: it would silently
   // switch CARM off, and it would cost 2^d corners per lookup.
   kAutomatic,

@@ -257,7 +257,7 @@ void EitSearch::forward_iteration() {
   // cost-to-go, beats the solution (doesImproveForwardPath): never one the reverse search missed.
   const double h_v = h(v);
   if (!std::isfinite(h_v)) return;
-  // The shared cascade with exactly that requirement as its threshold (Sec. IV-C, VI-A).
+  // The shared cascade with exactly that requirement as its threshold (Sec. IV-C, V-A).
   const double threshold = std::min(graph_.c_best() - g_u - h_v, graph_.g(v) - g_u);
   const ForwardEdge result = graph_.evaluate(u, v, threshold);
   if (result.outcome == ForwardOutcome::kValid) {
@@ -341,8 +341,8 @@ std::unique_ptr<Planner> make_extended_eit_star(PlannerSettings settings, std::s
   if (!(settings.eit.rewire_factor > 0.0) || !std::isfinite(settings.eit.rewire_factor))
     throw InputError("eit.rewire_factor", "must be positive");
   if (settings.eit.initial_sparse_checks < 1) throw InputError("eit.initial_sparse_checks", "must be at least 1");
-  // Sec. VI-A: the baselines do not use CARM.
-  if (settings.carm.enabled) throw InputError("carm.enabled", "EIT* does not use CARM (a baseline, Sec. VI-A)");
+  // Sec. V-A: the baselines do not use CARM.
+  if (settings.carm.enabled) throw InputError("carm.enabled", "EIT* does not use CARM (a baseline, Sec. V-A)");
   return std::make_unique<AsymmetricPlanner<EitSearch>>(std::move(settings), std::move(name), std::move(extension));
 }
 

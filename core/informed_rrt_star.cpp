@@ -170,7 +170,7 @@ void RrtSearch::find_neighbours(const double* point) {
 void RrtSearch::choose_parent(std::uint32_t nearest, double nearest_edge) {
   // RRT*'s ChooseParent (Karaman & Frazzoli 2011, Alg. 6): the neighbour u minimising
   // g(u) + c(u, x_new) over collision-free edges. An edge can only win if its cost is below
-  // parent_cost_ - g(u), which is the threshold the cascade screens against (Sec. VI-A: the
+  // parent_cost_ - g(u), which is the threshold the cascade screens against (Sec. V-A: the
   // cascade is applied to all planners) before the exact GL-n cost and the collision check.
   // With delayed collision checking (OMPL's default) candidates go cheapest lower bound
   // g(u) + c_hat(u, x_new) first, and the scan stops once that bound reaches the best cost found,
@@ -391,7 +391,7 @@ PlanResult RrtSearch::run() {
   sample_.assign(static_cast<std::size_t>(d_), 0.0);
   new_state_.assign(static_cast<std::size_t>(d_), 0.0);
   hit_.assign(static_cast<std::size_t>(d_), 0.0);
-  // Sec. VI-A: baselines keep Euclidean geometry, scaled by sqrt(lambda_min) (Remark 1) so the
+  // Sec. V-A: baselines keep Euclidean geometry, scaled by sqrt(lambda_min) (Remark 1) so the
   // informed set and the heuristics stay admissible when G has eigenvalues below 1.
   const HeuristicGeometry geometry = make_heuristic_geometry(problem_, /*riemannian=*/false);
   sqrt_lambda_ = std::sqrt(geometry.lambda_min);
@@ -409,7 +409,7 @@ PlanResult RrtSearch::run() {
   start_id_ = add_vertex(problem_.start.data());
   tree_.set_root(start_id_);
 
-  // Sec. VI-A's budget: T batches of B samples, one sample per iteration.
+  // Sec. V-A's budget: T batches of B samples, one sample per iteration.
   const auto batch = static_cast<std::uint64_t>(s_.batch_size);
   const std::uint64_t max_iterations = static_cast<std::uint64_t>(s_.max_batches) * batch;
   std::uint64_t iterations = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// The metric cache (Sec. IV-C, VI-A): G_eff = s G sampled on a res^d grid, multilinear
+// The metric cache (Sec. IV-C, V-A): G_eff = s G sampled on a res^d grid, multilinear
 // interpolation for the L1/L2 estimates, and per-cell bounds that give the deflation factor
 // eta_e of the cascade. L3 never reads the cache: it evaluates G (and s) exactly.
 #include <vector>

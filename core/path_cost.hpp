@@ -1,5 +1,5 @@
 #pragma once
-// A-posteriori path cost under a metric (the reported costs of Sec. VI-A are always recomputed
+// A-posteriori path cost under a metric (the reported costs of Sec. V-A are always recomputed
 // under the base metric G, never under G_CARM).
 #include "core/metric.hpp"
 #include "core/types.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Planner settings: plain aggregates with in-class defaults (the paper's, Sec. VI-A). The shared
+// Planner settings: plain aggregates with in-class defaults (the paper's, Sec. V-A). The shared
 // part drives every planner (budget, edge cost, cascade, CARM, collision, reporting); each
 // baseline's own parameters sit in its own aggregate. Every field is written into every result
 // (experiments/planners.cpp translates them to key = value).
@@ -67,7 +67,7 @@ struct AptSettings {
 };
 
 struct PlannerSettings {
-  // Algorithm 1 and Sec. VI-A.
+  // Algorithm 1 and Sec. V-A.
   int batch_size = 100;         // B: valid samples per batch
   int max_batches = 200;        // T
   double time_limit_s = 200.0;  // per-run timeout

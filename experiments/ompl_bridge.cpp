@@ -56,7 +56,7 @@ struct Run {
         sampler(p.bounds, p.start, p.goal),
         evaluator(*p.metric, *p.validity, s.motion, s.quadrature_nodes),
         hit(static_cast<std::size_t>(p.dim()), 0.0) {
-    // The baselines' geometry (Sec. VI-A, Remark 1): H = sqrt(lambda_min) I, so the Euclidean
+    // The baselines' geometry (Sec. V-A, Remark 1): H = sqrt(lambda_min) I, so the Euclidean
     // heuristics and the Euclidean informed set stay admissible when G has eigenvalues below 1 --
     // the same geometry our `bit` uses.
     const HeuristicGeometry geometry = make_heuristic_geometry(p, /*riemannian=*/false);

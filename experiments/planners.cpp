@@ -87,7 +87,7 @@ const std::vector<SettingEntry>& entries() {
   static const std::vector<SettingEntry> table = {
       integer("batch_size", "B, valid samples per batch (Algorithm 1)", RITSTAR_FIELD(batch_size)),
       integer("max_batches", "T, number of batches (Algorithm 1)", RITSTAR_FIELD(max_batches)),
-      number("time_limit", "per-run timeout in seconds (Sec. VI-A)", RITSTAR_FIELD(time_limit_s)),
+      number("time_limit", "per-run timeout in seconds (Sec. V-A)", RITSTAR_FIELD(time_limit_s)),
       only(integer("threads", "threads inside one run (0: all cores); results are identical at any value",
                     RITSTAR_FIELD(threads)), {kBatch}),
       only(integer("edge_batch", "queued edges prepared together (SIMD cascade, Embree packets; 0: 1 at one thread, 8 per thread above); results are identical at any value",
@@ -217,7 +217,7 @@ const std::vector<PlannerSpec>& planner_specs() {
     // BIT* (Gammell et al. 2020) on the shared engine: Euclidean informed set, neighbours and
     // heuristics, each scaled by sqrt(lambda_min) so they stay admissible when G has eigenvalues
     // below 1; BIT*'s radius with OMPL's default rewire factor 1.1; no CARM; the same metric,
-    // GL-n edge cost and cascade as RIT* (Sec. VI-A).
+    // GL-n edge cost and cascade as RIT* (Sec. V-A).
     PlannerSettings bit;
     bit.riemannian_sampling = false;
     bit.riemannian_neighbours = false;
@@ -247,7 +247,7 @@ const std::vector<PlannerSpec>& planner_specs() {
                     PlannerFamily::kInformedRrt, rrt});
     // AIT* and EIT* (Strub & Gammell, IJRR 2022) with OMPL's defaults: Euclidean heuristic,
     // informed set and neighbours scaled by sqrt(lambda_min), the shared cascade and GL-n cost,
-    // no CARM (Sec. VI-A).
+    // no CARM (Sec. V-A).
     PlannerSettings ait;
     ait.carm.enabled = false;
     list.push_back({"ait", "AIT*: adaptively informed trees (Strub & Gammell 2022), LPA* reverse search with repair",

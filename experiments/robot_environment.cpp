@@ -89,7 +89,7 @@ void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyV
     else if (k == "metric.armature") armature = override_values(k, v);
     else throw InputError("--set " + k, "unknown setting for a robot scene (known: metric.type=diag|full|identity, metric.armature)");
   }
-  // identity: G = I, no inertia prior (the CARM-without-prior study of Sec. VI-D).
+  // identity: G = I, no inertia prior (the CARM-without-prior study of Sec. V-E).
   if (kind != "diag" && kind != "full" && kind != "identity")
     throw InputError(path + ": robot.metric", "unknown metric '" + kind + "' (known: diag, full, identity)");
 

@@ -1,5 +1,5 @@
 #pragma once
-// The joint-space inertia metric of the manipulator environments (Sec. VI-A): G(q) = diag(M(q))
+// The joint-space inertia metric of the manipulator environments (Sec. V-A): G(q) = diag(M(q))
 // by default, the paper's choice for RIT* ("a diagonal approximation of the metric ... L3
 // re-samples G(q) on the fly"), or the full M(q) as a setting. M(q) includes the reflected motor
 // inertia (armature) of each joint on its diagonal, as MuJoCo's joint armature does.

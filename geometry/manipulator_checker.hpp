@@ -1,5 +1,5 @@
 #pragma once
-// Validity of a manipulator among triangle meshes (Sec. VI-A's 6-D and 14-D tasks). The robot is a
+// Validity of a manipulator among triangle meshes (Sec. V-A's 6-D and 14-D tasks). The robot is a
 // set of collision spheres (KinematicTree); a configuration is valid when it is within the joint
 // limits, no sphere of a moving body touches a triangle of the scene (an Embree point query) or
 // lies inside a closed obstacle, no two spheres of non-adjacent bodies overlap (self-collision),

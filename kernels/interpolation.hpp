@@ -1,6 +1,6 @@
 #pragma once
 // Multilinear interpolation on a regular grid of res points per axis (the metric cache of
-// Sec. IV-C / VI-A). Values are stored per node in row-major node order (last axis fastest).
+// Sec. IV-C / V-A). Values are stored per node in row-major node order (last axis fastest).
 #include <cstddef>
 
 namespace ritstar::kernels {

@@ -15,7 +15,7 @@
 namespace ritstar::kernels {
 
 // The largest dimension of a cached diagonal field: a full grid has 2^d corners per point, and
-// beyond this the cache keeps factored sub-grids instead (Sec. VI-A).
+// beyond this the cache keeps factored sub-grids instead (Sec. V-A).
 constexpr int kMaxDiagonalGridDim = 10;
 
 // A general metric field, evaluated a batch at a time: writes q[i] = delta_i^T G(x_i) delta_i for

@@ -201,7 +201,7 @@ TEST(AitEit, PublishedDefaultsAndValidation) {
   const PlannerSpec& eit = find_planner("eit");
   EXPECT_EQ(ait.family, PlannerFamily::kAit);
   EXPECT_EQ(eit.family, PlannerFamily::kEit);
-  // OMPL AITstar / EITstar defaults; B = 100 (Sec. VI-A).
+  // OMPL AITstar / EITstar defaults; B = 100 (Sec. V-A).
   EXPECT_EQ(ait.defaults.batch_size, 100);
   EXPECT_TRUE(ait.defaults.ait.use_k_nearest);
   EXPECT_EQ(ait.defaults.ait.rewire_factor, 1.0);

@@ -210,7 +210,7 @@ TEST(InformedRrt, RejectsSettingsThatCannotWork) {
   EXPECT_THROW(make_informed_rrt_star(s, "x"), InputError);
 }
 
-// Sec. VI-A: T batches of B samples are T * B iterations, one sample each. In free space every
+// Sec. V-A: T batches of B samples are T * B iterations, one sample each. In free space every
 // iteration adds a vertex (or, rarely, fails to draw an informed sample), so the two counts add
 // up to exactly T * B.
 TEST(InformedRrt, BudgetIsBatchesTimesBatchSizeIterations) {

@@ -1,6 +1,6 @@
 // Robots: URDF loading, forward kinematics, the CRBA mass matrix (against orocos KDL), the inertia
 // metric and its cache, the sphere checker (against brute force) and the two manipulator
-// environments of Sec. VI-A.
+// environments of Sec. V-A.
 #include <gtest/gtest.h>
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>

@@ -1,4 +1,4 @@
-# Sec. VI-D (b): 6-D UR10 with G = I (no inertia prior): RIT*+CARM against the oracle (inertia
+# Sec. V-E (b): 6-D UR10 with G = I (no inertia prior): RIT*+CARM against the oracle (inertia
 # metric, no CARM) and against G = I without CARM. Paper: 1.451 (CARM, G = I), 1.414 (oracle),
 # 1.520 (G = I, no CARM). As in the paper, every cost is reported under the oracle inertia metric
 # (`cost_metric: scene`: the scene's metric without the variant's metric.type=identity).

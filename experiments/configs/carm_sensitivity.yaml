@@ -1,4 +1,4 @@
-# CARM sensitivity (Sec. VI-D (a)): 3 x 3 x 3 over sigma, alpha, K_c on the 3-D Diagonal benchmark;
+# CARM sensitivity (Sec. V-E (a)): 3 x 3 x 3 over sigma, alpha, K_c on the 3-D Diagonal benchmark;
 # the paper reports median costs in [2.18, 2.24], the default (0.1, 10, 15) being the best cell.
 name: carm_sensitivity
 description: "CARM sensitivity sweep: sigma x alpha x K_c on diagonal_3d"

@@ -1,8 +1,8 @@
-# Sec. VI-A runtime profile on 14-D: the shares of wall time spent in collision checking,
+# Sec. V-A runtime profile on 14-D: the shares of wall time spent in collision checking,
 # neighbour search, metric evaluation and CARM, from the counters of every trial. Paper: ~61%,
 # 21%, 11%, 3%; the cascade sends ~5% of candidates to full quadrature and collision checks.
 name: profile_14d
-description: "Runtime profile (Sec. VI-A): time shares and cascade rates on the 14-D benchmark"
+description: "Runtime profile (Sec. V-A): time shares and cascade rates on the 14-D benchmark"
 report: profile
 envs: [tiago_bimanual_14d]
 planners: [rit]

@@ -1,5 +1,5 @@
 # Table IV of the paper: every planner on every benchmark, 50 trials, B = 100, T = 200, 200 s per
-# trial, base seed 60 (Sec. VI-A). `ritstar bench --config THIS [--quick]`, then `ritstar report DIR`.
+# trial, base seed 60 (Sec. V-A). `ritstar bench --config THIS [--quick]`, then `ritstar report DIR`.
 name: table4_benchmark
 description: "Benchmark evaluations (Table IV): t_init min/median, median initial and final cost, success"
 report: benchmark

@@ -1,4 +1,4 @@
-# 14-D Tiago Pro Bimanual (Sec. VI-A, Table III): both 7-DOF arms move from a raised pose beside
+# 14-D Tiago Pro Bimanual (Sec. V-A, Table III): both 7-DOF arms move from a raised pose beside
 # the body to a coordinated pre-grasp of a tall box on the table, with two pillars between the
 # robot and the box blocking the direct paths. Base pose, torso height, table and box are the
 # authors' (shared/reference/scenes.md); their goal comes from run-time IK and their pillars stand

@@ -1,4 +1,4 @@
-# 6-D UR10 Drill (Sec. VI-A, Table III): a UR10e with a Robotiq 85 gripper standing on a table
+# 6-D UR10 Drill (Sec. V-A, Table III): a UR10e with a Robotiq 85 gripper standing on a table
 # reaches from above a bin beside it into a cluttered shelf, to a pre-grasp of a drill on the
 # lower board (gripper base 0.2 m in front of the drill's grip, approaching along -x). The paper's
 # scene is "retrieve a drill from a cluttered shelf"; the authors' public code uses a wall on a
