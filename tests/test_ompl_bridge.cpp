@@ -21,10 +21,7 @@
 #include <memory>
 
 #include "core/path_cost.hpp"
-#include "geometry/embree_scene.hpp"
-#include "geometry/mesh.hpp"
-#include "geometry/metrics.hpp"
-#include "geometry/point_robot.hpp"
+#include "tests/box_problems.hpp"
 #endif
 
 namespace ritstar {
@@ -32,36 +29,15 @@ namespace {
 
 #ifdef RITSTAR_HAVE_OMPL
 
-struct Rect {
-  double x0, y0, x1, y1;
-};
+using test_support::Rect;
+using Scene = test_support::BoxProblem;
 
-// A problem that owns its metric and checker: the unit box (2-D or 3-D), rectangles as prisms.
-struct Scene {
-  std::unique_ptr<MetricField> metric;
-  std::unique_ptr<PointRobotChecker> checker;
-  Problem problem;
-  std::vector<Rect> rects;
-};
-
-std::unique_ptr<Scene> build_scene(std::vector<double> start, std::vector<double> goal, const MatrixX& g,
-                                   std::vector<Rect> rects) {
-  auto s = std::make_unique<Scene>();
+std::unique_ptr<Scene> build_scene(const std::vector<double>& start, const std::vector<double>& goal,
+                                   const MatrixX& g, std::vector<Rect> rects) {
   const int d = static_cast<int>(start.size());
-  s->metric = std::make_unique<ConstantMetric>(g);
-  auto scene = std::make_unique<EmbreeScene>();
-  for (const auto& r : rects) scene->add_mesh(make_box({r.x0, r.y0, -1.0}, {r.x1, r.y1, 1.0}));
-  scene->commit();
-  s->problem.name = "ompl_bridge_test";
-  s->problem.bounds = Bounds{VectorX::Zero(d), VectorX::Ones(d)};
-  s->problem.start = Eigen::Map<const VectorX>(start.data(), d);
-  s->problem.goal = Eigen::Map<const VectorX>(goal.data(), d);
-  s->checker = std::make_unique<PointRobotChecker>(d, s->problem.bounds, std::move(scene));
-  s->problem.metric = s->metric.get();
-  s->problem.validity = s->checker.get();
-  s->rects = std::move(rects);
-  validate_problem(s->problem, "ompl bridge test problem");
-  return s;
+  return test_support::make_box_problem(VectorX::Zero(d), VectorX::Ones(d), Eigen::Map<const VectorX>(start.data(), d),
+                                   Eigen::Map<const VectorX>(goal.data(), d), g, std::move(rects), 0.0,
+                                   "ompl_bridge_test");
 }
 
 std::unique_ptr<Scene> free_space_3d(MatrixX& g) {

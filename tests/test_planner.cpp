@@ -12,49 +12,18 @@
 #include "core/path_cost.hpp"
 #include "experiments/planners.hpp"
 #include "experiments/runner.hpp"
-#include "geometry/embree_scene.hpp"
-#include "geometry/metrics.hpp"
-#include "geometry/point_robot.hpp"
+#include "tests/box_problems.hpp"
 
 namespace ritstar {
 namespace {
 
-struct Box2 {
-  double x0, y0, x1, y1;
-};
+using test_support::BoxProblem;
+using Box2 = test_support::Rect;
 
-// A hand-built 2-D or 3-D problem that owns its metric and checker.
-struct TestProblem {
-  std::unique_ptr<MetricField> metric;
-  std::unique_ptr<PointRobotChecker> checker;
-  Problem problem;
-  std::vector<Box2> boxes;
-};
-
-std::unique_ptr<TestProblem> make_problem(const VectorX& lower, const VectorX& upper, const VectorX& start,
-                                          const VectorX& goal, const MatrixX& g, const std::vector<Box2>& boxes,
-                                          double beta = 0.0) {
-  auto p = std::make_unique<TestProblem>();
-  const int d = static_cast<int>(lower.size());
-  // beta > 0: G(x) = g (1 + beta ||x - c||^2) about the centre c of the bounds (Sec. IV-A).
-  if (beta > 0.0) {
-    p->metric = std::make_unique<RadialConformalMetric>(g, 0.5 * (lower + upper), beta);
-  } else {
-    p->metric = std::make_unique<ConstantMetric>(g);
-  }
-  auto scene = std::make_unique<EmbreeScene>();
-  for (const auto& b : boxes) scene->add_mesh(make_box({b.x0, b.y0, -1.0}, {b.x1, b.y1, 1.0}));
-  scene->commit();
-  p->problem.name = "test";
-  p->problem.bounds = Bounds{lower, upper};
-  p->problem.start = start;
-  p->problem.goal = goal;
-  p->checker = std::make_unique<PointRobotChecker>(d, p->problem.bounds, std::move(scene));
-  p->problem.metric = p->metric.get();
-  p->problem.validity = p->checker.get();
-  p->boxes = boxes;
-  validate_problem(p->problem, "test problem");
-  return p;
+std::unique_ptr<BoxProblem> make_problem(const VectorX& lower, const VectorX& upper, const VectorX& start,
+                                         const VectorX& goal, const MatrixX& g, const std::vector<Box2>& boxes,
+                                         double beta = 0.0) {
+  return test_support::make_box_problem(lower, upper, start, goal, g, boxes, beta);
 }
 
 // True when the open segment a-b passes through the interior of the box (slab test).
