@@ -1,4 +1,5 @@
 // The `ritstar` command line: list, plan, bench, generate-random-world, fk.
+#include <algorithm>
 #include <unistd.h>
 
 #include <cstdio>
@@ -75,7 +76,9 @@ constexpr const char* kBenchHelp =
     "       ritstar bench --config FILE [--quick] [options]\n"
     "\n"
     "  --config FILE       a campaign file (experiments/configs/*.yaml): environments, planners or\n"
-    "                      variants, protocol, paper numbers; flags below refine it\n"
+    "                      variants, protocol, paper numbers. With it, --envs and --planners select\n"
+    "                      from the file's environments and variants (by their labels), --trials and\n"
+    "                      --seed are refused (the file sets them), and the other flags below apply\n"
     "  --quick             with --config: the file's quick budget (fewer trials, smaller budgets)\n"
     "  --shard i/N         run only the i-th of N disjoint slices of the campaign (see `ritstar merge`)\n"
     "  --envs LIST         built-in environments or scene files, comma-separated\n"
@@ -337,6 +340,15 @@ int command_bench(Arguments& args) {
                                    " (it takes --quick and --out; its settings are in the file)");
     run_volume_mismatch(load_volume_mismatch_config(o.config, o.quick), o.out_dir, std::cout);
     return 0;
+  }
+  if (!o.config.empty()) {
+    // The file fixes the trials and seeds (they are part of what the paper's numbers mean);
+    // --envs and --planners select from it (run_bench checks the names).
+    for (const auto& flag : given)
+      if (flag == "--trials" || flag == "--seed")
+        throw InputError(flag, "does not apply with --config " + o.config +
+                                   ": the file sets the trials and seeds (edit a copy of it to change them)");
+    if (std::find(given.begin(), given.end(), "--planners") == given.end()) o.planners.clear();  // all of the file's
   }
   run_bench(o, std::cout);
   return 0;

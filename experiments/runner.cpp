@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <fstream>
@@ -311,6 +312,24 @@ BenchOutcome aggregate(const fs::path& dir, const std::vector<std::string>& job_
   return outcome;
 }
 
+// Keeps the items of `items` whose name is in `wanted` (all of them when wanted is empty).
+template <class Item, class Name>
+void select_from_config(const std::vector<std::string>& wanted, const std::string& flag, const std::string& config,
+                        std::vector<Item>& items, const Name& name) {
+  if (wanted.empty()) return;
+  for (const auto& w : wanted) {
+    if (std::none_of(items.begin(), items.end(), [&](const Item& item) { return name(item) == w; })) {
+      std::string known;
+      for (const auto& item : items) known += (known.empty() ? "" : ", ") + name(item);
+      throw InputError(flag, "'" + w + "' is not in " + config + " (it has: " + known + ")");
+    }
+  }
+  std::vector<Item> kept;
+  for (const auto& item : items)
+    if (std::find(wanted.begin(), wanted.end(), name(item)) != wanted.end()) kept.push_back(item);
+  items = std::move(kept);
+}
+
 }  // namespace
 
 BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
@@ -318,7 +337,12 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
   CampaignSpec spec;
   if (!options.config.empty()) {
     spec = load_campaign_config(options.config, options.quick);
-    // Flags given beside --config refine it.
+    // Flags given beside --config refine it: --envs and --planners keep a subset, in the file's
+    // order, and a name the file does not have is an error rather than silently ignored.
+    select_from_config(options.envs, "--envs", options.config, spec.envs,
+                       [](const std::string& env) -> const std::string& { return env; });
+    select_from_config(options.planners, "--planners", options.config, spec.variants,
+                       [](const Variant& v) -> const std::string& { return v.label; });
     for (const auto& s : options.set) spec.set.push_back(s);
     if (options.time_limit_s) spec.time_limit_s = options.time_limit_s;
     if (options.max_batches) spec.max_batches = options.max_batches;

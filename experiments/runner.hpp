@@ -23,7 +23,9 @@ struct RunOptions {
   std::string out_dir;
   bool show_progress = false;         // a progress bar with ETA on stderr
   bool print_improvements = false;    // `plan`: print the best cost each time it improves
-  std::string config;                 // `bench --config FILE`: the campaign comes from the file
+  std::string config;                 // `bench --config FILE`: the campaign comes from the file;
+                                      // non-empty envs / planners then select from its
+                                      // environments / variant labels
   bool quick = false;                 // with config: the file's quick budget
   std::optional<Shard> shard;         // run only this slice of the campaign
   int snapshots_every = 0;            // `plan --snapshots N`: record the search every N batches

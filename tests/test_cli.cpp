@@ -334,6 +334,21 @@ paper:
   expect_rejected("bench --config " + bad, "warp");
   expect_rejected("bench --config " + (dir_ / "none.yaml").string(), "cannot open file");
   expect_rejected("bench --envs random_world_2d --quick", "--quick");
+  // Beside a config, --envs and --planners select from it (by variant label); a name it does not
+  // have, and --trials or --seed (which the file sets), are refused rather than ignored.
+  const std::string subset = (dir_ / "subset").string();
+  const Outcome sub = run("bench --config " + config + " --quick --envs diagonal_3d --planners sigma_small --out " + subset);
+  ASSERT_EQ(sub.exit_code, 0) << sub.err;
+  const std::string sub_trials = slurp(subset + "/trials.csv");
+  EXPECT_NE(sub_trials.find("diagonal_3d,sigma_small,0,60,"), std::string::npos) << sub_trials;
+  EXPECT_EQ(sub_trials.find("random_world_2d"), std::string::npos) << sub_trials;
+  EXPECT_EQ(sub_trials.find(",full,"), std::string::npos) << sub_trials;
+  expect_rejected("bench --config " + config + " --quick --planners rit",
+                  "'rit' is not in");
+  expect_rejected("bench --config " + config + " --quick --envs varying_3d",
+                  "(it has: random_world_2d, diagonal_3d)");
+  expect_rejected("bench --config " + config + " --quick --trials 3", "--trials");
+  expect_rejected("bench --config " + config + " --quick --seed 7", "--seed");
   const Outcome missing = run("report " + (dir_ / "nothing").string());
   EXPECT_EQ(missing.exit_code, 2);
 }
