@@ -539,7 +539,7 @@ void Search::carm_update() {
   ScopedTimer timer(counters_.time_carm_s);
   carm_.update(cache_.grid(), &workers_);
   ++counters_.carm_updates;
-  cache_.build(*problem_.metric, &carm_, problem_.bounds, s_.cache_resolution);
+  cache_.build(*problem_.metric, &carm_, problem_.bounds, s_.cache_resolution, s_.cascade_deflation);
   configure_geometry();
   // The edge costs are independent: computed by child index over the workers, each with its own
   // timing counters, added in index order.
@@ -563,7 +563,7 @@ PlanResult Search::run() {
   geometry_ = make_heuristic_geometry(problem_, s_.riemannian_heuristic);
   {
     ScopedTimer timer(counters_.time_metric_s);
-    cache_.build(*problem_.metric, nullptr, problem_.bounds, s_.cache_resolution);
+    cache_.build(*problem_.metric, nullptr, problem_.bounds, s_.cache_resolution, s_.cascade_deflation);
   }
   evaluator_.set_cache(&cache_);
   evaluator_.set_carm(&carm_);

@@ -34,7 +34,7 @@ BidirectionalGraph::BidirectionalGraph(const Problem& problem, const PlannerSett
   sampler_.set_whitening(geometry_.matrix);
   {
     ScopedTimer timer(counters_.time_metric_s);
-    cache_.build(*problem.metric, nullptr, problem.bounds, settings.cache_resolution);
+    cache_.build(*problem.metric, nullptr, problem.bounds, settings.cache_resolution, settings.cascade_deflation);
   }
   evaluator_.set_cache(&cache_);
   add_state(problem.start.data(), StateStatus::kVertex);

@@ -398,7 +398,7 @@ PlanResult RrtSearch::run() {
   sampler_.set_whitening(geometry.matrix);
   {
     ScopedTimer timer(counters_.time_metric_s);
-    cache_.build(*problem_.metric, nullptr, problem_.bounds, s_.cache_resolution);
+    cache_.build(*problem_.metric, nullptr, problem_.bounds, s_.cache_resolution, s_.cascade_deflation);
   }
   evaluator_.set_cache(&cache_);
   const VectorX extent = problem_.bounds.upper - problem_.bounds.lower;

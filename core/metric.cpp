@@ -18,6 +18,8 @@ int MetricField::diagonal_support(int, int* coordinates) const noexcept {
   return dim_;
 }
 
+bool MetricField::diagonal_entry_bounds(const double*, const double*, double*, double*) const { return false; }
+
 EigenBounds MetricField::conformal_factor_bounds(const double*, const double*) const {
   return {1.0, 1.0};
 }

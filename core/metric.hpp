@@ -40,6 +40,10 @@ class MetricField {
 
   // Rigorous eigenvalue bounds of G over the closed box [lo, hi].
   virtual EigenBounds eigen_bounds(const double* lo, const double* hi) const = 0;
+  // For a diagonal field: rigorous bounds lower[i] <= G_ii(x) <= upper[i] over the closed box,
+  // entry by entry; false (the default) when the field has none, and eigen_bounds then bound
+  // every entry. They give the cascade's directional deflation (MetricCache::deflation).
+  virtual bool diagonal_entry_bounds(const double* lo, const double* hi, double* lower, double* upper) const;
 
   // When G(x) = phi(x) G0 with a constant G0, G0 (row-major) and bounds of phi over a box; the
   // cascade then bounds the ratio of two integrands by phi_max / phi_min instead of

@@ -9,8 +9,12 @@
 
 namespace ritstar {
 
+const char* cascade_deflation_name(CascadeDeflation deflation) noexcept {
+  return deflation == CascadeDeflation::kDirectional ? "directional" : "eigenvalues";
+}
+
 void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds,
-                        int res) {
+                        int res, CascadeDeflation deflation) {
   dim_ = base.dim();
   diagonal_ = base.is_diagonal();
   conformal_ = base.conformal_base() != nullptr;
@@ -93,6 +97,12 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
   cell_lower_.resize(cells);
   cell_upper_.resize(cells);
   std::vector<double> lo(static_cast<std::size_t>(dim_)), hi(static_cast<std::size_t>(dim_));
+  // Directional deflation needs entry bounds; a field without them keeps the eigenvalue ratio.
+  directional_ = deflation == CascadeDeflation::kDirectional && diagonal_ && !conformal_ &&
+                 base.diagonal_entry_bounds(lower_.data(), upper_.data(), lo.data(), hi.data());
+  const auto entries = directional_ ? cells * static_cast<std::size_t>(dim_) : 0;
+  cell_entry_lower_.assign(entries, 0.0);
+  cell_entry_upper_.assign(entries, 0.0);
   std::fill(index.begin(), index.end(), 0);
   for (std::size_t cell = 0; cell < cells; ++cell) {
     for (int i = 0; i < dim_; ++i) {
@@ -105,6 +115,15 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
     const double s_hi = scaled ? carm->cell_scale_upper()[cell] : 1.0;
     cell_lower_[cell] = b.lower * s_lo;
     cell_upper_[cell] = b.upper * s_hi;
+    if (directional_) {
+      double* entry_lower = cell_entry_lower_.data() + cell * static_cast<std::size_t>(dim_);
+      double* entry_upper = cell_entry_upper_.data() + cell * static_cast<std::size_t>(dim_);
+      base.diagonal_entry_bounds(lo.data(), hi.data(), entry_lower, entry_upper);
+      for (int i = 0; i < dim_; ++i) {
+        entry_lower[i] *= s_lo;
+        entry_upper[i] *= s_hi;
+      }
+    }
     for (int i = dim_ - 1; i >= 0; --i) {
       if (++index[static_cast<std::size_t>(i)] < res - 1) break;
       index[static_cast<std::size_t>(i)] = 0;
@@ -193,10 +212,10 @@ void MetricCache::quadratic_forms(const double* points, const double* delta, std
   }
 }
 
-double MetricCache::deflation(const double* u, const double* v) const noexcept {
-  // Walk the cells the segment crosses (a d-dimensional DDA). When the segment passes exactly
-  // through a cell edge or corner the walk may also visit a neighbouring cell, which only makes
-  // the bound more conservative.
+template <class Visit>
+void MetricCache::walk_cells(const double* u, const double* v, const Visit& visit) const noexcept {
+  // A d-dimensional DDA. When the segment passes exactly through a cell edge or corner the walk
+  // may also visit a neighbouring cell, which only makes the bound more conservative.
   constexpr int kMaxDim = 32;
   int cell[kMaxDim];
   double local[kMaxDim];
@@ -223,12 +242,8 @@ double MetricCache::deflation(const double* u, const double* v) const noexcept {
       t_next[i] = std::numeric_limits<double>::infinity();
     }
   }
-  double b_min = std::numeric_limits<double>::infinity();
-  double b_max = 0.0;
   for (int guard = 0; guard < 1 << 20; ++guard) {
-    const std::size_t index = kernels::grid_cell_index(grid_, cell);
-    b_min = std::min(b_min, cell_lower_[index]);
-    b_max = std::max(b_max, cell_upper_[index]);
+    visit(kernels::grid_cell_index(grid_, cell));
     int axis = 0;
     for (int i = 1; i < dim_; ++i)
       if (t_next[i] < t_next[axis]) axis = i;
@@ -238,6 +253,43 @@ double MetricCache::deflation(const double* u, const double* v) const noexcept {
     cell[axis] = next;
     t_next[axis] += t_step[axis];
   }
+}
+
+double MetricCache::deflation(const double* u, const double* v) const noexcept {
+  if (directional_) {
+    // Sec. IV-C's argument along Delta (CascadeDeflation::kDirectional): L_i and U_i bound
+    // s G_ii over every cell crossed, hence every integrand value of the edge and every cached
+    // estimate lies in [sum L_i Delta_i^2, sum U_i Delta_i^2].
+    constexpr int kMaxDim = 32;
+    double lower[kMaxDim], upper[kMaxDim];
+    for (int i = 0; i < dim_; ++i) {
+      lower[i] = std::numeric_limits<double>::infinity();
+      upper[i] = 0.0;
+    }
+    walk_cells(u, v, [&](std::size_t index) {
+      const double* entry_lower = cell_entry_lower_.data() + index * static_cast<std::size_t>(dim_);
+      const double* entry_upper = cell_entry_upper_.data() + index * static_cast<std::size_t>(dim_);
+      for (int i = 0; i < dim_; ++i) {
+        lower[i] = std::min(lower[i], entry_lower[i]);
+        upper[i] = std::max(upper[i], entry_upper[i]);
+      }
+    });
+    double low = 0.0, high = 0.0;
+    for (int i = 0; i < dim_; ++i) {
+      const double dd = (v[i] - u[i]) * (v[i] - u[i]);
+      low += lower[i] * dd;
+      high += upper[i] * dd;
+    }
+    if (!(high > 0.0)) return 1.0;  // a zero-length edge: every estimate is 0
+    if (!(low > 0.0)) return std::numeric_limits<double>::infinity();
+    return std::sqrt(high / low);
+  }
+  double b_min = std::numeric_limits<double>::infinity();
+  double b_max = 0.0;
+  walk_cells(u, v, [&](std::size_t index) {
+    b_min = std::min(b_min, cell_lower_[index]);
+    b_max = std::max(b_max, cell_upper_[index]);
+  });
   if (!(b_min > 0.0)) return std::numeric_limits<double>::infinity();
   return std::sqrt(b_max / b_min);
 }

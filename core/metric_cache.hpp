@@ -11,10 +11,28 @@
 
 namespace ritstar {
 
+// The deflation eta_e of the cascade (Sec. IV-C). The paper defines it as
+// sqrt(lambda_max / lambda_min) over the cells an edge crosses and argues that it is mild and
+// tends to 1 as the edge shrinks. For an anisotropic field the eigenvalue ratio is the field's
+// anisotropy, which does not shrink with the edge (kappa ~ 18 on the 14-D benchmark gives
+// eta ~ 4, and L1/L2 then reject nothing), so the two statements disagree. kDirectional keeps
+// the paper's argument with the bounds taken along Delta: every integrand value lies in
+// [sqrt(sum_i L_i Delta_i^2), sqrt(sum_i U_i Delta_i^2)] when L_i <= s G_ii <= U_i over the
+// cells (MetricField::diagonal_entry_bounds), so eta_e = sqrt(sum U Delta^2 / sum L Delta^2)
+// still gives eta_e^{-1} c_hat <= c_R(u, v), and it tends to 1 with the cells. It applies to
+// diagonal fields that give entry bounds (the manipulators' diag(M(q))); other fields, and
+// kEigenvalues everywhere, use the paper's eigenvalue ratio (or, for a conformal field, the
+// conformal factor's, which is the same ratio along every direction). Either way no edge an
+// exact evaluation would accept is rejected, so search results are identical; only the level
+// that rejects (and the time) differs.
+enum class CascadeDeflation { kDirectional, kEigenvalues };
+const char* cascade_deflation_name(CascadeDeflation deflation) noexcept;
+
 class MetricCache {
  public:
   // Samples base (times the CARM scale, when carm is active) at res points per axis over bounds.
-  void build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds, int res);
+  void build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds, int res,
+             CascadeDeflation deflation = CascadeDeflation::kDirectional);
 
   // Built on demand from our own arrays, so a copied cache never points into the original.
   kernels::RegularGrid grid() const noexcept { return {dim_, res_, lower_.data(), upper_.data()}; }
@@ -44,16 +62,23 @@ class MetricCache {
   // covers constant metrics and CARM on them) B is the conformal factor times s, so every
   // integrand value along the edge and every interpolated estimate lies within a factor eta_e
   // of every other; otherwise B is the eigenvalue bound times s, the paper's
-  // sqrt(lambda_max / lambda_min). Either way eta_e^{-1} c_hat <= c_R(u, v) (Sec. IV-C).
+  // sqrt(lambda_max / lambda_min), unless directional() (CascadeDeflation above). Either way
+  // eta_e^{-1} c_hat <= c_R(u, v) (Sec. IV-C).
   double deflation(const double* u, const double* v) const noexcept;
 
   bool conformal() const noexcept { return conformal_; }
+  // True when deflation() bounds along Delta (CascadeDeflation::kDirectional took effect).
+  bool directional() const noexcept { return directional_; }
   // True when the diagonal entries are stored on their own sub-grids (see build()).
   bool factored() const noexcept { return factored_; }
   // Doubles held for the node values (the memory the res^d grid would otherwise take).
   std::size_t stored_values() const noexcept;
 
  private:
+  // Calls visit(cell index) for every cell the segment u-v crosses.
+  template <class Visit>
+  void walk_cells(const double* u, const double* v, const Visit& visit) const noexcept;
+
   int dim_ = 0;
   bool diagonal_ = false;
   bool conformal_ = false;
@@ -63,6 +88,9 @@ class MetricCache {
   std::vector<double> node_values_;  // per node: d (diagonal) or d*d entries of s G
   std::vector<double> cell_lower_;   // B_min per cell
   std::vector<double> cell_upper_;   // B_max per cell
+  bool directional_ = false;
+  std::vector<double> cell_entry_lower_;  // directional: L_i per cell (cell * d + i), s included
+  std::vector<double> cell_entry_upper_;  // directional: U_i per cell
   std::vector<double> cell_size_;
   // Factored storage (diagonal fields whose entry i depends on few coordinates S_i): entry i on
   // the res^|S_i| grid of S_i. Multilinear interpolation of a function that ignores an axis is

@@ -4,6 +4,7 @@
 // baseline's own parameters sit in its own aggregate. Every field is written into every result
 // (experiments/planners.cpp translates them to key = value).
 #include "core/carm.hpp"
+#include "core/metric_cache.hpp"
 #include "core/path_cost.hpp"
 #include "core/validity.hpp"
 
@@ -84,6 +85,9 @@ struct PlannerSettings {
   bool riemannian_heuristic = true;
   // Sec. IV-C.
   bool cascade = true;        // false: every edge straight to L3 (the "w/o cascading" ablation)
+  // eta_e of the L1/L2 thresholds (core/metric_cache.hpp explains the choice); results are the
+  // same either way, only the level that rejects an edge differs.
+  CascadeDeflation cascade_deflation = CascadeDeflation::kDirectional;
   int quadrature_nodes = 10;  // n of GL-n
   int cache_resolution = 32;  // res, grid points per axis of the metric cache
   // Sec. IV-E.

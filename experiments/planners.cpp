@@ -101,6 +101,16 @@ const std::vector<SettingEntry>& entries() {
       only(boolean("riemannian_heuristic", "Remark 1 heuristic; false: sqrt(lambda_min)||.|| always",
               RITSTAR_FIELD(riemannian_heuristic)), {kBatch}),
       boolean("cascade", "L1/L2 screening before L3 (Sec. IV-C)", RITSTAR_FIELD(cascade)),
+      {"cascade_deflation",
+       "eta_e of the L1/L2 thresholds: directional (bounds along Delta, diagonal fields with entry bounds) or "
+       "eigenvalues (the paper's sqrt(lambda_max/lambda_min)); same results, different rejection levels",
+       {},
+       [](const PlannerSettings& s) { return std::string(cascade_deflation_name(s.cascade_deflation)); },
+       [](PlannerSettings& s, const std::string& k, const std::string& v) {
+         if (v == "directional") s.cascade_deflation = CascadeDeflation::kDirectional;
+         else if (v == "eigenvalues") s.cascade_deflation = CascadeDeflation::kEigenvalues;
+         else throw InputError("--set " + k, "expected directional or eigenvalues, got '" + v + "'");
+       }},
       integer("quadrature_nodes", "n of the GL-n edge cost, eq. (9)", RITSTAR_FIELD(quadrature_nodes)),
       integer("cache_resolution", "res, grid points per axis of the metric cache", RITSTAR_FIELD(cache_resolution)),
       boolean("carm.enabled", "collision-adaptive metric refinement (Sec. IV-E)", RITSTAR_FIELD(carm.enabled)),

@@ -68,6 +68,16 @@ void InertiaMetric::diagonal_bounds(const double* lo, const double* hi, double* 
   }
 }
 
+bool InertiaMetric::diagonal_entry_bounds(const double* lo, const double* hi, double* lower, double* upper) const {
+  if (kind_ != InertiaMetricKind::kDiagonal) return false;
+  diagonal_bounds(lo, hi, lower, upper);
+  for (int i = 0; i < dim(); ++i) {
+    lower[i] *= 1.0 - 1e-12;
+    upper[i] *= 1.0 + 1e-12;
+  }
+  return true;
+}
+
 EigenBounds InertiaMetric::eigen_bounds(const double* lo, const double* hi) const {
   const int d = dim();
   std::vector<double> lower(static_cast<std::size_t>(d)), upper(static_cast<std::size_t>(d));

@@ -31,6 +31,8 @@ class InertiaMetric final : public MetricField {
   // diagonal upper bounds. Both are rigorous; the full kind's are loose (it only weakens the
   // cascade's L1/L2 rejections, never their validity).
   EigenBounds eigen_bounds(const double* lo, const double* hi) const override;
+  // The diagonal kind's entries, from diagonal_bounds with eigen_bounds' safety margin.
+  bool diagonal_entry_bounds(const double* lo, const double* hi, double* lower, double* upper) const override;
   std::string describe() const override;
 
   InertiaMetricKind kind() const noexcept { return kind_; }

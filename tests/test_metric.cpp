@@ -201,17 +201,23 @@ class TriangularSupportMetric final : public MetricField {
     for (int k = 0; k <= i; ++k) coordinates[k] = k;
     return i + 1;
   }
-  EigenBounds eigen_bounds(const double* lo, const double* hi) const override {
-    double lower = kInf, upper = 0.0, near_sum = 1.0, far_sum = 1.0;
+  // Entry i over a box: its sum is smallest at the points nearest c and largest at the farthest.
+  bool diagonal_entry_bounds(const double* lo, const double* hi, double* lower, double* upper) const override {
+    double near_sum = 1.0, far_sum = 1.0;
     for (int i = 0; i < dim(); ++i) {
       const double near = c_[i] < lo[i] ? lo[i] - c_[i] : (c_[i] > hi[i] ? c_[i] - hi[i] : 0.0);
       const double far = std::max(std::abs(lo[i] - c_[i]), std::abs(hi[i] - c_[i]));
       near_sum += b_[i] * near * near;
       far_sum += b_[i] * far * far;
-      lower = std::min(lower, g_[i] * near_sum);
-      upper = std::max(upper, g_[i] * far_sum);
+      lower[i] = g_[i] * near_sum;
+      upper[i] = g_[i] * far_sum;
     }
-    return {lower, upper};
+    return true;
+  }
+  EigenBounds eigen_bounds(const double* lo, const double* hi) const override {
+    std::vector<double> lower(static_cast<std::size_t>(dim())), upper(lower.size());
+    diagonal_entry_bounds(lo, hi, lower.data(), upper.data());
+    return {*std::min_element(lower.begin(), lower.end()), *std::max_element(upper.begin(), upper.end())};
   }
   std::string describe() const override { return "triangular-support test metric"; }
 
@@ -439,7 +445,8 @@ struct Scenario {
 // conformal Gaussian bump (a peaked, non-convex factor on which undeflated estimates overshoot).
 enum class MetricKind { kRadial, kAxisQuadratic, kBump, kFactored };
 
-std::unique_ptr<Scenario> random_scenario(RandomStream& rng, CarmMode mode, MetricKind kind) {
+std::unique_ptr<Scenario> random_scenario(RandomStream& rng, CarmMode mode, MetricKind kind,
+                                          CascadeDeflation deflation = CascadeDeflation::kDirectional) {
   auto s = std::make_unique<Scenario>();
   s->d = 2 + static_cast<int>(rng.below(3));
   s->res = s->d == 2 ? 3 + static_cast<int>(rng.below(14)) : s->d == 3 ? 3 + static_cast<int>(rng.below(6))
@@ -481,9 +488,10 @@ std::unique_ptr<Scenario> random_scenario(RandomStream& rng, CarmMode mode, Metr
     what = " radial beta=" + std::to_string(beta);
   }
   s->cache = std::make_unique<MetricCache>();
-  s->cache->build(*s->base, nullptr, s->bounds, s->res);
+  s->cache->build(*s->base, nullptr, s->bounds, s->res, deflation);
   s->description = "d=" + std::to_string(d) + " res=" + std::to_string(s->res) + " gl=" + std::to_string(s->gl_nodes) +
-                   what + (kind == MetricKind::kFactored ? "" : diagonal ? " diagonal" : " full");
+                   what + (kind == MetricKind::kFactored ? "" : diagonal ? " diagonal" : " full") + " deflation " +
+                   cascade_deflation_name(deflation) + (s->cache->directional() ? " (directional)" : "");
   if (mode != CarmMode::kNone) {
     CarmSettings settings;
     settings.sigma = rng.uniform(0.03, 0.4) * mean_span;
@@ -514,7 +522,7 @@ std::unique_ptr<Scenario> random_scenario(RandomStream& rng, CarmMode mode, Metr
         s->carm->record_collision(x.data());
       }
       s->carm->update(s->cache->grid());
-      s->cache->build(*s->base, s->carm.get(), s->bounds, s->res);
+      s->cache->build(*s->base, s->carm.get(), s->bounds, s->res, deflation);
     }
     s->description += std::string(" carm ") + carm_scale_mode_name(settings.scale) +
                       " sigma=" + std::to_string(settings.sigma) + " alpha=" + std::to_string(settings.alpha) +
@@ -906,6 +914,7 @@ struct PropertyTally {
   long rejected_cascade = 0;
   long undeflated_overestimates = 0;  // an estimate above the exact cost: deflation was needed
   long batched_with_simd_forms = 0;   // edges prepare_costs sent through the SIMD kernels
+  int directional_caches = 0;         // scenarios whose deflation bounds along Delta
 };
 
 // Everything prepare_cost() decides from, field by field (the timings aside).
@@ -922,10 +931,12 @@ void expect_same_prepared(const PreparedEdge& a, const PreparedEdge& b, const st
   EXPECT_EQ(a.needs_collision, b.needs_collision) << what;
 }
 
-void run_cascade_property(CarmMode mode, MetricKind kind, std::uint64_t seed, int scenarios, PropertyTally& tally) {
+void run_cascade_property(CarmMode mode, MetricKind kind, std::uint64_t seed, int scenarios, PropertyTally& tally,
+                          CascadeDeflation deflation = CascadeDeflation::kDirectional) {
   RandomStream rng(seed, StreamId::kTesting);
   for (int sc = 0; sc < scenarios; ++sc) {
-    const auto s = random_scenario(rng, mode, kind);
+    const auto s = random_scenario(rng, mode, kind, deflation);
+    tally.directional_caches += s->cache->directional();
     const AlwaysValid valid(s->d);
     EdgeEvaluator evaluator(*s->base, valid, MotionCheckSettings{}, s->gl_nodes);
     evaluator.set_cache(s->cache.get());
@@ -1070,11 +1081,43 @@ TEST(CascadeProperty, NeverRejectsAnEdgeFullEvaluationWouldAcceptForNonConformal
 }
 
 TEST(CascadeProperty, NeverRejectsAnEdgeFullEvaluationWouldAcceptForFactoredCache) {
-  for (CarmMode mode : {CarmMode::kNone, CarmMode::kInterpolated, CarmMode::kExact}) {
-    PropertyTally tally;
-    run_cascade_property(mode, MetricKind::kFactored, 1020 + static_cast<std::uint64_t>(mode), 40, tally);
-    EXPECT_GT(tally.rejected_cascade, tally.evaluated / 10);
+  // A diagonal, non-conformal field with entry bounds: the directional deflation (the default)
+  // and the paper's eigenvalue ratio are both checked.
+  for (const CascadeDeflation deflation : {CascadeDeflation::kDirectional, CascadeDeflation::kEigenvalues}) {
+    for (CarmMode mode : {CarmMode::kNone, CarmMode::kInterpolated, CarmMode::kExact}) {
+      SCOPED_TRACE(cascade_deflation_name(deflation));
+      PropertyTally tally;
+      run_cascade_property(mode, MetricKind::kFactored, 1020 + static_cast<std::uint64_t>(mode), 40, tally, deflation);
+      EXPECT_GT(tally.rejected_cascade, tally.evaluated / 10);
+      EXPECT_EQ(tally.directional_caches, deflation == CascadeDeflation::kDirectional ? 40 : 0);
+    }
   }
+}
+
+// The directional deflation is never looser than the eigenvalue ratio on the same cells (its
+// bounds along Delta lie within [lambda_min, lambda_max]), and tighter where the entries differ
+// in scale, which is what lets L1/L2 reject edges of an anisotropic field.
+TEST(CascadeDeflation, DirectionalIsAtMostTheEigenvalueRatioAndTighterForAnisotropicEntries) {
+  RandomStream rng(1030, StreamId::kTesting);
+  int tighter = 0, edges = 0;
+  for (int sc = 0; sc < 30; ++sc) {
+    RandomStream twin = rng;  // the same scenario twice, one per deflation
+    const auto directional = random_scenario(rng, CarmMode::kNone, MetricKind::kFactored);
+    const auto eigenvalues = random_scenario(twin, CarmMode::kNone, MetricKind::kFactored, CascadeDeflation::kEigenvalues);
+    ASSERT_TRUE(directional->cache->directional());
+    ASSERT_FALSE(eigenvalues->cache->directional());
+    for (int e = 0; e < 40; ++e) {
+      VectorX u, v;
+      random_edge(rng, *directional, u, v);
+      const double a = directional->cache->deflation(u.data(), v.data());
+      const double b = eigenvalues->cache->deflation(u.data(), v.data());
+      EXPECT_GE(a, 1.0);
+      EXPECT_LE(a, b * (1 + 1e-12)) << directional->description;
+      tighter += a < 0.9 * b;
+      ++edges;
+    }
+  }
+  EXPECT_GT(tighter, edges / 2);
 }
 
 TEST(CascadeProperty, NeverRejectsAnEdgeFullEvaluationWouldAcceptForPeakedMetric) {

@@ -6,10 +6,12 @@
 #include <kdl/chaindynparam.hpp>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <memory>
 
 #include "core/edge_evaluator.hpp"
@@ -22,6 +24,7 @@
 #include "geometry/manipulator_checker.hpp"
 #include "geometry/robot_kinematics.hpp"
 #include "geometry/urdf_model.hpp"
+#include "kernels/quadrature.hpp"
 
 namespace ritstar {
 namespace {
@@ -603,6 +606,52 @@ TEST_P(ManipulatorEnvironment, ContinuousCheckIsSoundAgainstFineSampling) {
     EXPECT_TRUE(p.validity->check_motion(a.data(), b.data(), fine, nullptr).valid);
   }
   EXPECT_GT(valid_edges, 5);
+}
+
+// The cascade on diag(M(q)) at the scene's res = 3: with either deflation the L1 and L2 bounds
+// stay below the exact L3 cost of random edges (no edge an exact evaluation accepts is rejected,
+// Sec. IV-C), and the directional one is never looser than the paper's eigenvalue ratio.
+TEST_P(ManipulatorEnvironment, CascadeDeflationsStayBelowTheExactCost) {
+  auto env = load_builtin_environment(GetParam().name);
+  const Problem& p = env->problem;
+  const int d = p.dim();
+  MetricCache directional, eigenvalues;
+  directional.build(*p.metric, nullptr, p.bounds, 3, CascadeDeflation::kDirectional);
+  eigenvalues.build(*p.metric, nullptr, p.bounds, 3, CascadeDeflation::kEigenvalues);
+  ASSERT_TRUE(directional.directional());
+  ASSERT_FALSE(eigenvalues.directional());
+  EdgeEvaluator evaluator(*p.metric, *p.validity, MotionCheckSettings{}, 10);  // exact_cost checks nothing
+  RandomStream rng(14, StreamId::kTesting);
+  Counters counters;
+  double sum_directional = 0.0, sum_eigenvalues = 0.0;
+  const int edges = 60;
+  for (int e = 0; e < edges; ++e) {
+    VectorX u(d), v(d);
+    const double reach = e % 2 == 0 ? 0.3 : 1.5;  // short and long edges
+    for (int i = 0; i < d; ++i) {
+      u[i] = rng.uniform(p.bounds.lower[i], p.bounds.upper[i]);
+      v[i] = std::clamp(u[i] + rng.uniform(-reach, reach), p.bounds.lower[i], p.bounds.upper[i]);
+    }
+    const double exact = evaluator.exact_cost(u.data(), v.data(), counters);
+    const VectorX delta = v - u, mid = 0.5 * (u + v);
+    for (const MetricCache* cache : {&directional, &eigenvalues}) {
+      const double eta = cache->deflation(u.data(), v.data());
+      const double l1 = kernels::midpoint_estimate(cache->quadratic_form(mid.data(), delta.data()));
+      const double l2 = kernels::simpson_estimate(cache->quadratic_form(u.data(), delta.data()),
+                                                  cache->quadratic_form(mid.data(), delta.data()),
+                                                  cache->quadratic_form(v.data(), delta.data()));
+      EXPECT_LE(l1 / eta, exact * (1 + 1e-12)) << "edge " << e;
+      EXPECT_LE(l2 / eta, exact * (1 + 1e-12)) << "edge " << e;
+    }
+    const double a = directional.deflation(u.data(), v.data());
+    const double b = eigenvalues.deflation(u.data(), v.data());
+    EXPECT_LE(a, b * (1 + 1e-12)) << "edge " << e;
+    sum_directional += a;
+    sum_eigenvalues += b;
+  }
+  EXPECT_LT(sum_directional, sum_eigenvalues);
+  std::cout << GetParam().name << ": mean eta directional " << sum_directional / edges << ", eigenvalues "
+            << sum_eigenvalues / edges << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, ManipulatorEnvironment,
