@@ -125,6 +125,35 @@ BENCHMARK_CAPTURE(BM_EdgeBatch, random_world_2d, "random_world_2d")->Arg(1)->Arg
 BENCHMARK_CAPTURE(BM_EdgeBatch, diagonal_3d, "diagonal_3d")->Arg(1)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_EdgeBatch, varying_3d, "varying_3d")->Arg(1)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
+// eta_e of the cascade (MetricCache::deflation) on a manipulator's diag(M(q)) cache at the
+// scene's res = 3, per edge: the paper's eigenvalue ratio against the directional bound, which
+// also evaluates the entry bounds over the edge's own box (one diag(M) at its centre).
+void BM_Deflation(benchmark::State& state, const char* env_name, CascadeDeflation deflation) {
+  use_shipped_environments();
+  auto env = load_environment(env_name, {});
+  const Problem& p = env->problem;
+  const int d = p.dim();
+  MetricCache cache;
+  cache.build(*p.metric, nullptr, p.bounds, 3, deflation);
+  RandomStream rng(5, StreamId::kTesting);
+  constexpr int kEdges = 256;
+  std::vector<double> u(static_cast<std::size_t>(kEdges * d)), v(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const int k = static_cast<int>(i % static_cast<std::size_t>(d));
+    u[i] = rng.uniform(p.bounds.lower[k], p.bounds.upper[k]);
+    v[i] = std::clamp(u[i] + rng.uniform(-1.0, 1.0), p.bounds.lower[k], p.bounds.upper[k]);
+  }
+  std::size_t e = 0;
+  for (auto _ : state) {
+    const std::size_t at = static_cast<std::size_t>(d) * (e++ % kEdges);
+    benchmark::DoNotOptimize(cache.deflation(u.data() + at, v.data() + at));
+  }
+}
+BENCHMARK_CAPTURE(BM_Deflation, ur10_eigenvalues, "ur10_drill_6d", CascadeDeflation::kEigenvalues);
+BENCHMARK_CAPTURE(BM_Deflation, ur10_directional, "ur10_drill_6d", CascadeDeflation::kDirectional);
+BENCHMARK_CAPTURE(BM_Deflation, tiago_eigenvalues, "tiago_bimanual_14d", CascadeDeflation::kEigenvalues);
+BENCHMARK_CAPTURE(BM_Deflation, tiago_directional, "tiago_bimanual_14d", CascadeDeflation::kDirectional);
+
 // The joint-space inertia M(q) by the composite-rigid-body algorithm (geometry/robot_kinematics):
 // the full matrix and the diagonal RIT*'s cache and L3 evaluate (Sec. V-A), per configuration.
 void BM_MassMatrix(benchmark::State& state, const char* env_name, bool diagonal_only) {

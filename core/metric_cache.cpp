@@ -103,6 +103,8 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
   const auto entries = directional_ ? cells * static_cast<std::size_t>(dim_) : 0;
   cell_entry_lower_.assign(entries, 0.0);
   cell_entry_upper_.assign(entries, 0.0);
+  cell_scale_lower_.assign(directional_ ? cells : 0, 1.0);
+  base_ = directional_ ? &base : nullptr;
   std::fill(index.begin(), index.end(), 0);
   for (std::size_t cell = 0; cell < cells; ++cell) {
     for (int i = 0; i < dim_; ++i) {
@@ -119,6 +121,7 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
       double* entry_lower = cell_entry_lower_.data() + cell * static_cast<std::size_t>(dim_);
       double* entry_upper = cell_entry_upper_.data() + cell * static_cast<std::size_t>(dim_);
       base.diagonal_entry_bounds(lo.data(), hi.data(), entry_lower, entry_upper);
+      cell_scale_lower_[cell] = s_lo;
       for (int i = 0; i < dim_; ++i) {
         entry_lower[i] *= s_lo;
         entry_upper[i] *= s_hi;
@@ -259,13 +262,17 @@ double MetricCache::deflation(const double* u, const double* v) const noexcept {
   if (directional_) {
     // Sec. IV-C's argument along Delta (CascadeDeflation::kDirectional): L_i and U_i bound
     // s G_ii over every cell crossed, hence every integrand value of the edge and every cached
-    // estimate lies in [sum L_i Delta_i^2, sum U_i Delta_i^2].
+    // estimate lies in [sum L_i Delta_i^2, sum U_i Delta_i^2]. The integrand's lower side may
+    // also use the bounds over the edge's own bounding box, much smaller than a res = 3 cell
+    // (the larger of the two lower bounds is a lower bound); the upper side may not, because the
+    // cached estimates interpolate node values at the cells' corners, outside that box.
     constexpr int kMaxDim = 32;
     double lower[kMaxDim], upper[kMaxDim];
     for (int i = 0; i < dim_; ++i) {
       lower[i] = std::numeric_limits<double>::infinity();
       upper[i] = 0.0;
     }
+    double scale_lower = std::numeric_limits<double>::infinity();
     walk_cells(u, v, [&](std::size_t index) {
       const double* entry_lower = cell_entry_lower_.data() + index * static_cast<std::size_t>(dim_);
       const double* entry_upper = cell_entry_upper_.data() + index * static_cast<std::size_t>(dim_);
@@ -273,7 +280,15 @@ double MetricCache::deflation(const double* u, const double* v) const noexcept {
         lower[i] = std::min(lower[i], entry_lower[i]);
         upper[i] = std::max(upper[i], entry_upper[i]);
       }
+      scale_lower = std::min(scale_lower, cell_scale_lower_[index]);
     });
+    double box_lo[kMaxDim], box_hi[kMaxDim], box_lower[kMaxDim], box_upper[kMaxDim];
+    for (int i = 0; i < dim_; ++i) {
+      box_lo[i] = std::min(u[i], v[i]);
+      box_hi[i] = std::max(u[i], v[i]);
+    }
+    if (base_->diagonal_entry_bounds(box_lo, box_hi, box_lower, box_upper))
+      for (int i = 0; i < dim_; ++i) lower[i] = std::max(lower[i], scale_lower * box_lower[i]);
     double low = 0.0, high = 0.0;
     for (int i = 0; i < dim_; ++i) {
       const double dd = (v[i] - u[i]) * (v[i] - u[i]);

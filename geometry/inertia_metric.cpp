@@ -52,14 +52,15 @@ int InertiaMetric::diagonal_support(int i, int* coordinates) const noexcept {
 }
 
 void InertiaMetric::diagonal_bounds(const double* lo, const double* hi, double* lower, double* upper) const {
+  // No allocation: the cascade calls this once per edge (MetricCache::deflation).
   const int d = dim();
-  std::vector<double> centre(static_cast<std::size_t>(d)), diagonal(static_cast<std::size_t>(d));
-  for (int i = 0; i < d; ++i) centre[static_cast<std::size_t>(i)] = 0.5 * (lo[i] + hi[i]);
-  tree_.mass_diagonal(centre.data(), diagonal.data());
+  double centre[kMaxDimension] = {}, diagonal[kMaxDimension] = {};
+  for (int i = 0; i < d; ++i) centre[i] = 0.5 * (lo[i] + hi[i]);
+  tree_.mass_diagonal(centre, diagonal);
   for (int i = 0; i < d; ++i) {
     double spread = 0.0;
     for (int j = 0; j < d; ++j) spread += tree_.diagonal_lipschitz(i, j) * 0.5 * (hi[j] - lo[j]);
-    const double m = diagonal[static_cast<std::size_t>(i)];
+    const double m = diagonal[i];
     lower[i] = std::max(tree_.diagonal_floor(i), m - spread);
     upper[i] = std::min(tree_.diagonal_ceiling(i), m + spread);
     // Rounding in the recursion could put the centre value a hair outside the analytic range.
