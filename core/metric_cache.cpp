@@ -94,12 +94,13 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
     }
   }
 
-  cell_lower_.resize(cells);
-  cell_upper_.resize(cells);
   std::vector<double> lo(static_cast<std::size_t>(dim_)), hi(static_cast<std::size_t>(dim_));
   // Directional deflation needs entry bounds; a field without them keeps the eigenvalue ratio.
+  // Only one of the two kinds of cell bounds is kept: deflation() reads one or the other.
   directional_ = deflation == CascadeDeflation::kDirectional && diagonal_ && !conformal_ &&
                  base.diagonal_entry_bounds(lower_.data(), upper_.data(), lo.data(), hi.data());
+  cell_lower_.assign(directional_ ? 0 : cells, 0.0);
+  cell_upper_.assign(directional_ ? 0 : cells, 0.0);
   const auto entries = directional_ ? cells * static_cast<std::size_t>(dim_) : 0;
   cell_entry_lower_.assign(entries, 0.0);
   cell_entry_upper_.assign(entries, 0.0);
@@ -111,13 +112,14 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
       lo[static_cast<std::size_t>(i)] = lower_[i] + cell_size_[static_cast<std::size_t>(i)] * index[static_cast<std::size_t>(i)];
       hi[static_cast<std::size_t>(i)] = lo[static_cast<std::size_t>(i)] + cell_size_[static_cast<std::size_t>(i)];
     }
-    const EigenBounds b = conformal_ ? base.conformal_factor_bounds(lo.data(), hi.data())
-                                     : base.eigen_bounds(lo.data(), hi.data());
     const double s_lo = scaled ? carm->cell_scale_lower()[cell] : 1.0;
     const double s_hi = scaled ? carm->cell_scale_upper()[cell] : 1.0;
-    cell_lower_[cell] = b.lower * s_lo;
-    cell_upper_[cell] = b.upper * s_hi;
-    if (directional_) {
+    if (!directional_) {
+      const EigenBounds b = conformal_ ? base.conformal_factor_bounds(lo.data(), hi.data())
+                                       : base.eigen_bounds(lo.data(), hi.data());
+      cell_lower_[cell] = b.lower * s_lo;
+      cell_upper_[cell] = b.upper * s_hi;
+    } else {
       double* entry_lower = cell_entry_lower_.data() + cell * static_cast<std::size_t>(dim_);
       double* entry_upper = cell_entry_upper_.data() + cell * static_cast<std::size_t>(dim_);
       base.diagonal_entry_bounds(lo.data(), hi.data(), entry_lower, entry_upper);
@@ -289,14 +291,18 @@ double MetricCache::deflation(const double* u, const double* v) const noexcept {
     }
     if (base_->diagonal_entry_bounds(box_lo, box_hi, box_lower, box_upper))
       for (int i = 0; i < dim_; ++i) lower[i] = std::max(lower[i], scale_lower * box_lower[i]);
+    // Delta is scaled to a largest component of 1 first: the ratio does not depend on its
+    // length, and the squares of a very short edge's components would otherwise underflow.
+    double longest = 0.0;
+    for (int i = 0; i < dim_; ++i) longest = std::max(longest, std::abs(v[i] - u[i]));
+    if (!(longest > 0.0)) return 1.0;  // a zero-length edge: every estimate is exactly 0
     double low = 0.0, high = 0.0;
     for (int i = 0; i < dim_; ++i) {
-      const double dd = (v[i] - u[i]) * (v[i] - u[i]);
-      low += lower[i] * dd;
-      high += upper[i] * dd;
+      const double scaled = (v[i] - u[i]) / longest;
+      low += lower[i] * scaled * scaled;
+      high += upper[i] * scaled * scaled;
     }
-    if (!(high > 0.0)) return 1.0;  // a zero-length edge: every estimate is 0
-    if (!(low > 0.0)) return std::numeric_limits<double>::infinity();
+    if (!(low > 0.0) || !(high > 0.0)) return std::numeric_limits<double>::infinity();
     return std::sqrt(high / low);
   }
   double b_min = std::numeric_limits<double>::infinity();

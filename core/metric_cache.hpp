@@ -23,8 +23,9 @@ namespace ritstar {
 // diagonal fields that give entry bounds (the manipulators' diag(M(q))); other fields, and
 // kEigenvalues everywhere, use the paper's eigenvalue ratio (or, for a conformal field, the
 // conformal factor's, which is the same ratio along every direction). Either way no edge an
-// exact evaluation would accept is rejected, so search results are identical; only the level
-// that rejects (and the time) differs.
+// exact evaluation would accept is rejected, so paths and costs are identical; the level that
+// rejects an edge, the time, and (for Informed RRT*, which remembers an L3 cost but only a
+// bound from L1/L2) how many edges are evaluated may differ.
 enum class CascadeDeflation { kDirectional, kEigenvalues };
 const char* cascade_deflation_name(CascadeDeflation deflation) noexcept;
 

@@ -85,8 +85,8 @@ struct PlannerSettings {
   bool riemannian_heuristic = true;
   // Sec. IV-C.
   bool cascade = true;        // false: every edge straight to L3 (the "w/o cascading" ablation)
-  // eta_e of the L1/L2 thresholds (core/metric_cache.hpp explains the choice); results are the
-  // same either way, only the level that rejects an edge differs.
+  // eta_e of the L1/L2 thresholds (core/metric_cache.hpp explains the choice); paths and costs
+  // are the same either way, the edge counters and times are not.
   CascadeDeflation cascade_deflation = CascadeDeflation::kDirectional;
   int quadrature_nodes = 10;  // n of GL-n
   int cache_resolution = 32;  // res, grid points per axis of the metric cache

@@ -103,7 +103,7 @@ const std::vector<SettingEntry>& entries() {
       boolean("cascade", "L1/L2 screening before L3 (Sec. IV-C)", RITSTAR_FIELD(cascade)),
       {"cascade_deflation",
        "eta_e of the L1/L2 thresholds: directional (bounds along Delta, diagonal fields with entry bounds) or "
-       "eigenvalues (the paper's sqrt(lambda_max/lambda_min)); same results, different rejection levels",
+       "eigenvalues (the paper's sqrt(lambda_max/lambda_min)); same paths and costs, different edge counters",
        {},
        [](const PlannerSettings& s) { return std::string(cascade_deflation_name(s.cascade_deflation)); },
        [](PlannerSettings& s, const std::string& k, const std::string& v) {

@@ -1094,6 +1094,24 @@ TEST(CascadeProperty, NeverRejectsAnEdgeFullEvaluationWouldAcceptForFactoredCach
   }
 }
 
+// An edge so short that the squares of its components underflow gets the bound of any short edge
+// from the same point, not the zero-length edge's 1 (which would switch the deflation off).
+TEST(CascadeDeflation, DirectionalBoundDoesNotUnderflowOnTinyEdges) {
+  const int d = 3;
+  const TriangularSupportMetric metric(Eigen::Vector3d(1.0, 4.0, 0.5), Eigen::Vector3d(2.0, 1.0, 3.0),
+                                       Eigen::Vector3d(0.3, -0.2, 0.5), false);
+  MetricCache cache;
+  cache.build(metric, nullptr, Bounds{VectorX::Constant(d, -1.0), VectorX::Constant(d, 1.0)}, 3);
+  ASSERT_TRUE(cache.directional());
+  const VectorX u = VectorX::Zero(d), direction = Eigen::Vector3d(1.0, -0.5, 0.25);
+  const VectorX tiny = 1e-170 * direction, short_edge = 1e-9 * direction;
+  const double at_tiny = cache.deflation(u.data(), tiny.data());
+  const double at_short = cache.deflation(u.data(), short_edge.data());
+  EXPECT_GT(at_short, 1.0);
+  EXPECT_NEAR(at_tiny, at_short, 1e-6 * at_short);
+  EXPECT_EQ(cache.deflation(u.data(), u.data()), 1.0);  // zero length: every estimate is 0
+}
+
 // The directional deflation is never looser than the eigenvalue ratio on the same cells (its
 // bounds along Delta lie within [lambda_min, lambda_max]), and tighter where the entries differ
 // in scale, which is what lets L1/L2 reject edges of an anisotropic field.

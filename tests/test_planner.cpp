@@ -234,8 +234,9 @@ TEST_P(EveryPlanner, SameResultsAtOneAndTwoThreadsInsideARun) {
       expect_same_run(one, plan(p->problem, 7, 40, 2, mode));
     }
     {
-      SCOPED_TRACE("one thread, edge_batch 13");  // blocks of the kernels and a remainder
-      expect_same_run(one, plan(p->problem, 7, 40, 1, mode, 13));
+      // More than one of prepare_costs' blocks of 16, and a remainder.
+      SCOPED_TRACE("one thread, edge_batch 37");
+      expect_same_run(one, plan(p->problem, 7, 40, 1, mode, 37));
     }
   }
 }
