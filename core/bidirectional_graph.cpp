@@ -43,6 +43,7 @@ BidirectionalGraph::BidirectionalGraph(const Problem& problem, const PlannerSett
   for (std::uint32_t i = 0; i < 2; ++i) {
     to_start_[i] = c_hat(kStart, i);
     to_goal_[i] = c_hat(i, kGoal);
+    start_checks_[i] = full_checks(kStart, i);
   }
   rebuild_neighbours(/*complete=*/true);
 }
@@ -70,10 +71,12 @@ std::uint32_t BidirectionalGraph::add_state(const double* x, StateStatus status)
   z_.insert(z_.end(), z.data(), z.data() + d_);
   to_start_.push_back(0.0);
   to_goal_.push_back(0.0);
+  start_checks_.push_back(0);
   neighbours_.emplace_back();
   if (id >= 2) {
     to_start_[id] = c_hat(kStart, id);
     to_goal_[id] = c_hat(id, kGoal);
+    start_checks_[id] = full_checks(kStart, id);
   }
   return id;
 }

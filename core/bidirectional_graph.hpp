@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 #include <algorithm>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -118,6 +119,8 @@ class BidirectionalGraph {
   // States a discrete check at full resolution tests on the edge: max(n_c, ceil(|b - a| / l_max))
   // (Table III) -- EIT*'s unit of effort (OMPL's validSegmentCount).
   std::uint64_t full_checks(std::uint32_t a, std::uint32_t b) const noexcept;
+  // full_checks(start, i), kept per state: EIT*'s every reverse key asks for it.
+  std::uint64_t start_checks(std::uint32_t i) const noexcept { return start_checks_[i]; }
   // Calls f(j) for every state j the searches may step to from i: the RGG neighbours plus the
   // forward tree's parent and children of i (OMPL adds the tree relatives since an edge of an
   // earlier, denser batch need not be in the current RGG), skipping i, the start (no edge
@@ -126,9 +129,11 @@ class BidirectionalGraph {
   void for_each_successor(std::uint32_t i, F&& f) const {
     for_each_successor_if(i, [](std::uint32_t) { return true; }, f);
   }
-  // The same for the successors j that also pass `wanted(j)` (a side-effect-free test), which is
-  // asked before the invalid-edge lookup: the searches discard most successors by their costs
-  // alone, and the lookup is a cache miss in a large table.
+  // The same for the successors j that also pass `wanted(j)`, which is asked before the
+  // invalid-edge lookup: the searches discard most successors by their costs alone, and the
+  // lookup is a cache miss in a large table. wanted(j) must not change the graph or the search;
+  // it may leave a value for f (f(j), if called, follows wanted(j) with no other call between).
+  // Each successor is tested once, except a tree relative that is also a neighbour.
   template <class Wanted, class F>
   void for_each_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const;
 
@@ -188,6 +193,7 @@ class BidirectionalGraph {
 
   std::vector<double> z_;  // H x per state: c_hat and the neighbour search use these coordinates
   std::vector<double> to_start_, to_goal_;
+  std::vector<std::uint64_t> start_checks_;
   std::vector<std::vector<std::uint32_t>> neighbours_;
   // Each state's own k nearest (itself included) by (squared distance, id), the k they were
   // computed for (0: none) and the first state added since, for the incremental update.
@@ -214,31 +220,59 @@ void BidirectionalGraph::for_each_successor_if(std::uint32_t i, Wanted&& wanted,
 
 // A queue of directed edges (u, v) ordered by a lexicographic key, then by (u, v) so the order is
 // total and seeded runs are bit-identical; one entry per edge, so keys can be updated in place
-// (OMPL's insertOrUpdate / updateIfExists), and an index of the queued edges into each target.
+// (OMPL's insertOrUpdate / updateIfExists), and (with IndexTargets) an index of the queued edges
+// into each target; a queue nobody asks that of (EIT*'s reverse and lower-bound queues) skips
+// its upkeep, a push on every insertion and a scan on every erasure.
 // A binary heap with lazy deletion: an update pushes a new version and the map remembers the
 // current one, so an update costs one heap push and one map write instead of a re-sift of a
 // located entry; stale versions are dropped when they reach the top. The pop order is the
 // total order over the current entries, whatever the heap's layout.
-template <class Key>
+namespace edge_queue_detail {
+inline const double* key_begin(const double& k) noexcept { return &k; }
+template <std::size_t N>
+const double* key_begin(const std::array<double, N>& k) noexcept {
+  return k.data();
+}
+}  // namespace edge_queue_detail
+
+template <class Key, bool IndexTargets = true>
 class EdgeQueue {
  public:
   struct Entry {
     Key key;
     std::uint32_t u, v;
+    // Exactly `key != o.key ? key < o.key : (u, v) < (o.u, o.v)` (std::array's lexicographic
+    // operators), in one pass over the key instead of two: the heap compares on every sift.
+    // Elements neither less nor greater but unequal (NaN) make the keys unequal yet equivalent,
+    // so the entries compare false both ways, as with the operators.
     bool operator<(const Entry& o) const noexcept {
-      if (key != o.key) return key < o.key;
+      constexpr std::size_t n = sizeof(Key) / sizeof(double);
+      const double* a = edge_queue_detail::key_begin(key);
+      const double* b = edge_queue_detail::key_begin(o.key);
+      bool equal = true;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (a[k] < b[k]) return true;
+        if (b[k] < a[k]) return false;
+        equal = equal && a[k] == b[k];
+      }
+      if (!equal) return false;
       if (u != o.u) return u < o.u;
       return v < o.v;
     }
   };
+  static_assert(std::is_same_v<Key, double> || std::is_same_v<Key, std::array<double, sizeof(Key) / sizeof(double)>>,
+                "EdgeQueue keys are a double or an array of doubles");
 
   void clear() {
-    for (const Versioned& e : heap_) incoming_[e.entry.v].clear();
+    if constexpr (IndexTargets)
+      for (const Versioned& e : heap_) incoming_[e.entry.v].clear();
     heap_.clear();
     current_.clear();
+    top_current_ = false;
   }
   void reserve_states(std::size_t n) {
-    if (incoming_.size() < n) incoming_.resize(n);
+    if constexpr (IndexTargets)
+      if (incoming_.size() < n) incoming_.resize(n);
   }
   bool empty() const noexcept { return current_.size() == 0; }
   std::size_t size() const noexcept { return current_.size(); }
@@ -256,7 +290,8 @@ class EdgeQueue {
   // Returns true when the edge was not queued before.
   bool insert_or_update(std::uint32_t u, std::uint32_t v, const Key& key) {
     const auto [c, inserted] = current_.try_emplace(directed(u, v), Current{key, 0});
-    if (inserted) incoming_[v].push_back(u);
+    if constexpr (IndexTargets)
+      if (inserted) incoming_[v].push_back(u);
     c->key = key;
     c->version = ++version_;
     push(Versioned{Entry{key, u, v}, version_});
@@ -264,6 +299,8 @@ class EdgeQueue {
   }
   void erase(std::uint32_t u, std::uint32_t v) {
     if (!current_.erase(directed(u, v))) return;  // its heap versions are stale now
+    top_current_ = false;
+    if constexpr (!IndexTargets) return;
     auto& in = incoming_[v];
     for (std::size_t k = 0; k < in.size(); ++k) {
       if (in[k] == u) {
@@ -278,9 +315,19 @@ class EdgeQueue {
     erase(e.u, e.v);
     return e;
   }
-  // The sources of the queued edges into v (a copy: callers update the queue while iterating).
-  std::vector<std::uint32_t> sources_into(std::uint32_t v) const { return incoming_[v]; }
-  std::size_t count_into(std::uint32_t v) const noexcept { return incoming_[v].size(); }
+  // The sources of the queued edges into v. Not a copy (this ran once per reverse step): the list
+  // stays valid while callers re-key those edges, since insert_or_update of a queued edge and the
+  // heap never touch it; only inserting or erasing an edge into v changes it.
+  const std::vector<std::uint32_t>& sources_into(std::uint32_t v) const noexcept
+    requires IndexTargets
+  {
+    return incoming_[v];
+  }
+  std::size_t count_into(std::uint32_t v) const noexcept
+    requires IndexTargets
+  {
+    return incoming_[v].size();
+  }
   // Every queued edge, in queue order.
   std::vector<Entry> entries() const {
     std::vector<Entry> all;
@@ -312,14 +359,21 @@ class EdgeQueue {
   void push(const Versioned& e) {
     heap_.push_back(e);
     std::push_heap(heap_.begin(), heap_.end());
+    top_current_ = false;
   }
   void drop_stale() const {
+    // The searches ask for the top several times between two changes of the queue (the loop's
+    // continue tests, then the pop): once the front is known current it stays so until a push,
+    // erase or clear, so the map is not asked again.
+    if (top_current_) return;
     while (!heap_.empty() && !is_current(heap_.front())) {
       std::pop_heap(heap_.begin(), heap_.end());
       heap_.pop_back();
     }
+    top_current_ = !heap_.empty();
   }
   mutable std::vector<Versioned> heap_;  // top() drops stale versions: a cache, not state
+  mutable bool top_current_ = false;     // heap_.front() is known to be a current version
   FlatU64Map<Current> current_;
   std::uint64_t version_ = 0;
   std::vector<std::vector<std::uint32_t>> incoming_;

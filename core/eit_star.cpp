@@ -42,9 +42,13 @@ class EitSearch final : public AsymmetricSearch {
   void close(std::uint32_t x);
   // Collision checks still needed to validate the edge at full resolution (0 once known valid).
   double checks_to_come(std::uint32_t a, std::uint32_t b) const;
-  bool sparse_valid(std::uint32_t s, std::uint32_t t);
+  // Whether the edge passes the current level's sparse check (performing it if needed); when it
+  // does, to_come is set to checks_to_come(s, t) from the lookups the check made anyway.
+  bool sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come);
 
-  ReverseKey reverse_key(std::uint32_t s, std::uint32_t t) const;
+  ReverseKey reverse_key(std::uint32_t s, std::uint32_t t) const { return reverse_key(s, t, graph_.c_hat(s, t)); }
+  // The same with c = c_hat(s, t) already computed (by the caller's own test of the edge).
+  ReverseKey reverse_key(std::uint32_t s, std::uint32_t t, double c) const;
   void restart_reverse();
 
   // The forward search: ordered by effort until the first solution, then by cost.
@@ -71,7 +75,7 @@ class EitSearch final : public AsymmetricSearch {
   std::vector<std::uint32_t> member_tag_, closed_tag_;
   std::vector<std::int32_t> rparent_;
   std::vector<double> h_, effort_;
-  EdgeQueue<ReverseKey> rqueue_;
+  EdgeQueue<ReverseKey, /*IndexTargets=*/false> rqueue_;
   // Sparse collision detection: n interior states at i / (n + 1), n_{l+1} = 2 n_l + 1 after each
   // restart caused by an invalid reverse-tree edge, reset with every batch (OMPL EITstar
   // numSparseCollisionChecksCurrentLevel_).
@@ -84,7 +88,7 @@ class EitSearch final : public AsymmetricSearch {
   bool infinite_factor_ = true;  // the suboptimality factor: infinite until the first solution
   EdgeQueue<ForwardKey> fqueue_;
   // The queued edges' lower-bound costs, kept only while the forward queue is ordered by effort.
-  EdgeQueue<double> lower_bounds_;
+  EdgeQueue<double, /*IndexTargets=*/false> lower_bounds_;
   std::size_t open_targets_ = 0;        // queued edges whose target the reverse search has not closed
   std::vector<std::uint32_t> stack_;
 };
@@ -104,18 +108,22 @@ double EitSearch::checks_to_come(std::uint32_t a, std::uint32_t b) const {
   return static_cast<double>(full - performed);
 }
 
-bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t) {
+bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come) {
   // OMPL couldBeValid / isValidAtResolution: the edge is tested at n evenly spaced interior
   // states, midpoints first (bisection order), skipping states a coarser level already tested.
-  if (graph_.valid(s, t)) return true;
+  if (graph_.valid(s, t)) {
+    to_come = 0.0;
+    return true;
+  }
   if (graph_.invalid(s, t)) return false;
   const std::uint64_t key = BidirectionalGraph::edge_key(s, t);
   const std::uint64_t full = graph_.full_checks(s, t);
   const std::uint64_t n = std::min(level_, full > 0 ? full - 1 : 0);
-  if (n == 0) return true;
   const std::uint64_t* done_it = sparse_done_.find(key);
   const std::uint64_t done = done_it ? *done_it : 0;
-  if (done >= n) return true;
+  // checks_to_come's value with `done` checks recorded: full - min(done, full).
+  to_come = static_cast<double>(full - std::min(done, full));
+  if (n == 0 || done >= n) return true;
   const Problem& problem = graph_.problem();
   const int d = problem.dim();
   const double* a = graph_.state(s);
@@ -144,15 +152,16 @@ bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t) {
     }
   }
   sparse_done_[key] = n;
+  to_come = static_cast<double>(full - std::min(n, full));
   return true;
 }
 
-ReverseKey EitSearch::reverse_key(std::uint32_t s, std::uint32_t t) const {
-  const double to_target = h(s) + graph_.c_hat(s, t);
+ReverseKey EitSearch::reverse_key(std::uint32_t s, std::uint32_t t, double c) const {
+  const double to_target = h(s) + c;
   // The admissible solution effort adds the fewest checks any path from the start to t needs
   // (OMPL lowerBoundEffortToCome: the start-to-t segment count).
   const double solution_effort =
-      effort(s) + checks_to_come(s, t) + static_cast<double>(graph_.full_checks(kStart, t));
+      effort(s) + checks_to_come(s, t) + static_cast<double>(graph_.start_checks(t));
   return {to_target + graph_.h_start(t), to_target, solution_effort};
 }
 
@@ -179,9 +188,16 @@ void EitSearch::reverse_iteration() {
     // An edge that cannot lower y's cost-to-go now never will (h only decreases within a
     // search), so it is not queued: OMPL would pop it, check it sparsely and then discard it by
     // doesImproveReverseTree. Only collision checks of discarded edges are saved.
-    const auto improves = [&](std::uint32_t y) { return y != s && h(t) + graph_.c_hat(t, y) < h(y); };
+    // The test's c_hat(t, y) is kept for the key: the graph asks wanted(y) right before f(y).
+    const double h_t = h(t);
+    double c_ty = 0.0;
+    const auto improves = [&](std::uint32_t y) {
+      if (y == s) return false;
+      c_ty = graph_.c_hat(t, y);
+      return h_t + c_ty < h(y);
+    };
     graph_.for_each_successor_if(t, improves, [&](std::uint32_t y) {
-      const ReverseKey key = reverse_key(t, y);
+      const ReverseKey key = reverse_key(t, y, c_ty);
       if (filter && std::isfinite(graph_.c_best()) && graph_.c_best() < key[0]) return;
       rqueue_.insert_or_update(t, y, key);
       any = true;
@@ -193,10 +209,11 @@ void EitSearch::reverse_iteration() {
     expand(false);
     return;
   }
-  if (!sparse_valid(s, t)) return;
+  double to_come;
+  if (!sparse_valid(s, t, to_come)) return;
   const double c = graph_.c_hat(s, t);
   if (!(h(s) + c < h(t))) return;  // doesImproveReverseTree
-  const double effort_through = effort(s) + checks_to_come(s, t);
+  const double effort_through = effort(s) + to_come;
   if (!member(t)) {
     member_tag_[t] = tag_;
     effort_[t] = kInf;
