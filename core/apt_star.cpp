@@ -109,14 +109,30 @@ class AptExtension final : public RggExtension {
     a_ = r_ * (1.0 + charge_);  // semi-major axis: the charged force stretches the ball
   }
 
+  // The graph's r-disc query is left to select_neighbours: with the elliptical module on, the
+  // ball is read off the larger query the fit makes anyway.
+  bool finds_ball() const noexcept override { return true; }
+
   void select_neighbours(const BidirectionalGraph& graph, std::uint32_t i, std::vector<std::uint32_t>& found) override {
-    if (!s_.elliptical_neighbours || !std::isfinite(r_) || i == BidirectionalGraph::kGoal) return;
+    const double* z = graph.coordinates(i);
+    if (!s_.elliptical_neighbours || !std::isfinite(r_) || i == BidirectionalGraph::kGoal) {
+      graph.index().radius_search(z, graph.radius(), found);  // EIT*'s r-disc neighbours
+      return;
+    }
     // One search per kind reaches the whole ellipsoid (semi-major axis a >= r); the ball and
     // every candidate ellipsoid of the fit are subsets of it, filtered below.
-    const double* z = graph.coordinates(i);
     graph.index().radius_search(z, a_, valid_);
     invalid_index_.radius_search(z, a_, invalid_hits_);
-    if (!fit_ellipsoid(graph, i, z)) return;  // the ball stays: EIT*'s r-disc neighbours
+    // The r-disc neighbours, as the graph's own query would list them: the index orders by the
+    // same exact squared distance that in_region compares (and a < r never holds), so these are
+    // the ids within r, in the index's order.
+    ball_.clear();
+    for (const std::uint32_t w : valid_)
+      if (in_region(z, graph.coordinates(w), nullptr)) ball_.push_back(w);
+    if (!fit_ellipsoid(graph, i, z)) {  // the ball stays: EIT*'s r-disc neighbours
+      found.assign(ball_.begin(), ball_.end());
+      return;
+    }
     found.clear();
     for (const std::uint32_t w : valid_)
       if (in_prolate_neighbourhood(z, graph.coordinates(w), axis_.data(), r_, a_, d_)) found.push_back(w);
@@ -169,7 +185,8 @@ class AptExtension final : public RggExtension {
   Region evaluate(const BidirectionalGraph& graph, std::uint32_t i, const double* z, const double* axis) {
     std::fill(force_.begin(), force_.end(), 0.0);
     std::size_t valid = 0, invalid = 0;
-    for (const std::uint32_t w : valid_) {
+    // The ball's states are ball_, in valid_'s order; only they pass in_region without an axis.
+    for (const std::uint32_t w : axis ? valid_ : ball_) {
       const double* x = graph.coordinates(w);
       if (w == i || !in_region(z, x, axis)) continue;
       add_coulomb_force(z, x, 1.0, force_.data(), d_);
@@ -199,7 +216,7 @@ class AptExtension final : public RggExtension {
   std::vector<std::uint32_t> ids_;
   NeighbourIndex invalid_index_;
   std::vector<double> force_, axis_, candidate_, goal_direction_;
-  std::vector<std::uint32_t> valid_, invalid_hits_;
+  std::vector<std::uint32_t> valid_, invalid_hits_, ball_;
 };
 
 PlannerSettings apt_settings(PlannerSettings s) {

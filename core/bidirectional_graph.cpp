@@ -225,7 +225,11 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
       found.clear();
       for (const auto& [dist, j] : own) found.push_back(j);
     } else {
-      index_.radius_search(query, radius, found);
+      if (extended && extension_->finds_ball()) {
+        found.clear();
+      } else {
+        index_.radius_search(query, radius, found);
+      }
       if (extended) extension_->select_neighbours(*this, i, found);
     }
     ++counters_.neighbour_queries;
