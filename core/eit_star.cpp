@@ -80,7 +80,13 @@ class EitSearch final : public AsymmetricSearch {
   // restart caused by an invalid reverse-tree edge, reset with every batch (OMPL EITstar
   // numSparseCollisionChecksCurrentLevel_).
   std::uint64_t level_ = 1;
-  FlatU64Map<std::uint64_t> sparse_done_;  // edge -> n of its finest check
+  // edge -> n of its finest check, or kValidated once the forward search found it valid: a
+  // valid edge has no checks to come (min(kValidated, full) = full), and the edge's checks to
+  // come take this one lookup instead of the graph's valid-edge lookup first (the two edge
+  // tables were most of a reverse key's cost). Every edge of the graph that is valid was
+  // validated by forward_iteration, which records it here.
+  static constexpr std::uint64_t kValidated = std::numeric_limits<std::uint64_t>::max();
+  FlatU64Map<std::uint64_t> sparse_done_;
   std::vector<double> point_;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> segments_;
 
@@ -101,8 +107,8 @@ void EitSearch::close(std::uint32_t x) {
 
 double EitSearch::checks_to_come(std::uint32_t a, std::uint32_t b) const {
   // OMPL estimateEffort: the full-resolution segment count minus the checks already performed.
-  if (graph_.valid(a, b)) return 0.0;
   const std::uint64_t* done = sparse_done_.find(BidirectionalGraph::edge_key(a, b));
+  if (done && *done == kValidated) return 0.0;  // graph_.valid(a, b)
   const std::uint64_t full = graph_.full_checks(a, b);
   const std::uint64_t performed = done ? std::min(*done, full) : 0;
   return static_cast<double>(full - performed);
@@ -111,15 +117,16 @@ double EitSearch::checks_to_come(std::uint32_t a, std::uint32_t b) const {
 bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come) {
   // OMPL couldBeValid / isValidAtResolution: the edge is tested at n evenly spaced interior
   // states, midpoints first (bisection order), skipping states a coarser level already tested.
-  if (graph_.valid(s, t)) {
+  // A valid edge is never invalid, so the invalid test may come first.
+  if (graph_.invalid(s, t)) return false;
+  const std::uint64_t key = BidirectionalGraph::edge_key(s, t);
+  const std::uint64_t* done_it = sparse_done_.find(key);
+  if (done_it && *done_it == kValidated) {  // graph_.valid(s, t)
     to_come = 0.0;
     return true;
   }
-  if (graph_.invalid(s, t)) return false;
-  const std::uint64_t key = BidirectionalGraph::edge_key(s, t);
   const std::uint64_t full = graph_.full_checks(s, t);
   const std::uint64_t n = std::min(level_, full > 0 ? full - 1 : 0);
-  const std::uint64_t* done_it = sparse_done_.find(key);
   const std::uint64_t done = done_it ? *done_it : 0;
   // checks_to_come's value with `done` checks recorded: full - min(done, full).
   to_come = static_cast<double>(full - std::min(done, full));
@@ -278,6 +285,7 @@ void EitSearch::forward_iteration() {
   const double threshold = std::min(graph_.c_best() - g_u - h_v, graph_.g(v) - g_u);
   const ForwardEdge result = graph_.evaluate(u, v, threshold);
   if (result.outcome == ForwardOutcome::kValid) {
+    sparse_done_[BidirectionalGraph::edge_key(u, v)] = kValidated;  // graph_.valid(u, v) from now on
     graph_.connect(u, v, result.cost);
     if (infinite_factor_ && std::isfinite(graph_.c_best())) {
       // The first solution sets the suboptimality factor to 1 (OMPL updateExactSolution:
