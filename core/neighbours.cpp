@@ -1,6 +1,8 @@
 #include "core/neighbours.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <limits>
 #include <nanoflann.hpp>
 #include <stdexcept>
@@ -42,6 +44,54 @@ struct Closer {
   }
 };
 constexpr Closer closer{};
+
+// From this many matches on, a radius query's matches are sorted by a radix sort instead of
+// std::sort: APT*'s stretched neighbourhoods return hundreds of points per query, and sorting
+// them was a quarter of its run time (comparisons of random distances mispredict half the time).
+constexpr std::size_t kRadixSortMin = 64;
+
+// Sorts matches by (distance, identifier), exactly as std::sort with `closer` does (the order is
+// total, so any correct sort gives the same sequence). Only for matches whose distances are
+// non-negative and not NaN, as a radius query's are (a sum of squares, kept only when below
+// the squared radius): their bit patterns, read as unsigned integers, order as the numbers do.
+// A stable LSD radix sort by those bits, 8 bits a pass, skipping bytes every match shares, then
+// each run of equal distances (rare) sorted by identifier.
+void radix_sort_matches(std::vector<Match>& matches, std::vector<Match>& scratch) {
+  const std::size_t n = matches.size();
+  std::array<std::array<std::uint32_t, 256>, 8> counts{};
+  for (const Match& m : matches) {
+    const auto bits = std::bit_cast<std::uint64_t>(m.second);
+    for (int b = 0; b < 8; ++b) ++counts[b][(bits >> (8 * b)) & 0xff];
+  }
+  scratch.resize(n);
+  Match* from = matches.data();
+  Match* to = scratch.data();
+  const auto first_bits = std::bit_cast<std::uint64_t>(matches.front().second);
+  for (int b = 0; b < 8; ++b) {
+    auto& count = counts[b];
+    if (count[(first_bits >> (8 * b)) & 0xff] == n) continue;  // every match has this byte
+    std::uint32_t offset = 0;
+    for (std::uint32_t& c : count) {
+      const std::uint32_t here = c;
+      c = offset;
+      offset += here;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto bits = std::bit_cast<std::uint64_t>(from[i].second);
+      to[count[(bits >> (8 * b)) & 0xff]++] = from[i];
+    }
+    std::swap(from, to);
+  }
+  if (from != matches.data()) std::copy_n(from, n, matches.data());
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i + 1;
+    while (j < n && matches[j].second == matches[i].second) ++j;
+    if (j - i > 1)
+      std::sort(matches.begin() + static_cast<std::ptrdiff_t>(i), matches.begin() + static_cast<std::ptrdiff_t>(j),
+                [](const Match& a, const Match& c) noexcept { return a.first < c.first; });
+    i = j;
+  }
+}
 
 // The k best matches by (distance, identifier) as a max-heap, so an RRT*'s large k (2^{d+1} e
 // (1 + 1/d) log n, several hundred in 3-D) costs O(log k) per candidate instead of nanoflann's
@@ -166,6 +216,7 @@ struct NeighbourIndex::Impl {
   std::size_t tree_count = 0;
   std::unique_ptr<Tree> tree;
   mutable std::vector<Match> matches;
+  mutable std::vector<Match> scratch;  // the radix sort's other buffer
 
   double coordinate(std::size_t i, int a) const noexcept { return soa[static_cast<std::size_t>(a) * stride + i]; }
 
@@ -250,9 +301,13 @@ struct NeighbourIndex::Impl {
     }
   }
 
-  // Sorts matches (identifier, squared distance) by distance, then identifier, into out.
-  void emit_sorted(std::vector<std::uint32_t>& out) const {
-    std::sort(matches.begin(), matches.end(), closer);
+  // Sorts matches (identifier, squared distance) by distance, then identifier, into out;
+  // `radius` marks a radius query's matches (see radix_sort_matches).
+  void emit_sorted(std::vector<std::uint32_t>& out, bool radius = false) const {
+    if (radius && matches.size() >= kRadixSortMin)
+      radix_sort_matches(matches, scratch);
+    else
+      std::sort(matches.begin(), matches.end(), closer);
     out.clear();
     out.reserve(matches.size());
     for (const auto& m : matches) out.push_back(m.first);
@@ -313,7 +368,7 @@ void NeighbourIndex::radius_search(const double* query, double radius, std::vect
       [&m, radius_sq](std::size_t i, double dist_sq) {
         if (dist_sq < radius_sq) m.matches.emplace_back(m.ids[i], dist_sq);
       });
-  m.emit_sorted(out);
+  m.emit_sorted(out, /*radius=*/true);
 }
 
 void NeighbourIndex::knn_search(const double* query, std::size_t k, std::vector<std::uint32_t>& out) const {
