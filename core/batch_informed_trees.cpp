@@ -457,10 +457,10 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
   check_from_.clear();
   check_to_.clear();
   check_edges_.clear();
-  for (std::size_t i = 0; i < lookahead_.size(); ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     if (!prepared_[i].needs_collision) continue;
-    check_from_.push_back(x(lookahead_[i].source));
-    check_to_.push_back(x(lookahead_[i].target));
+    check_from_.push_back(batch_from_[i]);
+    check_to_.push_back(batch_to_[i]);
     check_edges_.push_back(&prepared_[i]);
   }
   constexpr std::size_t kPacket = 16;
@@ -470,7 +470,7 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
     evaluator_.prepare_collisions(check_from_.data() + begin, check_to_.data() + begin, check_edges_.data() + begin,
                                   count);
   });
-  for (std::size_t i = 1; i < lookahead_.size(); ++i) {
+  for (std::size_t i = 1; i < count; ++i) {
     const EdgeEntry& e = lookahead_[i];
     speculated_[(static_cast<std::uint64_t>(e.source) << 32) | e.target] = Speculated{e.generation, prepared_[i]};
   }

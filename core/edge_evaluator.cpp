@@ -108,7 +108,6 @@ void EdgeEvaluator::prepare(const double* u, const double* v, double threshold, 
   out.check = validity_.check_motion(u, v, motion_, out.hit.data());
   out.collision_seconds = seconds_since(start);
   out.needs_collision = false;
-  out.collision_known = true;
 }
 
 void EdgeEvaluator::prepare_collisions(const double* const* u, const double* const* v, PreparedEdge* const* edges,
@@ -129,7 +128,6 @@ void EdgeEvaluator::prepare_collisions(const double* const* u, const double* con
         for (int k = 0; k < dim_; ++k) e.hit[static_cast<std::size_t>(k)] = hits[i * dim_ + k];
       e.collision_seconds = share;
       e.needs_collision = false;
-      e.collision_known = true;
     }
   }
 }

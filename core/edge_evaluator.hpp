@@ -43,7 +43,6 @@ struct PreparedEdge {
   bool scaled = false;  // CARM active: base_cost (under G alone) is tested first, as in L3
   double base_cost = -std::numeric_limits<double>::infinity();
   bool needs_collision = false;  // prepare_cost() passed every stage: the motion is to be checked
-  bool collision_known = false;
   MotionCheck check;
   std::array<double, 32> hit{};
   double metric_seconds = 0.0;

@@ -104,7 +104,6 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
   const auto entries = directional_ ? cells * static_cast<std::size_t>(dim_) : 0;
   cell_entry_lower_.assign(entries, 0.0);
   cell_entry_upper_.assign(entries, 0.0);
-  cell_scale_lower_.assign(directional_ ? cells : 0, 1.0);
   base_ = directional_ ? &base : nullptr;
   std::fill(index.begin(), index.end(), 0);
   for (std::size_t cell = 0; cell < cells; ++cell) {
@@ -123,7 +122,6 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
       double* entry_lower = cell_entry_lower_.data() + cell * static_cast<std::size_t>(dim_);
       double* entry_upper = cell_entry_upper_.data() + cell * static_cast<std::size_t>(dim_);
       base.diagonal_entry_bounds(lo.data(), hi.data(), entry_lower, entry_upper);
-      cell_scale_lower_[cell] = s_lo;
       for (int i = 0; i < dim_; ++i) {
         entry_lower[i] *= s_lo;
         entry_upper[i] *= s_hi;
@@ -282,7 +280,7 @@ double MetricCache::deflation(const double* u, const double* v) const noexcept {
         lower[i] = std::min(lower[i], entry_lower[i]);
         upper[i] = std::max(upper[i], entry_upper[i]);
       }
-      scale_lower = std::min(scale_lower, cell_scale_lower_[index]);
+      scale_lower = std::min(scale_lower, carm_ != nullptr ? carm_->cell_scale_lower()[index] : 1.0);
     });
     double box_lo[kMaxDim], box_hi[kMaxDim], box_lower[kMaxDim], box_upper[kMaxDim];
     for (int i = 0; i < dim_; ++i) {

@@ -92,7 +92,6 @@ class MetricCache {
   bool directional_ = false;
   std::vector<double> cell_entry_lower_;  // directional: L_i per cell (cell * d + i), s included
   std::vector<double> cell_entry_upper_;  // directional: U_i per cell
-  std::vector<double> cell_scale_lower_;  // directional: the lower bound of s per cell (1 without CARM)
   const MetricField* base_ = nullptr;     // directional: borrowed, for bounds over an edge's own box
   std::vector<double> cell_size_;
   // Factored storage (diagonal fields whose entry i depends on few coordinates S_i): entry i on
