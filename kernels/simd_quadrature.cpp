@@ -26,10 +26,13 @@ constexpr int kMaxEdgeDim = kMaxBatchDim;
 struct DiagonalGridSetup {
   int dim = 0;
   double cells = 0.0;
-  double lower[kMaxDiagonalGridDim] = {};
-  double span[kMaxDiagonalGridDim] = {};
-  double value_stride[kMaxDiagonalGridDim] = {};
-  std::size_t corner_offset[std::size_t{1} << kMaxDiagonalGridDim] = {};
+  // Not zero-initialised: setup_diagonal_grid writes every entry that is read (axes < d,
+  // corners < 2^d), and zeroing the 8 KiB on each call cost as much as a planner's block of
+  // 16 edges.
+  double lower[kMaxDiagonalGridDim];
+  double span[kMaxDiagonalGridDim];
+  double value_stride[kMaxDiagonalGridDim];
+  std::size_t corner_offset[std::size_t{1} << kMaxDiagonalGridDim];
   std::size_t max_corner_offset = 0;  // the highest corner's
   std::size_t value_count = 0;        // doubles in the value array: d per node
 };
@@ -145,7 +148,7 @@ HWY_INLINE void Locate(DTag tag, const DiagonalGridSetup& g, const V* x, Located
     const V c = hn::Min(hn::Floor(s), last_cell);
     at.high[a] = hn::Sub(s, c);
     at.low[a] = hn::Sub(one, at.high[a]);
-    at.base = hn::MulAdd(c, hn::Set(tag, g.value_stride[a]), at.base);  // integers: exact either way
+    at.base = hn::Add(at.base, hn::Mul(c, hn::Set(tag, g.value_stride[a])));
   }
 }
 
@@ -176,7 +179,7 @@ HWY_INLINE V GatheredForm(DTag tag, const DiagonalGridSetup& g, const double* va
   return q;
 }
 
-// Entries of Delta per lane laid out along the axes, zero-padded to whole axis vectors.
+// Room for the entries of Delta per lane laid out along the axes (only the first d are read).
 constexpr std::size_t kAxisPad = 16;
 // The corner-weight table of AxisVectorForm holds 2^d vectors.
 constexpr int kMaxTableDim = 7;
@@ -257,9 +260,6 @@ class DiagonalGridInterpolator {
     for (int a = 0; a < g.dim; ++a) delta_[a] = delta[a];
     if (!axis_vectors()) return;
     HWY_ALIGN double row[kBatchMaxLanes];
-    for (std::size_t j = 0; j < lanes; ++j) {
-      for (std::size_t a = 0; a < kAxisPad; ++a) delta_lane_[j * kAxisPad + a] = 0.0;
-    }
     for (int a = 0; a < g.dim; ++a) {
       hn::Store(delta_[a], tag, row);
       for (std::size_t j = 0; j < lanes; ++j) delta_lane_[j * kAxisPad + static_cast<std::size_t>(a)] = row[j];
@@ -278,7 +278,7 @@ class DiagonalGridInterpolator {
  private:
   bool axis_vectors() const { return g_.dim >= kAxisVectorMinDim && g_.dim <= kMaxTableDim; }
 
-  // Measured at d = 2 (BM_GlDiagonalGrid, 1024 edges): AVX-512's 8-wide gathers match the axis
+  // Measured at d = 2 (BM_GlDiagonalGrid, 1024 edges, at 7fd3af1 with fused multiply-adds): AVX-512's 8-wide gathers match the axis
   // vectors (54 vs 55 us), AVX2's 4-wide gathers lose to them (75 vs 60 us), and SSE4 has no
   // gather instruction at all. From d = 3 the axis vectors win on every target.
   static constexpr int kAxisVectorMinDim = HWY_TARGET <= HWY_AVX3 ? 3 : 2;
