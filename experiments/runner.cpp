@@ -75,11 +75,11 @@ std::string file_safe(const std::string& text) {
   return out;
 }
 
-// The planner's own thread count: its `threads` setting where it has one, else 1.
+// The planner's own thread count: its `threads` setting where it has one (0: all cores, written
+// as the count it means, so the scaling plot has a real abscissa), else 1.
 int planner_threads(const PlannerSettings& settings, PlannerFamily family) {
-  for (const auto& [key, value] : settings_to_key_values(settings, family))
-    if (key == "threads") return std::stoi(value);
-  return 1;
+  if (family != PlannerFamily::kBatchInformed) return 1;
+  return settings.threads > 0 ? settings.threads : hardware_threads();
 }
 
 std::string csv_row(const std::vector<std::string>& fields) {
