@@ -99,6 +99,23 @@ TEST(VolumeMismatch, QuickRunIsConsistent) {
   EXPECT_GT(rows[3].missed_fraction, 0.0);
 }
 
+// At c = 1.1 d_R the whitened set lies inside I_R, so the comparison above of the two
+// outside-fraction estimates compares zeros. With a looser cost bound part of the whitened set
+// falls outside I_R, and the planner's sampler must see the share the box estimate sees.
+TEST(VolumeMismatch, SamplerSeesTheOutsideShareTheBoxEstimateSees) {
+  VolumeMismatchConfig config = quick_config();
+  config.betas = {2.0};
+  config.cost_factors = {1.5};
+  std::ostringstream log;
+  const auto rows = run_volume_mismatch(config, "", log);
+  ASSERT_EQ(rows.size(), 1u);
+  const auto& r = rows[0];
+  EXPECT_GT(r.outside_fraction, 5.0 * r.se_outside_fraction);
+  EXPECT_GT(r.sampler_outside_fraction, 5.0 * r.se_sampler_outside_fraction);
+  const double se = std::hypot(r.se_outside_fraction, r.se_sampler_outside_fraction);
+  EXPECT_LT(std::abs(r.outside_fraction - r.sampler_outside_fraction), 4.0 * se);
+}
+
 TEST(VolumeMismatch, BadConfigNamesTheKey) {
   const fs::path dir = fs::temp_directory_path() / ("ritstar_vm_" + std::to_string(::getpid()));
   fs::create_directories(dir);
