@@ -387,10 +387,15 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
                          }};
 
   std::vector<Layout> layouts;
-  if (kind == "ablation" || kind == "carm") {
-    layouts.push_back(build_layout(kind == "carm" ? "CARM quality: mean final cost (± std) under the base metric"
-                                                  : "Ablation: mean final cost (± std) under the base metric",
-                                   groups, {mean_cost, success}, paper));
+  if (kind == "ablation") {
+    layouts.push_back(build_layout("Ablation: mean final cost (± std) under the base metric", groups,
+                                   {mean_cost, success}, paper));
+  } else if (kind == "carm") {
+    // Table VI reports means, the CARM analysis of Sec. V-E medians: both columns, so that each
+    // config's paper numbers stand beside the statistic they are.
+    layouts.push_back(build_layout("CARM quality: final cost under the base metric (mean ± std, median)", groups,
+                                   {mean_cost, {"c_fin med", "c_final_median", false, median_of("c_final", 4)}, success},
+                                   paper));
   } else if (kind == "sweep") {
     layouts.push_back(build_layout("Sweep: median final cost under the base metric", groups,
                                    {{"c_fin med", "c_final_median", false, median_of("c_final", 4)}, success}, paper));

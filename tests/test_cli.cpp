@@ -329,6 +329,23 @@ paper:
     EXPECT_TRUE(fs::exists(out + "/report/convergence.svg"));
     EXPECT_GT(fs::file_size(out + "/report/convergence.png"), 10000u);
   }
+  // The carm layout shows the median beside the mean, so a paper median (Sec. V-E) is printed.
+  const std::string carm_config = write_scene("carm_campaign.yaml", R"(name: tiny_carm
+report: carm
+envs: [random_world_2d]
+variants:
+  - {label: oracle, planner: rit_no_carm}
+protocol: {trials: 2, seed: 60, max_batches: 4, time_limit: 20}
+paper:
+  random_world_2d:
+    oracle: {c_final_median: 0.9135}
+)");
+  const std::string carm_out = (dir_ / "tiny_carm").string();
+  ASSERT_EQ(run("bench --config " + carm_config + " --out " + carm_out).exit_code, 0);
+  ASSERT_EQ(run("report " + carm_out + " --no-plots").exit_code, 0);
+  const std::string carm_md = slurp(carm_out + "/report/report.md");
+  EXPECT_NE(carm_md.find("random_world_2d c_fin med"), std::string::npos) << carm_md;
+  EXPECT_NE(carm_md.find("(paper 0.9135)"), std::string::npos) << carm_md;
   // Bad campaigns are refused before anything runs.
   const std::string bad = write_scene("bad.yaml", "envs: [random_world_2d]\nplanners: [rit]\nwarp: 9\n");
   expect_rejected("bench --config " + bad, "warp");
