@@ -34,7 +34,7 @@ find_package(nanoflann REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(hwy REQUIRED)
-# Optional: OMPL's own planners (ompl_*) for validation, experiments/ompl_bridge.cpp. Debian's
+# Optional: OMPL's own planners (ompl_*) for validation, experiments/app/ompl_bridge.cpp. Debian's
 # libompl-dev exposes OMPL_INCLUDE_DIRS / OMPL_LIBRARIES (no imported target).
 find_package(ompl QUIET)
 option(RITSTAR_WITH_OMPL "Build the OMPL validation planners ompl_* (needs libompl-dev)" ${ompl_FOUND})
@@ -51,7 +51,15 @@ endif()
 # Where the shipped environment files live; the binary also honours RITSTAR_DATA_DIR at run time.
 set(RITSTAR_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/experiments/environments")
 
-# The folder names are the architecture: kernels <- core <- geometry <- experiments.
+# The folder names are the architecture: kernels <- core <- geometry <- experiments, and inside
+# core model <- evaluation <- search <- planners (docs/architecture.md). Each wing is a library
+# that links only the wings below it; since they share one include root, the build also runs
+# scripts/check_layering.py, which refuses an include into a higher wing (or of a third-party
+# header outside the one file that wraps it) before anything compiles.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_custom_target(ritstar_layering ALL
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/check_layering.py ${CMAKE_CURRENT_SOURCE_DIR}
+  COMMENT "Checking the include layering (scripts/check_layering.py)")
 add_subdirectory(kernels)
 add_subdirectory(core)
 add_subdirectory(geometry)

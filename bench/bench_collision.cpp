@@ -14,10 +14,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/neighbours.hpp"
-#include "core/rng.hpp"
-#include "core/validity.hpp"
-#include "experiments/environment.hpp"
+#include "core/search/neighbours.hpp"
+#include "core/model/rng.hpp"
+#include "core/model/validity.hpp"
+#include "experiments/scenes/environment.hpp"
 #include "geometry/point_robot.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/rng.hpp"
+#include "core/model/rng.hpp"
 #include "kernels/gauss_legendre.hpp"
 #include "kernels/interpolation.hpp"
 #include "kernels/simd_dispatch.hpp"

@@ -1,9 +1,9 @@
-// Neighbour structures (core/neighbours.hpp): kd-tree, SIMD scan and the automatic choice, at
+// Neighbour structures (core/search/neighbours.hpp): kd-tree, SIMD scan and the automatic choice, at
 // d = 2, 3, 6, 14 and 10^3, 10^4, 10^5 uniform points in the unit cube. Radius queries use a
 // radius that returns about 20 neighbours (the median distance to the 20th nearest point over
 // 64 queries), as the planners' connection radii do; k-nearest queries ask for 20; build and
 // insert cost the whole index.
-// The automatic thresholds in core/neighbours.cpp come from these figures (bench/README.md).
+// The automatic thresholds in core/search/neighbours.cpp come from these figures (bench/README.md).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -14,8 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/neighbours.hpp"
-#include "core/rng.hpp"
+#include "core/search/neighbours.hpp"
+#include "core/model/rng.hpp"
 
 namespace {
 using namespace ritstar;

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "core/carm.hpp"
-#include "core/metric_cache.hpp"
-#include "core/rng.hpp"
-#include "experiments/planners.hpp"
-#include "experiments/runner.hpp"
-#include "geometry/metrics.hpp"
+#include "core/evaluation/carm.hpp"
+#include "core/evaluation/metric_cache.hpp"
+#include "core/model/rng.hpp"
+#include "experiments/app/planners.hpp"
+#include "experiments/app/runner.hpp"
+#include "core/model/metric_fields.hpp"
 #include "geometry/robot_kinematics.hpp"
 #include "kernels/gauss_legendre.hpp"
 #include "kernels/kde.hpp"

@@ -1,25 +1,11 @@
-# Types, seeded RNG streams, the parallel wrapper, samplers, graph, neighbours and the planners.
-# Metric fields and validity checkers are interfaces here; geometry/ implements them.
-add_library(ritstar_core STATIC
-  rng.cpp
-  parallel.cpp
-  metric.cpp
-  metric_cache.cpp
-  carm.cpp
-  edge_evaluator.cpp
-  sampler.cpp
-  neighbours.cpp
-  path_cost.cpp
-  planning_support.cpp
-  tree.cpp
-  problem.cpp
-  planner.cpp
-  batch_informed_trees.cpp
-  snapshot_recorder.cpp
-  apt_star.cpp
-  bidirectional_graph.cpp
-  ait_star.cpp
-  eit_star.cpp
-  informed_rrt_star.cpp)
-target_include_directories(ritstar_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ritstar_core PUBLIC ritstar_kernels Eigen3::Eigen PRIVATE TBB::tbb nanoflann::nanoflann)
+# core/ in four wings, one library each, in the order a batch flows through them
+# (docs/architecture.md): model <- evaluation <- search <- planners. A wing links only the wings
+# below it, so an include from a lower wing into a higher one fails to build.
+add_subdirectory(model)
+add_subdirectory(evaluation)
+add_subdirectory(search)
+add_subdirectory(planners)
+
+# Everything core offers, for a program that plans (the app, the OMPL adapter, benchmarks).
+add_library(ritstar_core INTERFACE)
+target_link_libraries(ritstar_core INTERFACE ritstar_planners)

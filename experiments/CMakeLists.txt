@@ -1,44 +1,4 @@
-# Environments, settings, the benchmark runner, result files and the `ritstar` program.
-# The git revision for metadata.yaml, refreshed at every build (a configure-time value went stale
-# with every commit): generated/git_revision.hpp, included by results_io.cpp only.
-set(RITSTAR_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_custom_target(ritstar_git_revision
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${RITSTAR_GENERATED_DIR}/git_revision.hpp
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_revision.cmake
-  BYPRODUCTS ${RITSTAR_GENERATED_DIR}/git_revision.hpp
-  COMMENT "Recording the git revision")
-string(TOUPPER "${CMAKE_BUILD_TYPE}" RITSTAR_BUILD_TYPE_UPPER)
-
-add_library(ritstar_experiments STATIC
-  yaml_document.cpp
-  environment.cpp
-  robot_environment.cpp
-  planners.cpp
-  results_io.cpp
-  campaign.cpp
-  report.cpp
-  ompl_log.cpp
-  runner.cpp
-  volume_mismatch.cpp)
-target_include_directories(ritstar_experiments PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${RITSTAR_GENERATED_DIR})
-add_dependencies(ritstar_experiments ritstar_git_revision)
-target_link_libraries(ritstar_experiments PUBLIC ritstar_geometry PRIVATE yaml-cpp)
-target_compile_definitions(ritstar_experiments PRIVATE
-  RITSTAR_DEFAULT_DATA_DIR="${RITSTAR_DATA_DIR}"
-  RITSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RITSTAR_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  RITSTAR_BUILD_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${RITSTAR_BUILD_TYPE_UPPER}}")
-# The OMPL bridge: the only translation unit that includes OMPL (as system headers, so OMPL's and
-# Boost's own warnings stay out of ours); RITSTAR_HAVE_OMPL tells the registry and the tests.
-if(RITSTAR_WITH_OMPL)
-  target_sources(ritstar_experiments PRIVATE ompl_bridge.cpp)
-  target_include_directories(ritstar_experiments SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(ritstar_experiments PRIVATE ${RITSTAR_OMPL_LIBRARY})
-  target_compile_definitions(ritstar_experiments PUBLIC RITSTAR_HAVE_OMPL)
-endif()
-
-add_executable(ritstar ritstar_main.cpp)
-target_link_libraries(ritstar PRIVATE ritstar_experiments)
-# The quick start runs build/ritstar directly.
-set_target_properties(ritstar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-install(TARGETS ritstar RUNTIME DESTINATION bin)
+# experiments/ holds two code wings beside its data folders (configs, environments, robots,
+# plots, slurm): scenes/ reads scene files into problems; app/ is the `ritstar` program.
+add_subdirectory(scenes)
+add_subdirectory(app)

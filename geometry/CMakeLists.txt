@@ -1,6 +1,7 @@
-# Meshes, the Embree scene, metric fields, validity checkers and robots (URDF through urdfdom).
+# Meshes, the Embree scene, validity checkers and robots (URDF through urdfdom, kinematics, the
+# inertia metric). Built on core's model wing alone: a checker or a metric field needs the
+# interfaces, never the planners.
 add_library(ritstar_geometry STATIC
-  metrics.cpp
   mesh.cpp
   embree_scene.cpp
   point_robot.cpp
@@ -9,4 +10,4 @@ add_library(ritstar_geometry STATIC
   inertia_metric.cpp
   manipulator_checker.cpp)
 target_include_directories(ritstar_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ritstar_geometry PUBLIC ritstar_core PRIVATE embree urdfdom::urdfdom_model)
+target_link_libraries(ritstar_geometry PUBLIC ritstar_model PRIVATE embree urdfdom::urdfdom_model)

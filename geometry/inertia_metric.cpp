@@ -5,8 +5,8 @@
 #include <sstream>
 #include <vector>
 
-#include "core/problem.hpp"
-#include "core/rng.hpp"
+#include "core/model/problem.hpp"
+#include "core/model/rng.hpp"
 
 namespace ritstar {
 

@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "core/metric.hpp"
-#include "core/types.hpp"
+#include "core/model/metric.hpp"
+#include "core/model/types.hpp"
 #include "geometry/robot_kinematics.hpp"
 
 namespace ritstar {

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/types.hpp"
-#include "core/validity.hpp"
+#include "core/model/types.hpp"
+#include "core/model/validity.hpp"
 #include "geometry/embree_scene.hpp"
 #include "geometry/robot_kinematics.hpp"
 

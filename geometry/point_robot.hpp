@@ -3,8 +3,8 @@
 // plane z = 0 of a 3-D Embree scene (rectangles become prisms through that plane).
 #include <memory>
 
-#include "core/types.hpp"
-#include "core/validity.hpp"
+#include "core/model/types.hpp"
+#include "core/model/validity.hpp"
 #include "geometry/embree_scene.hpp"
 
 namespace ritstar {

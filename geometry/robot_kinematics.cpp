@@ -6,7 +6,7 @@
 #include <cmath>
 #include <functional>
 
-#include "core/error.hpp"
+#include "core/model/error.hpp"
 
 namespace ritstar {
 namespace {

@@ -11,7 +11,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "core/error.hpp"
+#include "core/model/error.hpp"
 
 namespace ritstar {
 

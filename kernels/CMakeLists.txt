@@ -11,6 +11,7 @@ add_library(ritstar_kernels STATIC
   simd_kde.cpp
   simd_transforms.cpp)
 target_include_directories(ritstar_kernels PUBLIC ${PROJECT_SOURCE_DIR})
+add_dependencies(ritstar_kernels ritstar_layering)
 target_compile_features(ritstar_kernels PUBLIC cxx_std_20)
 # Google Highway: run-time dispatch over x86-64 targets (third_party_notes/highway.md). PRIVATE:
 # no public header of ours includes it.

@@ -4,7 +4,7 @@ include(GoogleTest)
 foreach(source ${RITSTAR_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ritstar_experiments GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ritstar_app GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     RITSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RITSTAR_BINARY="$<TARGET_FILE:ritstar>")

@@ -7,11 +7,11 @@
 #include <utility>
 #include <vector>
 
-#include "core/problem.hpp"
-#include "core/types.hpp"
+#include "core/model/problem.hpp"
+#include "core/model/types.hpp"
 #include "geometry/embree_scene.hpp"
 #include "geometry/mesh.hpp"
-#include "geometry/metrics.hpp"
+#include "core/model/metric_fields.hpp"
 #include "geometry/point_robot.hpp"
 
 namespace ritstar::test_support {

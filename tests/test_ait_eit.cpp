@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/bidirectional_graph.hpp"
-#include "core/error.hpp"
-#include "core/informed_trees.hpp"
-#include "experiments/environment.hpp"
-#include "experiments/planners.hpp"
+#include "core/planners/informed_trees/bidirectional_graph.hpp"
+#include "core/model/error.hpp"
+#include "core/planners/informed_trees/informed_trees.hpp"
+#include "experiments/scenes/environment.hpp"
+#include "experiments/app/planners.hpp"
 
 namespace ritstar {
 namespace {

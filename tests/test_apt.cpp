@@ -10,12 +10,12 @@
 #include <memory>
 #include <vector>
 
-#include "core/apt_star.hpp"
-#include "core/bidirectional_graph.hpp"
-#include "core/error.hpp"
-#include "experiments/planners.hpp"
+#include "core/planners/informed_trees/apt_star.hpp"
+#include "core/planners/informed_trees/bidirectional_graph.hpp"
+#include "core/model/error.hpp"
+#include "experiments/app/planners.hpp"
 #include "geometry/embree_scene.hpp"
-#include "geometry/metrics.hpp"
+#include "core/model/metric_fields.hpp"
 #include "geometry/point_robot.hpp"
 
 namespace ritstar {

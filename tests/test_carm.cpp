@@ -1,4 +1,4 @@
-// Unit tests of the Collision-Adaptive Riemannian Metric (core/carm.hpp): the range of the scale
+// Unit tests of the Collision-Adaptive Riemannian Metric (core/evaluation/carm.hpp): the range of the scale
 // s = 1 + alpha f, grid-node consistency, the returned sup-norm change, the freeze rule of
 // Corollary 1 and the per-cell bounds the cascade relies on.
 #include <gtest/gtest.h>
@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "core/carm.hpp"
-#include "core/rng.hpp"
+#include "core/evaluation/carm.hpp"
+#include "core/model/rng.hpp"
 #include "kernels/interpolation.hpp"
 
 namespace ritstar {
@@ -412,7 +412,7 @@ TEST(Carm, InterpolatedCellBoundsAreTheCornerExtremes) {
     }
 }
 
-// BUG (core/carm.cpp, update): an update with no recorded collision point normalises by
+// BUG (core/evaluation/carm.cpp, update): an update with no recorded collision point normalises by
 // 1 / N = 1 / 0, so every node scale and cell bound becomes NaN (and, since max(0, NaN) keeps 0,
 // the "change" is 0 and the field freezes as NaN), while scale() still returns 1. The planner
 // only calls update() with recorded() > 0, but the public contract does not say so.
@@ -428,7 +428,7 @@ TEST(Carm, UpdateWithoutCollisionPointsKeepsScaleOne) {
   EXPECT_FALSE(carm.frozen());
 }
 
-// BUG (core/carm.cpp, update): the previous density at a node is reconstructed from the scale as
+// BUG (core/evaluation/carm.cpp, update): the previous density at a node is reconstructed from the scale as
 // (s - 1) / alpha, which is 0 / 0 = NaN when alpha = 0 (allowed: carm.alpha must only be
 // non-negative). std::max(change, NaN) then keeps the old value, so the second and later
 // updates return 0 instead of ||f_t - f_{t-1}||_inf and the field freezes at once.

@@ -17,8 +17,8 @@
 #include <sstream>
 #include <string>
 
-#include "core/error.hpp"
-#include "experiments/environment.hpp"
+#include "core/model/error.hpp"
+#include "experiments/scenes/environment.hpp"
 
 namespace ritstar {
 namespace {

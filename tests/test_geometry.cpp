@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/rng.hpp"
-#include "core/types.hpp"
-#include "core/validity.hpp"
+#include "core/model/error.hpp"
+#include "core/model/rng.hpp"
+#include "core/model/types.hpp"
+#include "core/model/validity.hpp"
 #include "geometry/embree_scene.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/point_robot.hpp"

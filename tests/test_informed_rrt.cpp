@@ -9,13 +9,13 @@
 #include <thread>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/informed_rrt_star.hpp"
-#include "core/neighbours.hpp"
-#include "core/rng.hpp"
-#include "experiments/environment.hpp"
-#include "experiments/planners.hpp"
-#include "geometry/metrics.hpp"
+#include "core/model/error.hpp"
+#include "core/planners/informed_rrt_star.hpp"
+#include "core/search/neighbours.hpp"
+#include "core/model/rng.hpp"
+#include "experiments/scenes/environment.hpp"
+#include "experiments/app/planners.hpp"
+#include "core/model/metric_fields.hpp"
 
 namespace ritstar {
 namespace {

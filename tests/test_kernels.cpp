@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/rng.hpp"
+#include "core/model/rng.hpp"
 #include "kernels/gauss_legendre.hpp"
 #include "kernels/hyperspheroid.hpp"
 #include "kernels/interpolation.hpp"

@@ -1,5 +1,5 @@
-// Unit tests of the metric fields (geometry/metrics.hpp), the metric cache (core/metric_cache.hpp)
-// and the edge evaluator (core/edge_evaluator.hpp), including the project's required randomized
+// Unit tests of the metric fields (core/model/metric_fields.hpp), the metric cache (core/evaluation/metric_cache.hpp)
+// and the edge evaluator (core/evaluation/edge_evaluator.hpp), including the project's required randomized
 // property: the deflated cascade never rejects an edge that full L3 evaluation would accept.
 #include <gtest/gtest.h>
 
@@ -12,16 +12,16 @@
 #include <string>
 #include <vector>
 
-#include "core/carm.hpp"
-#include "core/edge_evaluator.hpp"
-#include "core/error.hpp"
-#include "core/metric.hpp"
-#include "core/metric_cache.hpp"
-#include "core/result.hpp"
-#include "core/rng.hpp"
-#include "core/types.hpp"
-#include "core/validity.hpp"
-#include "geometry/metrics.hpp"
+#include "core/evaluation/carm.hpp"
+#include "core/evaluation/edge_evaluator.hpp"
+#include "core/model/error.hpp"
+#include "core/model/metric.hpp"
+#include "core/evaluation/metric_cache.hpp"
+#include "core/model/result.hpp"
+#include "core/model/rng.hpp"
+#include "core/model/types.hpp"
+#include "core/model/validity.hpp"
+#include "core/model/metric_fields.hpp"
 #include "kernels/gauss_legendre.hpp"
 
 namespace ritstar {
@@ -729,7 +729,7 @@ TEST(MetricCache, FactoredStorageIsTheFullGridInterpolant) {
   }
 }
 
-// BUG (latent, core/metric_cache.hpp): MetricCache is implicitly copyable, but its grid_ holds raw
+// BUG (latent, core/evaluation/metric_cache.hpp): MetricCache is implicitly copyable, but its grid_ holds raw
 // pointers into its own lower_/upper_ vectors, so a copy keeps reading the original's storage
 // (and dangles once the original is destroyed). The same holds for CollisionAdaptiveMetric's
 // grid_. Nothing copies either today; the copy constructor should be deleted or fixed.

@@ -1,4 +1,4 @@
-// NeighbourIndex's backends (core/neighbours.hpp): the kd-tree, the SIMD scan and the automatic
+// NeighbourIndex's backends (core/search/neighbours.hpp): the kd-tree, the SIMD scan and the automatic
 // choice must return the same identifiers in the same order for radius and k-nearest queries,
 // in d = 2, 3, 6, 14, on random points, on lattices full of ties and duplicates, and under
 // incremental insertion (test_informed_rrt.cpp covers the default backend against brute force).
@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/neighbours.hpp"
-#include "core/rng.hpp"
+#include "core/search/neighbours.hpp"
+#include "core/model/rng.hpp"
 
 namespace ritstar {
 namespace {

@@ -1,4 +1,4 @@
-// The OMPL bridge (experiments/ompl_bridge.hpp). With OMPL: every ompl_* planner solves free space
+// The OMPL bridge (experiments/app/ompl_bridge.hpp). With OMPL: every ompl_* planner solves free space
 // and a few-box scene, its path passes our exact check and an independent slab test, its reported
 // cost is our base-metric path cost, its progress and counters are recorded, both budgets stop it
 // and one seed gives one result on any thread. Without OMPL: the names fail with exit code 2 and
@@ -11,16 +11,16 @@
 #include <string>
 #include <thread>
 
-#include "core/error.hpp"
-#include "experiments/ompl_bridge.hpp"
-#include "experiments/planners.hpp"
+#include "core/model/error.hpp"
+#include "experiments/app/ompl_bridge.hpp"
+#include "experiments/app/planners.hpp"
 
 #ifdef RITSTAR_HAVE_OMPL
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
-#include "core/path_cost.hpp"
+#include "core/evaluation/path_cost.hpp"
 #include "tests/box_problems.hpp"
 #endif
 

@@ -9,9 +9,9 @@
 #include <queue>
 #include <sstream>
 
-#include "core/path_cost.hpp"
-#include "experiments/planners.hpp"
-#include "experiments/runner.hpp"
+#include "core/evaluation/path_cost.hpp"
+#include "experiments/app/planners.hpp"
+#include "experiments/app/runner.hpp"
 #include "tests/box_problems.hpp"
 
 namespace ritstar {

@@ -14,12 +14,12 @@
 #include <iostream>
 #include <memory>
 
-#include "core/edge_evaluator.hpp"
-#include "core/error.hpp"
-#include "core/metric_cache.hpp"
-#include "core/rng.hpp"
-#include "experiments/environment.hpp"
-#include "experiments/planners.hpp"
+#include "core/evaluation/edge_evaluator.hpp"
+#include "core/model/error.hpp"
+#include "core/evaluation/metric_cache.hpp"
+#include "core/model/rng.hpp"
+#include "experiments/scenes/environment.hpp"
+#include "experiments/app/planners.hpp"
 #include "geometry/embree_scene.hpp"
 #include "geometry/inertia_metric.hpp"
 #include "geometry/manipulator_checker.hpp"

@@ -1,5 +1,5 @@
-// Unit tests of the seeded random streams (core/rng.hpp) and of informed sampling
-// (core/sampler.hpp): support, uniformity (two-sample chi-square against an independent Monte
+// Unit tests of the seeded random streams (core/model/rng.hpp) and of informed sampling
+// (core/search/sampler.hpp): support, uniformity (two-sample chi-square against an independent Monte
 // Carlo reference), volumes, the connection radius of eq. (8) and determinism.
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "core/rng.hpp"
-#include "core/sampler.hpp"
-#include "core/types.hpp"
+#include "core/model/rng.hpp"
+#include "core/search/sampler.hpp"
+#include "core/model/types.hpp"
 
 namespace ritstar {
 namespace {
@@ -418,7 +418,7 @@ TEST(InformedSampler, ReturnsFalseWhenTheInformedSetMissesTheBounds) {
 
 // c_best below the minimum cost: the informed set is empty, so sample() must report failure (or
 // at least return only points of the set).
-// BUG (core/sampler.cpp, sample_hyperspheroid): the degenerate hyperspheroid (conjugate radius
+// BUG (core/search/sampler.cpp, sample_hyperspheroid): the degenerate hyperspheroid (conjugate radius
 // clamped to 0) is sampled on the focal segment and accepted whenever the point is in the
 // bounds, so sample() returns true with points that in_informed_set() rejects. This is reachable
 // from RIT*: with a spatially varying metric c_min = sqrt(D^T G_bar D) = sqrt(mean_k q_k) exceeds

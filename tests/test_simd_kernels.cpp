@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "core/metric_cache.hpp"
-#include "core/rng.hpp"
-#include "geometry/metrics.hpp"
+#include "core/evaluation/metric_cache.hpp"
+#include "core/model/rng.hpp"
+#include "core/model/metric_fields.hpp"
 #include "kernels/gauss_legendre.hpp"
 #include "kernels/hyperspheroid.hpp"
 #include "kernels/quadrature.hpp"

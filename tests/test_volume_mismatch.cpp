@@ -11,9 +11,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "experiments/volume_mismatch.hpp"
-#include "geometry/metrics.hpp"
+#include "core/model/error.hpp"
+#include "experiments/app/volume_mismatch.hpp"
+#include "core/model/metric_fields.hpp"
 
 namespace ritstar {
 namespace {

@@ -1,5 +1,5 @@
 # Sec. IV-A: the whitening volume mismatch. The sampler draws from L^{-T} E, the hyperspheroid of
-# the mean metric G_bar on the start-goal segment (core/sampler.cpp, mean_metric_whitening); the
+# the mean metric G_bar on the start-goal segment (core/search/sampler.cpp, mean_metric_whitening); the
 # true Riemannian informed set of eq. (IR) is { x : d_R(x_s, x) + d_R(x, x_g) <= c }. On varying_3d,
 # G(x) = diag(1, 3, 6) (1 + beta ||x - x_c||^2), for each beta both volumes are estimated by Monte
 # Carlo, with c = cost_factor * d_R(x_s, x_g) (geodesics by polyline relaxation, K = segments and

@@ -1,0 +1,316 @@
+#include "core/evaluation/metric_cache.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "kernels/quadrature.hpp"
+#include "kernels/simd_quadrature.hpp"
+
+namespace ritstar {
+
+const char* cascade_deflation_name(CascadeDeflation deflation) noexcept {
+  return deflation == CascadeDeflation::kDirectional ? "directional" : "eigenvalues";
+}
+
+void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds,
+                        int res, CascadeDeflation deflation) {
+  dim_ = base.dim();
+  diagonal_ = base.is_diagonal();
+  conformal_ = base.conformal_base() != nullptr;
+  lower_.assign(bounds.lower.data(), bounds.lower.data() + dim_);
+  upper_.assign(bounds.upper.data(), bounds.upper.data() + dim_);
+  res_ = res;
+  const kernels::RegularGrid grid_ = grid();
+  const bool scaled = carm != nullptr && carm->active();
+  values_per_node_ = diagonal_ ? dim_ : dim_ * dim_;
+  const std::size_t nodes = kernels::grid_node_count(grid_);
+  const std::size_t cells = kernels::grid_cell_count(grid_);
+  cell_size_.resize(static_cast<std::size_t>(dim_));
+  for (int i = 0; i < dim_; ++i) cell_size_[static_cast<std::size_t>(i)] = (upper_[i] - lower_[i]) / (res - 1);
+
+  std::vector<double> x(static_cast<std::size_t>(dim_)), matrix(static_cast<std::size_t>(dim_ * dim_));
+  std::vector<int> index(static_cast<std::size_t>(dim_), 0);
+  factored_ = false;
+  carm_ = scaled ? carm : nullptr;
+  if (diagonal_) {
+    factor_support_.assign(static_cast<std::size_t>(dim_), {});
+    std::vector<int> support(static_cast<std::size_t>(dim_));
+    for (int i = 0; i < dim_; ++i) {
+      const int count = base.diagonal_support(i, support.data());
+      factor_support_[static_cast<std::size_t>(i)].assign(support.begin(), support.begin() + count);
+      factored_ |= count < dim_;
+    }
+  }
+  if (factored_) {
+    node_values_.clear();
+    node_values_.shrink_to_fit();
+    factor_stride_.assign(static_cast<std::size_t>(dim_), {});
+    factor_values_.assign(static_cast<std::size_t>(dim_), {});
+    for (int i = 0; i < dim_; ++i) {
+      const std::vector<int>& axes = factor_support_[static_cast<std::size_t>(i)];
+      const int m = static_cast<int>(axes.size());
+      std::vector<std::size_t>& stride = factor_stride_[static_cast<std::size_t>(i)];
+      stride.assign(static_cast<std::size_t>(m), 1);
+      std::size_t count = 1;
+      for (int k = m - 1; k >= 0; --k) {
+        stride[static_cast<std::size_t>(k)] = count;
+        count *= static_cast<std::size_t>(res);
+      }
+      std::vector<double>& values = factor_values_[static_cast<std::size_t>(i)];
+      values.resize(count);
+      // The other coordinates do not matter to G_ii; hold them at the lower corner.
+      std::vector<int> sub(static_cast<std::size_t>(m), 0);
+      for (std::size_t node = 0; node < count; ++node) {
+        for (int k = 0; k < dim_; ++k) x[static_cast<std::size_t>(k)] = lower_[static_cast<std::size_t>(k)];
+        for (int k = 0; k < m; ++k) {
+          const std::size_t axis = static_cast<std::size_t>(axes[static_cast<std::size_t>(k)]);
+          x[axis] = lower_[axis] + cell_size_[axis] * sub[static_cast<std::size_t>(k)];
+        }
+        base.evaluate(x.data(), matrix.data());
+        values[node] = matrix[static_cast<std::size_t>(i * dim_ + i)];
+        for (int k = m - 1; k >= 0; --k) {
+          if (++sub[static_cast<std::size_t>(k)] < res) break;
+          sub[static_cast<std::size_t>(k)] = 0;
+        }
+      }
+    }
+  }
+  if (!factored_) node_values_.resize(nodes * static_cast<std::size_t>(values_per_node_));
+  for (std::size_t node = 0; !factored_ && node < nodes; ++node) {
+    for (int i = 0; i < dim_; ++i) x[static_cast<std::size_t>(i)] = lower_[i] + cell_size_[static_cast<std::size_t>(i)] * index[static_cast<std::size_t>(i)];
+    base.evaluate(x.data(), matrix.data());
+    // With an exact CARM scale there are no node values of s: quadratic_form multiplies by s(x).
+    const double s = scaled && !carm->exact() ? carm->node_scale()[node] : 1.0;
+    double* out = node_values_.data() + node * static_cast<std::size_t>(values_per_node_);
+    if (diagonal_) {
+      for (int i = 0; i < dim_; ++i) out[i] = s * matrix[static_cast<std::size_t>(i * dim_ + i)];
+    } else {
+      for (int i = 0; i < dim_ * dim_; ++i) out[i] = s * matrix[static_cast<std::size_t>(i)];
+    }
+    for (int i = dim_ - 1; i >= 0; --i) {
+      if (++index[static_cast<std::size_t>(i)] < res) break;
+      index[static_cast<std::size_t>(i)] = 0;
+    }
+  }
+
+  std::vector<double> lo(static_cast<std::size_t>(dim_)), hi(static_cast<std::size_t>(dim_));
+  // Directional deflation needs entry bounds; a field without them keeps the eigenvalue ratio.
+  // Only one of the two kinds of cell bounds is kept: deflation() reads one or the other.
+  directional_ = deflation == CascadeDeflation::kDirectional && diagonal_ && !conformal_ &&
+                 base.diagonal_entry_bounds(lower_.data(), upper_.data(), lo.data(), hi.data());
+  cell_lower_.assign(directional_ ? 0 : cells, 0.0);
+  cell_upper_.assign(directional_ ? 0 : cells, 0.0);
+  const auto entries = directional_ ? cells * static_cast<std::size_t>(dim_) : 0;
+  cell_entry_lower_.assign(entries, 0.0);
+  cell_entry_upper_.assign(entries, 0.0);
+  base_ = directional_ ? &base : nullptr;
+  std::fill(index.begin(), index.end(), 0);
+  for (std::size_t cell = 0; cell < cells; ++cell) {
+    for (int i = 0; i < dim_; ++i) {
+      lo[static_cast<std::size_t>(i)] = lower_[i] + cell_size_[static_cast<std::size_t>(i)] * index[static_cast<std::size_t>(i)];
+      hi[static_cast<std::size_t>(i)] = lo[static_cast<std::size_t>(i)] + cell_size_[static_cast<std::size_t>(i)];
+    }
+    const double s_lo = scaled ? carm->cell_scale_lower()[cell] : 1.0;
+    const double s_hi = scaled ? carm->cell_scale_upper()[cell] : 1.0;
+    if (!directional_) {
+      const EigenBounds b = conformal_ ? base.conformal_factor_bounds(lo.data(), hi.data())
+                                       : base.eigen_bounds(lo.data(), hi.data());
+      cell_lower_[cell] = b.lower * s_lo;
+      cell_upper_[cell] = b.upper * s_hi;
+    } else {
+      double* entry_lower = cell_entry_lower_.data() + cell * static_cast<std::size_t>(dim_);
+      double* entry_upper = cell_entry_upper_.data() + cell * static_cast<std::size_t>(dim_);
+      base.diagonal_entry_bounds(lo.data(), hi.data(), entry_lower, entry_upper);
+      for (int i = 0; i < dim_; ++i) {
+        entry_lower[i] *= s_lo;
+        entry_upper[i] *= s_hi;
+      }
+    }
+    for (int i = dim_ - 1; i >= 0; --i) {
+      if (++index[static_cast<std::size_t>(i)] < res - 1) break;
+      index[static_cast<std::size_t>(i)] = 0;
+    }
+  }
+}
+
+std::size_t MetricCache::stored_values() const noexcept {
+  std::size_t count = node_values_.size();
+  for (const auto& v : factor_values_) count += factored_ ? v.size() : 0;
+  return count;
+}
+
+double MetricCache::quadratic_form(const double* x, const double* delta) const noexcept {
+  const double q = unscaled_quadratic_form(x, delta);
+  // In the interpolated mode the node values of a full grid already carry s.
+  const bool scale_now = carm_ != nullptr && (factored_ || carm_->exact());
+  return scale_now ? carm_->l3_scale(x) * q : q;
+}
+
+double MetricCache::unscaled_quadratic_form(const double* x, const double* delta) const noexcept {
+  if (factored_) {
+    constexpr int kMaxDim = 32;
+    int cell[kMaxDim];
+    double local[kMaxDim];
+    kernels::grid_locate(grid(), x, cell, local);
+    double sum = 0.0;
+    for (int i = 0; i < dim_; ++i) {
+      const std::vector<int>& axes = factor_support_[static_cast<std::size_t>(i)];
+      const std::vector<std::size_t>& stride = factor_stride_[static_cast<std::size_t>(i)];
+      const double* values = factor_values_[static_cast<std::size_t>(i)].data();
+      const int m = static_cast<int>(axes.size());
+      std::size_t base = 0;
+      for (int k = 0; k < m; ++k) base += static_cast<std::size_t>(cell[axes[static_cast<std::size_t>(k)]]) * stride[static_cast<std::size_t>(k)];
+      double g = 0.0;
+      for (int corner = 0; corner < (1 << m); ++corner) {
+        std::size_t node = base;
+        double w = 1.0;
+        for (int k = 0; k < m; ++k) {
+          const double t = local[axes[static_cast<std::size_t>(k)]];
+          if ((corner >> k) & 1) {
+            node += stride[static_cast<std::size_t>(k)];
+            w *= t;
+          } else {
+            w *= 1.0 - t;
+          }
+        }
+        g += w * values[node];
+      }
+      sum += g * delta[i] * delta[i];
+    }
+    return sum;
+  }
+  // The arithmetic the SIMD kernel reproduces bit for bit (quadratic_forms below).
+  if (diagonal_) return kernels::diagonal_grid_form(grid(), node_values_.data(), x, delta);
+  constexpr int kMaxCorners = 1 << 16;
+  thread_local std::vector<std::size_t> nodes(kMaxCorners);
+  thread_local std::vector<double> weights(kMaxCorners);
+  const int corners = kernels::multilinear_stencil(grid(), x, nodes.data(), weights.data());
+  double sum = 0.0;
+  for (int c = 0; c < corners; ++c) {
+    const double* values = node_values_.data() + nodes[static_cast<std::size_t>(c)] * static_cast<std::size_t>(values_per_node_);
+    sum += weights[static_cast<std::size_t>(c)] * kernels::quadratic_form(values, delta, dim_);
+  }
+  return sum;
+}
+
+bool MetricCache::has_simd_forms() const noexcept {
+  return diagonal_ && !factored_ && dim_ <= kernels::kMaxDiagonalGridDim && !(carm_ != nullptr && carm_->exact());
+}
+
+void MetricCache::quadratic_forms(const double* points, const double* delta, std::size_t stride, std::size_t n,
+                                  double* out) const noexcept {
+  if (has_simd_forms()) {
+    kernels::simd::diagonal_grid_quadratic_forms(grid(), node_values_.data(), points, delta, stride, n, out);
+    return;
+  }
+  constexpr int kMaxDim = 32;
+  double x[kMaxDim], dl[kMaxDim];
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < dim_; ++k) {
+      x[k] = points[static_cast<std::size_t>(k) * stride + i];
+      dl[k] = delta[static_cast<std::size_t>(k) * stride + i];
+    }
+    out[i] = quadratic_form(x, dl);
+  }
+}
+
+template <class Visit>
+void MetricCache::walk_cells(const double* u, const double* v, const Visit& visit) const noexcept {
+  // A d-dimensional DDA. When the segment passes exactly through a cell edge or corner the walk
+  // may also visit a neighbouring cell, which only makes the bound more conservative.
+  constexpr int kMaxDim = 32;
+  int cell[kMaxDim];
+  double local[kMaxDim];
+  double t_next[kMaxDim];
+  double t_step[kMaxDim];
+  int step[kMaxDim];
+  const kernels::RegularGrid grid_ = grid();
+  kernels::grid_locate(grid_, u, cell, local);
+  const int cells_per_axis = grid_.res - 1;
+  for (int i = 0; i < dim_; ++i) {
+    const double delta = v[i] - u[i];
+    const double h = cell_size_[static_cast<std::size_t>(i)];
+    if (delta > 0.0) {
+      step[i] = 1;
+      t_step[i] = h / delta;
+      t_next[i] = (1.0 - local[i]) * h / delta;
+    } else if (delta < 0.0) {
+      step[i] = -1;
+      t_step[i] = -h / delta;
+      t_next[i] = local[i] * h / -delta;
+    } else {
+      step[i] = 0;
+      t_step[i] = std::numeric_limits<double>::infinity();
+      t_next[i] = std::numeric_limits<double>::infinity();
+    }
+  }
+  for (int guard = 0; guard < 1 << 20; ++guard) {
+    visit(kernels::grid_cell_index(grid_, cell));
+    int axis = 0;
+    for (int i = 1; i < dim_; ++i)
+      if (t_next[i] < t_next[axis]) axis = i;
+    if (!(t_next[axis] <= 1.0)) break;
+    const int next = cell[axis] + step[axis];
+    if (next < 0 || next >= cells_per_axis) break;
+    cell[axis] = next;
+    t_next[axis] += t_step[axis];
+  }
+}
+
+double MetricCache::deflation(const double* u, const double* v) const noexcept {
+  if (directional_) {
+    // Sec. IV-C's argument along Delta (CascadeDeflation::kDirectional): L_i and U_i bound
+    // s G_ii over every cell crossed, hence every integrand value of the edge and every cached
+    // estimate lies in [sum L_i Delta_i^2, sum U_i Delta_i^2]. The integrand's lower side may
+    // also use the bounds over the edge's own bounding box, much smaller than a res = 3 cell
+    // (the larger of the two lower bounds is a lower bound); the upper side may not, because the
+    // cached estimates interpolate node values at the cells' corners, outside that box.
+    constexpr int kMaxDim = 32;
+    double lower[kMaxDim], upper[kMaxDim];
+    for (int i = 0; i < dim_; ++i) {
+      lower[i] = std::numeric_limits<double>::infinity();
+      upper[i] = 0.0;
+    }
+    double scale_lower = std::numeric_limits<double>::infinity();
+    walk_cells(u, v, [&](std::size_t index) {
+      const double* entry_lower = cell_entry_lower_.data() + index * static_cast<std::size_t>(dim_);
+      const double* entry_upper = cell_entry_upper_.data() + index * static_cast<std::size_t>(dim_);
+      for (int i = 0; i < dim_; ++i) {
+        lower[i] = std::min(lower[i], entry_lower[i]);
+        upper[i] = std::max(upper[i], entry_upper[i]);
+      }
+      scale_lower = std::min(scale_lower, carm_ != nullptr ? carm_->cell_scale_lower()[index] : 1.0);
+    });
+    double box_lo[kMaxDim], box_hi[kMaxDim], box_lower[kMaxDim], box_upper[kMaxDim];
+    for (int i = 0; i < dim_; ++i) {
+      box_lo[i] = std::min(u[i], v[i]);
+      box_hi[i] = std::max(u[i], v[i]);
+    }
+    if (base_->diagonal_entry_bounds(box_lo, box_hi, box_lower, box_upper))
+      for (int i = 0; i < dim_; ++i) lower[i] = std::max(lower[i], scale_lower * box_lower[i]);
+    // Delta is scaled to a largest component of 1 first: the ratio does not depend on its
+    // length, and the squares of a very short edge's components would otherwise underflow.
+    double longest = 0.0;
+    for (int i = 0; i < dim_; ++i) longest = std::max(longest, std::abs(v[i] - u[i]));
+    if (!(longest > 0.0)) return 1.0;  // a zero-length edge: every estimate is exactly 0
+    double low = 0.0, high = 0.0;
+    for (int i = 0; i < dim_; ++i) {
+      const double scaled = (v[i] - u[i]) / longest;
+      low += lower[i] * scaled * scaled;
+      high += upper[i] * scaled * scaled;
+    }
+    if (!(low > 0.0) || !(high > 0.0)) return std::numeric_limits<double>::infinity();
+    return std::sqrt(high / low);
+  }
+  double b_min = std::numeric_limits<double>::infinity();
+  double b_max = 0.0;
+  walk_cells(u, v, [&](std::size_t index) {
+    b_min = std::min(b_min, cell_lower_[index]);
+    b_max = std::max(b_max, cell_upper_[index]);
+  });
+  if (!(b_min > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::sqrt(b_max / b_min);
+}
+
+}  // namespace ritstar

@@ -1,0 +1,111 @@
+#pragma once
+// The metric cache (Sec. IV-C, V-A): G_eff = s G sampled on a res^d grid, multilinear
+// interpolation for the L1/L2 estimates, and per-cell bounds that give the deflation factor
+// eta_e of the cascade. L3 never reads the cache: it evaluates G (and s) exactly.
+#include <vector>
+
+#include "core/evaluation/carm.hpp"
+#include "core/model/metric.hpp"
+#include "core/model/types.hpp"
+#include "kernels/interpolation.hpp"
+
+namespace ritstar {
+
+// The deflation eta_e of the cascade (Sec. IV-C). The paper defines it as
+// sqrt(lambda_max / lambda_min) over the cells an edge crosses and argues that it is mild and
+// tends to 1 as the edge shrinks. For an anisotropic field the eigenvalue ratio is the field's
+// anisotropy, which does not shrink with the edge (kappa ~ 18 on the 14-D benchmark gives
+// eta ~ 4, and L1/L2 then reject nothing), so the two statements disagree. kDirectional keeps
+// the paper's argument with the bounds taken along Delta: every integrand value lies in
+// [sqrt(sum_i L_i Delta_i^2), sqrt(sum_i U_i Delta_i^2)] when L_i <= s G_ii <= U_i over the
+// cells (MetricField::diagonal_entry_bounds), so eta_e = sqrt(sum U Delta^2 / sum L Delta^2)
+// still gives eta_e^{-1} c_hat <= c_R(u, v), and it tends to 1 with the cells. It applies to
+// diagonal fields that give entry bounds (the manipulators' diag(M(q))); other fields, and
+// kEigenvalues everywhere, use the paper's eigenvalue ratio (or, for a conformal field, the
+// conformal factor's, which is the same ratio along every direction). Either way no edge an
+// exact evaluation would accept is rejected, so paths and costs are identical; the level that
+// rejects an edge, the time, and (for Informed RRT*, which remembers an L3 cost but only a
+// bound from L1/L2) how many edges are evaluated may differ.
+enum class CascadeDeflation { kDirectional, kEigenvalues };
+const char* cascade_deflation_name(CascadeDeflation deflation) noexcept;
+
+class MetricCache {
+ public:
+  // Samples base (times the CARM scale, when carm is active) at res points per axis over bounds.
+  void build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds, int res,
+             CascadeDeflation deflation = CascadeDeflation::kDirectional);
+
+  // Built on demand from our own arrays, so a copied cache never points into the original.
+  kernels::RegularGrid grid() const noexcept { return {dim_, res_, lower_.data(), upper_.data()}; }
+  int resolution() const noexcept { return res_; }
+
+  // delta^T G~(x) delta with G~ the multilinear interpolation of the node values.
+  double quadratic_form(const double* x, const double* delta) const noexcept;
+
+  // With an exact CARM scale, quadratic_form(x, delta) = s(x) * unscaled_quadratic_form(x,
+  // delta): the cascade bounds with the unscaled value first (s >= 1) and computes the scales of
+  // an edge's three points in one pass (CollisionAdaptiveMetric::l3_scales).
+  // quadratic_form for n points at once, structure-of-arrays (coordinate k of point i at
+  // points[k * stride + i], of its delta at delta[k * stride + i]), bit for bit the same values.
+  // A full diagonal grid without an exact CARM scale (every 2-D/3-D benchmark) goes through the
+  // SIMD kernel (kernels::simd::diagonal_grid_quadratic_forms, whose arithmetic is
+  // kernels::diagonal_grid_form's); has_simd_forms() says so. Other caches loop over the points.
+  void quadratic_forms(const double* points, const double* delta, std::size_t stride, std::size_t n,
+                       double* out) const noexcept;
+  bool has_simd_forms() const noexcept;
+
+  bool scale_is_exact() const noexcept { return carm_ != nullptr && carm_->exact(); }
+  double unscaled_quadratic_form(const double* x, const double* delta) const noexcept;
+  const CollisionAdaptiveMetric* carm() const noexcept { return carm_; }
+
+  // eta_e = sqrt(B_max / B_min) over the cells the segment u-v crosses, where [B_min, B_max]
+  // bound the integrand scale in each cell: for G = phi G0 (conformal to a constant, which
+  // covers constant metrics and CARM on them) B is the conformal factor times s, so every
+  // integrand value along the edge and every interpolated estimate lies within a factor eta_e
+  // of every other; otherwise B is the eigenvalue bound times s, the paper's
+  // sqrt(lambda_max / lambda_min), unless directional() (CascadeDeflation above). Either way
+  // eta_e^{-1} c_hat <= c_R(u, v) (Sec. IV-C).
+  double deflation(const double* u, const double* v) const noexcept;
+
+  bool conformal() const noexcept { return conformal_; }
+  // True when deflation() bounds along Delta (CascadeDeflation::kDirectional took effect).
+  bool directional() const noexcept { return directional_; }
+  // True when the diagonal entries are stored on their own sub-grids (see build()).
+  bool factored() const noexcept { return factored_; }
+  // Doubles held for the node values (the memory the res^d grid would otherwise take).
+  std::size_t stored_values() const noexcept;
+
+ private:
+  // Calls visit(cell index) for every cell the segment u-v crosses.
+  template <class Visit>
+  void walk_cells(const double* u, const double* v, const Visit& visit) const noexcept;
+
+  int dim_ = 0;
+  bool diagonal_ = false;
+  bool conformal_ = false;
+  std::vector<double> lower_, upper_;
+  int res_ = 0;
+  int values_per_node_ = 0;
+  std::vector<double> node_values_;  // per node: d (diagonal) or d*d entries of s G
+  std::vector<double> cell_lower_;   // B_min per cell
+  std::vector<double> cell_upper_;   // B_max per cell
+  bool directional_ = false;
+  std::vector<double> cell_entry_lower_;  // directional: L_i per cell (cell * d + i), s included
+  std::vector<double> cell_entry_upper_;  // directional: U_i per cell
+  const MetricField* base_ = nullptr;     // directional: borrowed, for bounds over an edge's own box
+  std::vector<double> cell_size_;
+  // Factored storage (diagonal fields whose entry i depends on few coordinates S_i): entry i on
+  // the res^|S_i| grid of S_i. Multilinear interpolation of a function that ignores an axis is
+  // the interpolation over the other axes (the weights along that axis sum to one), so this is
+  // exactly the full grid's interpolant of G; under CARM the estimate is s(x) G~(x) with s the
+  // scale L3 uses (interpolated, or exact: CarmScaleMode), whose values still lie in each
+  // cell's [B_min, B_max]: G~ is a convex combination of node values within the cell's eigenvalue
+  // bounds, and CARM's cell bounds cover the s of its mode.
+  bool factored_ = false;
+  const CollisionAdaptiveMetric* carm_ = nullptr;  // borrowed, when active
+  std::vector<std::vector<int>> factor_support_;
+  std::vector<std::vector<std::size_t>> factor_stride_;
+  std::vector<std::vector<double>> factor_values_;
+};
+
+}  // namespace ritstar

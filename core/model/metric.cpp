@@ -1,0 +1,40 @@
+#include "core/model/metric.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "kernels/quadrature.hpp"
+
+namespace ritstar {
+
+double MetricField::quadratic_form(const double* x, const double* delta) const noexcept {
+  double matrix[32 * 32];
+  evaluate(x, matrix);
+  return kernels::quadratic_form(matrix, delta, dim_);
+}
+
+int MetricField::diagonal_support(int, int* coordinates) const noexcept {
+  for (int k = 0; k < dim_; ++k) coordinates[k] = k;
+  return dim_;
+}
+
+bool MetricField::diagonal_entry_bounds(const double*, const double*, double*, double*) const { return false; }
+
+EigenBounds MetricField::conformal_factor_bounds(const double*, const double*) const {
+  return {1.0, 1.0};
+}
+
+bool is_spd_at(const MetricField& metric, const double* x) {
+  const int d = metric.dim();
+  MatrixX g(d, d);
+  std::vector<double> values(static_cast<std::size_t>(d * d));
+  metric.evaluate(x, values.data());
+  for (int i = 0; i < d; ++i)
+    for (int j = 0; j < d; ++j) g(i, j) = values[static_cast<std::size_t>(i * d + j)];
+  if (!g.allFinite()) return false;
+  if ((g - g.transpose()).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + g.cwiseAbs().maxCoeff())) return false;
+  Eigen::LLT<MatrixX> llt(g);
+  return llt.info() == Eigen::Success;
+}
+
+}  // namespace ritstar

@@ -1,0 +1,60 @@
+#pragma once
+// What one planner run returns. Every planner fills the same fields, so reports and plots treat
+// them alike.
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/model/types.hpp"
+
+namespace ritstar {
+
+struct Counters {
+  std::uint64_t batches = 0;
+  std::uint64_t samples = 0;            // valid samples added
+  std::uint64_t samples_rejected = 0;   // draws in collision (or outside the space)
+  std::uint64_t vertices = 0;           // vertices in the tree at the end
+  std::uint64_t edges_considered = 0;   // edges that entered the cascade
+  std::uint64_t rejected_l1 = 0;
+  std::uint64_t rejected_l2 = 0;
+  std::uint64_t rejected_l3 = 0;        // by the exact GL-n cost
+  std::uint64_t rejected_collision = 0; // collision-checked at L3 and found in collision
+  std::uint64_t collision_checks = 0;   // state and motion queries
+  std::uint64_t neighbour_queries = 0;
+  std::uint64_t rewirings = 0;
+  std::uint64_t carm_updates = 0;
+  std::uint64_t collision_points = 0;   // recorded for CARM
+  std::uint64_t pruned_vertices = 0;
+  double time_collision_s = 0.0;
+  double time_neighbours_s = 0.0;
+  double time_metric_s = 0.0;
+  double time_carm_s = 0.0;
+};
+
+// OMPL-style progress properties, recorded whenever the best solution improves.
+struct ProgressPoint {
+  double time_s = 0.0;
+  double best_cost = std::numeric_limits<double>::infinity();  // under the base metric
+  std::uint64_t iterations = 0;                                // batches started
+  std::uint64_t collision_checks = 0;
+};
+
+// Called with each improvement of the reported solution while a planner runs.
+using ImprovementCallback = std::function<void(const ProgressPoint&)>;
+
+struct PlanResult {
+  bool success = false;
+  double time_to_first_s = std::numeric_limits<double>::quiet_NaN();
+  double initial_cost = std::numeric_limits<double>::infinity();  // base metric, a posteriori
+  double final_cost = std::numeric_limits<double>::infinity();    // base metric, a posteriori
+  double final_internal_cost = std::numeric_limits<double>::infinity();  // planner's own metric
+  bool path_valid_exact = false;  // every segment passes the exact (continuous) check
+  double wall_s = 0.0;
+  Path path;
+  Counters counters;
+  std::vector<ProgressPoint> progress;
+};
+
+}  // namespace ritstar

@@ -1,0 +1,11 @@
+# The planners: the Planner interface and settings, RIT*/BIT*, Informed RRT*, and the
+# asymmetric bidirectional informed trees (AIT*, EIT*, APT*) in informed_trees/.
+add_library(ritstar_planners STATIC
+  planner.cpp
+  batch_informed_trees.cpp
+  informed_rrt_star.cpp
+  informed_trees/bidirectional_graph.cpp
+  informed_trees/ait_star.cpp
+  informed_trees/eit_star.cpp
+  informed_trees/apt_star.cpp)
+target_link_libraries(ritstar_planners PUBLIC ritstar_search)

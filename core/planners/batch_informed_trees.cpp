@@ -1,0 +1,610 @@
+#include "core/planners/batch_informed_trees.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "core/evaluation/edge_evaluator.hpp"
+#include "core/model/error.hpp"
+#include "core/evaluation/metric_cache.hpp"
+#include "core/search/neighbours.hpp"
+#include "core/model/parallel.hpp"
+#include "core/search/planning_support.hpp"
+#include "core/search/tree.hpp"
+#include "core/model/rng.hpp"
+#include "core/search/sampler.hpp"
+#include "core/search/snapshot_recorder.hpp"
+
+namespace ritstar {
+
+void validate_settings(const PlannerSettings& s) {
+  if (s.batch_size < 1) throw InputError("batch_size", "must be at least 1, got " + std::to_string(s.batch_size));
+  if (s.max_batches < 1) throw InputError("max_batches", "must be at least 1, got " + std::to_string(s.max_batches));
+  if (!(s.time_limit_s > 0.0)) throw InputError("time_limit", "must be positive");
+  if (s.mean_metric_points < 1) throw InputError("mean_metric_points", "must be at least 1");
+  if (!(s.radius_factor > 0.0) || !std::isfinite(s.radius_factor)) throw InputError("radius_factor", "must be positive");
+  if (s.quadrature_nodes < 1 || s.quadrature_nodes > 256) throw InputError("quadrature_nodes", "must be in [1, 256]");
+  if (s.cache_resolution < 2) throw InputError("cache_resolution", "must be at least 2");
+  if (!(s.carm.sigma > 0.0) || !std::isfinite(s.carm.sigma)) throw InputError("carm.sigma", "must be positive");
+  if (!(s.carm.alpha >= 0.0) || !std::isfinite(s.carm.alpha)) throw InputError("carm.alpha", "must be non-negative");
+  if (s.carm.update_every < 1) throw InputError("carm.update_every", "must be at least 1");
+  if (!(s.carm.freeze_tolerance >= 0.0)) throw InputError("carm.freeze_tolerance", "must be non-negative");
+  if (s.motion.checks_per_edge < 1) throw InputError("collision.checks_per_edge", "must be at least 1");
+  if (!(s.motion.max_step > 0.0)) throw InputError("collision.max_step", "must be positive");
+  if (s.report.quadrature_nodes < 1 || s.report.quadrature_nodes > 256)
+    throw InputError("report.quadrature_nodes", "must be in [1, 256]");
+  if (s.report.subdivisions < 1) throw InputError("report.subdivisions", "must be at least 1");
+  if (s.threads < 0) throw InputError("threads", "must be 0 (all cores) or positive, got " + std::to_string(s.threads));
+  if (s.edge_batch < 0 || s.edge_batch > 4096)
+    throw InputError("edge_batch", "must be in [0, 4096] (0: automatic), got " + std::to_string(s.edge_batch));
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Status = StateStatus;
+
+struct VertexEntry {
+  double key;  // g(v) + h(v)
+  std::uint32_t id;
+  std::uint32_t generation;
+};
+struct VertexOrder {
+  bool operator()(const VertexEntry& a, const VertexEntry& b) const noexcept {
+    return a.key > b.key || (a.key == b.key && a.id > b.id);
+  }
+};
+
+struct EdgeEntry {
+  double key;                // g(u) + c_hat(u, x) + h(x)
+  double key_cost;           // g(u) + c_hat(u, x), BIT*'s tie-break
+  std::uint32_t source;
+  std::uint32_t target;
+  std::uint32_t generation;  // of the source when queued
+};
+struct EdgeOrder {
+  bool operator()(const EdgeEntry& a, const EdgeEntry& b) const noexcept {
+    if (a.key != b.key) return a.key > b.key;
+    if (a.key_cost != b.key_cost) return a.key_cost > b.key_cost;
+    if (a.source != b.source) return a.source > b.source;
+    return a.target > b.target;
+  }
+};
+
+// The workspace of one run (the "Data" of a Model/Data split).
+class Search {
+ public:
+  Search(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
+         const ImprovementCallback& on_improvement)
+      : problem_(problem),
+        s_(settings),
+        d_(problem.dim()),
+        rng_(seed, StreamId::kPlannerSampling),
+        sampler_(problem.bounds, problem.start, problem.goal),
+        fallback_sampler_(problem.bounds, problem.start, problem.goal),
+        evaluator_(*problem.metric, *problem.validity, settings.motion, settings.quadrature_nodes),
+        carm_(problem.dim(), settings.carm),
+        tree_(problem.dim()),
+        solutions_(problem, settings.report, on_improvement),
+        workers_(settings.threads) {}
+
+  PlanResult run();
+
+ private:
+  void configure_geometry();
+  double heuristic(std::uint32_t a, std::uint32_t b) const noexcept;
+  std::uint32_t add_state(const double* x, Status status);
+  void rebuild_neighbours();
+  double current_radius() const;
+  void sample_batch();
+  void prune();
+  void expand(std::uint32_t v);
+  void process_batch();
+  EdgeEvaluation evaluate_edge(const EdgeEntry& edge, double threshold);
+  double edge_threshold(std::uint32_t u, std::uint32_t v) const noexcept {
+    // An edge is only useful if it improves both the solution (through v's admissible
+    // cost-to-go) and v's cost-to-come.
+    return std::min(c_best_ - tree_.cost_to_come(u) - h_hat_[v], tree_.cost_to_come(v) - tree_.cost_to_come(u));
+  }
+  void discard_speculation();
+  // Work prepared ahead that was never decided still took time.
+  void count_unused_time(const PreparedEdge& prepared) noexcept {
+    counters_.time_metric_s += prepared.metric_seconds;
+    counters_.time_collision_s += prepared.collision_seconds;
+  }
+  // A queue entry whose source still has the cost it was queued with.
+  bool is_live(const EdgeEntry& e) const noexcept {
+    return e.generation == generation_[e.source] && is(e.source, Status::kVertex);
+  }
+  // BIT*'s tests before an edge is evaluated: its target can still improve (g(u) + c_hat < g(v))
+  // and the edge is not known to be in collision.
+  bool worth_evaluating(const EdgeEntry& e) const {
+    return !is(e.target, Status::kDead) && e.key_cost < tree_.cost_to_come(e.target) &&
+           !invalid_edges_.count(edge_key(e.source, e.target));
+  }
+  void connect(std::uint32_t parent, std::uint32_t child, double edge_cost);
+  void carm_update();
+  void check_improvement();
+  bool time_up();
+
+  static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) noexcept {
+    const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+    return (static_cast<std::uint64_t>(lo) << 32) | hi;
+  }
+  const double* x(std::uint32_t i) const noexcept { return tree_.state(i); }
+  bool is(std::uint32_t i, Status s) const noexcept { return tree_.status(i) == s; }
+
+  const Problem& problem_;
+  const PlannerSettings& s_;
+  const int d_;
+  RandomStream rng_;
+  InformedSampler sampler_;
+  InformedSampler fallback_sampler_;  // sqrt(lambda_min) I: used when sampler_'s set is empty
+  EdgeEvaluator evaluator_;
+  CollisionAdaptiveMetric carm_;
+  MetricCache cache_;
+  NeighbourIndex index_;      // every live state
+  NeighbourIndex new_index_;  // this batch's samples only: all an old vertex can still connect to
+  StateTree tree_;
+  SolutionTracker solutions_;
+  Counters counters_;
+  RunClock clock_;
+  bool stopped_ = false;
+
+  HeuristicGeometry geometry_;
+  MatrixX neighbour_whitening_;
+  double neighbour_det_ = 1.0;
+
+  // Per-state attributes beside the tree's, structure-of-arrays, addressed by index.
+  std::vector<double> heur_;      // H x per state: c_hat(a, b) = ||H a - H b||
+  std::vector<double> whitened_;  // W_nn x per state, the neighbour search's coordinates
+  std::vector<double> g_hat_;     // admissible cost-to-come heuristic
+  std::vector<double> h_hat_;     // admissible cost-to-go heuristic
+  std::vector<std::uint32_t> batch_added_;     // batch in which the state became a sample
+  std::vector<std::uint32_t> generation_;      // bumped when a vertex's queue entries go stale
+  std::vector<std::uint8_t> expand_vertices_;  // expansion also considers tree vertices (rewiring)
+  std::unordered_set<std::uint64_t> invalid_edges_;
+  std::uint32_t start_id_ = 0;
+  std::uint32_t goal_id_ = 1;
+
+  std::priority_queue<VertexEntry, std::vector<VertexEntry>, VertexOrder> vertex_queue_;
+  std::priority_queue<EdgeEntry, std::vector<EdgeEntry>, EdgeOrder> edge_queue_;
+  std::vector<std::uint32_t> neighbours_;
+  std::vector<double> hit_;
+
+  // Edges prepared ahead of their turn, edge_batch at a time (EdgeEvaluator::prepare_costs,
+  // then prepare_collisions): the queue is still processed one edge at a time and decide()
+  // reproduces evaluate() exactly, so results are the same at any thread count and batch size.
+  // Keyed by directed (source, target).
+  ParallelWorkers workers_;
+  struct Speculated {
+    std::uint32_t generation;
+    PreparedEdge prepared;
+  };
+  std::unordered_map<std::uint64_t, Speculated> speculated_;
+  std::vector<EdgeEntry> lookahead_, popped_;
+  std::vector<double> lookahead_thresholds_;
+  std::vector<PreparedEdge> prepared_;
+  std::vector<double> recost_;
+  std::vector<Counters> recost_counters_;
+  std::vector<const double*> batch_from_, batch_to_, check_from_, check_to_;
+  std::vector<PreparedEdge*> check_edges_;
+
+  double c_best_ = kInf;         // internal best cost (current metric)
+  double c_pruned_ = kInf;       // c_best at the last prune
+  bool metric_changed_ = false;  // CARM changed the metric since the last prune
+  double radius_ = kInf;
+  std::uint32_t batch_ = 0;
+  std::uint64_t pops_ = 0;
+  double final_internal_cost_ = kInf;
+};
+
+void Search::configure_geometry() {
+  // Sec. IV-A/B: the whitening of the informed set and of the neighbour search, from the mean
+  // of the current metric on the start-goal segment; Euclidean variants use sqrt(lambda_min) I.
+  const MatrixX euclidean = std::sqrt(geometry_.lambda_min) * MatrixX::Identity(d_, d_);
+  const MatrixX riemannian = mean_metric_whitening(problem_, &carm_, s_.mean_metric_points);
+  sampler_.set_whitening(s_.riemannian_sampling ? riemannian : euclidean);
+  fallback_sampler_.set_whitening(euclidean);
+  neighbour_whitening_ = s_.riemannian_neighbours ? riemannian : euclidean;
+  neighbour_det_ = std::abs(neighbour_whitening_.determinant());
+  const std::size_t count = tree_.size();
+  whitened_.resize(count * static_cast<std::size_t>(d_));
+  for (std::uint32_t i = 0; i < count; ++i)
+    Eigen::Map<VectorX>(whitened_.data() + static_cast<std::size_t>(i) * d_, d_) =
+        neighbour_whitening_ * Eigen::Map<const VectorX>(x(i), d_);
+}
+
+double Search::heuristic(std::uint32_t a, std::uint32_t b) const noexcept {
+  const double* za = heur_.data() + static_cast<std::size_t>(a) * d_;
+  const double* zb = heur_.data() + static_cast<std::size_t>(b) * d_;
+  double sum = 0.0;
+  for (int i = 0; i < d_; ++i) sum += (za[i] - zb[i]) * (za[i] - zb[i]);
+  return std::sqrt(sum);
+}
+
+std::uint32_t Search::add_state(const double* point, Status status) {
+  const std::uint32_t id = tree_.add(point, status);
+  const Eigen::Map<const VectorX> p(point, d_);
+  const VectorX hz = geometry_.matrix * p;
+  heur_.insert(heur_.end(), hz.data(), hz.data() + d_);
+  const VectorX wz = neighbour_whitening_ * p;
+  whitened_.insert(whitened_.end(), wz.data(), wz.data() + d_);
+  g_hat_.push_back(0.0);
+  h_hat_.push_back(0.0);
+  batch_added_.push_back(batch_);
+  generation_.push_back(0);
+  expand_vertices_.push_back(0);
+  if (id >= 2) {
+    g_hat_[id] = heuristic(start_id_, id);
+    h_hat_[id] = heuristic(id, goal_id_);
+  }
+  return id;
+}
+
+void Search::rebuild_neighbours() {
+  ScopedTimer timer(counters_.time_neighbours_s);
+  std::vector<std::uint32_t> ids, new_ids;
+  std::vector<double> points, new_points;
+  ids.reserve(tree_.size());
+  points.reserve(static_cast<std::size_t>(tree_.size()) * d_);
+  for (std::uint32_t i = 0; i < tree_.size(); ++i) {
+    if (is(i, Status::kDead)) continue;
+    const auto first = whitened_.begin() + static_cast<std::ptrdiff_t>(i) * d_;
+    ids.push_back(i);
+    points.insert(points.end(), first, first + d_);
+    if (is(i, Status::kSample) && batch_added_[i] == batch_) {
+      new_ids.push_back(i);
+      new_points.insert(new_points.end(), first, first + d_);
+    }
+  }
+  index_.build(points.data(), ids.data(), ids.size(), d_);
+  new_index_.build(new_points.data(), new_ids.data(), new_ids.size(), d_);
+}
+
+double Search::current_radius() const {
+  // Eq. (8) with mu_R(I_R) ~ det(G_bar)^{1/2} mu(I) (Sec. IV-B), where we read mu(I) as the
+  // Lebesgue measure of the set the samples are actually drawn from -- the whitened
+  // hyperspheroid mapped back, L^{-T} E, capped by the bounds. For RIT* this is the measure of E in
+  // whitened coordinates, exact for constant G as the paper states; with Euclidean sampling (the
+  // ablation) it is the Euclidean informed set's volume, so the radius still matches the density
+  // of the samples. The factor det(W) converts to the neighbour search's coordinates: with
+  // Euclidean neighbours (W = sqrt(lambda_min) I) this is BIT*'s radius in the units of the costs.
+  std::size_t live = 0;
+  for (std::uint32_t i = 0; i < tree_.size(); ++i) live += !is(i, Status::kDead);
+  const InformedSampler& sampler = c_best_ < sampler_.minimum_cost() ? fallback_sampler_ : sampler_;
+  const double sampled_volume = sampler.informed_measure(c_best_) / sampler.whitening_determinant();
+  return connection_radius(d_, sampled_volume * neighbour_det_, live, s_.radius_factor);
+}
+
+void Search::sample_batch() {
+  // Algorithm 1, line 3: B valid samples from the informed set (uniform before a solution).
+  // Bounded effort: a space that is almost all obstacle yields a short batch, never a hang.
+  std::vector<double> point(static_cast<std::size_t>(d_));
+  int accepted = 0;
+  const int batch_size = s_.batch_size;
+  const long max_draws = 100L * batch_size;
+  for (long draw = 0; draw < max_draws && accepted < batch_size; ++draw) {
+    // Sec. IV-A's whitened set approximates I_R; under a varying metric it can even exclude the
+    // current solution (by Jensen's inequality c_min = sqrt(D^T G_bar D) can exceed the cost of
+    // the straight start-goal edge), and then it is empty. We then sample the sqrt(lambda_min)
+    // Euclidean informed set, which contains I_R (eq. 15), rather than stall.
+    const InformedSampler& sampler = c_best_ < sampler_.minimum_cost() ? fallback_sampler_ : sampler_;
+    if (!sampler.sample(rng_, c_best_, point.data(), 1000)) continue;
+    bool valid;
+    {
+      ScopedTimer timer(counters_.time_collision_s);
+      valid = problem_.validity->is_state_valid(point.data());
+    }
+    ++counters_.collision_checks;
+    if (!valid) {
+      ++counters_.samples_rejected;
+      continue;
+    }
+    add_state(point.data(), Status::kSample);
+    ++accepted;
+    ++counters_.samples;
+  }
+}
+
+void Search::prune() {
+  // Eq. (12) in BIT*'s form. d_R is bounded from below by the admissible heuristics g_hat, h_hat
+  // (Remark 1), so removing states with g_hat + h_hat >= c_best never discards one that could
+  // improve the solution; vertices whose tree cost plus h_hat exceeds c_best (the accumulated L3
+  // costs the paper refers to) are disconnected, and returned to the samples when their
+  // heuristic value still admits an improvement.
+  if (!std::isfinite(c_best_)) return;
+  for (std::uint32_t i = 0; i < tree_.size(); ++i) {
+    if (i == start_id_ || i == goal_id_ || is(i, Status::kDead)) continue;
+    if (is(i, Status::kSample)) {
+      if (g_hat_[i] + h_hat_[i] >= c_best_) tree_.set_status(i, Status::kDead);
+      continue;
+    }
+    if (tree_.cost_to_come(i) + h_hat_[i] <= c_best_) continue;
+    tree_.disconnect_subtree(i, [&](std::uint32_t v) {
+      ++counters_.pruned_vertices;
+      if (v == goal_id_ || g_hat_[v] + h_hat_[v] < c_best_) {
+        tree_.set_status(v, Status::kSample);  // the goal cannot get here with a consistent heuristic
+        batch_added_[v] = batch_;              // recycled samples count as new
+      } else {
+        tree_.set_status(v, Status::kDead);
+      }
+    });
+  }
+  c_pruned_ = c_best_;
+  metric_changed_ = false;
+}
+
+void Search::expand(std::uint32_t v) {
+  const bool with_vertices = expand_vertices_[v] != 0;
+  expand_vertices_[v] = 0;
+  // BIT*'s V_old rule: an old vertex has already seen the old samples in earlier batches, so it
+  // only queries this batch's samples.
+  const bool everything = with_vertices || batch_added_[v] == batch_;
+  {
+    ScopedTimer timer(counters_.time_neighbours_s);
+    const NeighbourIndex& candidates = everything ? index_ : new_index_;
+    candidates.radius_search(whitened_.data() + static_cast<std::size_t>(v) * d_, radius_, neighbours_);
+  }
+  ++counters_.neighbour_queries;
+  const double g_v = tree_.cost_to_come(v);
+  for (const std::uint32_t w : neighbours_) {
+    if (w == v || w == start_id_ || is(w, Status::kDead)) continue;
+    const double c_hat = heuristic(v, w);
+    const double key_cost = g_v + c_hat;
+    const double key = key_cost + h_hat_[w];
+    if (!(key < c_best_)) continue;
+    if (is(w, Status::kVertex)) {
+      // Rewiring candidates (eq. 11): only from vertices that are new or whose cost fell.
+      if (!with_vertices) continue;
+      if (tree_.parent(w) == static_cast<std::int32_t>(v) || tree_.parent(v) == static_cast<std::int32_t>(w)) continue;
+      if (!(key_cost < tree_.cost_to_come(w))) continue;
+    }
+    if (invalid_edges_.count(edge_key(v, w))) continue;
+    edge_queue_.push(EdgeEntry{key, key_cost, v, w, generation_[v]});
+  }
+}
+
+void Search::connect(std::uint32_t parent, std::uint32_t child, double edge_cost) {
+  // UpdateAndRewire (eq. 11). The child's cost fell: it is queued again with a fresh key (its
+  // queued edges become stale through the generation counter) and may now rewire its
+  // neighbours. Its descendants only take the new costs; their queued entries keep keys that are
+  // now upper bounds, which delays them slightly but never discards them.
+  if (tree_.connect(parent, child, edge_cost)) ++counters_.rewirings;
+  ++generation_[child];
+  expand_vertices_[child] = 1;
+  vertex_queue_.push(VertexEntry{tree_.cost_to_come(child) + h_hat_[child], child, generation_[child]});
+}
+
+void Search::check_improvement() {
+  const double g_goal = tree_.cost_to_come(goal_id_);
+  if (!(g_goal < c_best_)) return;
+  c_best_ = g_goal;
+  final_internal_cost_ = c_best_;
+  solutions_.offer(tree_.path_to(goal_id_), clock_.elapsed(), counters_);
+}
+
+bool Search::time_up() {
+  if (!stopped_ && clock_.elapsed() >= s_.time_limit_s) stopped_ = true;
+  return stopped_;
+}
+
+void Search::discard_speculation() {
+  for (const auto& [key, spec] : speculated_) count_unused_time(spec.prepared);
+  speculated_.clear();
+}
+
+EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
+  const std::uint32_t u = edge.source;
+  const std::uint32_t v = edge.target;
+  const std::uint64_t directed = (static_cast<std::uint64_t>(u) << 32) | v;
+  const auto found = speculated_.find(directed);
+  if (found != speculated_.end()) {
+    const Speculated spec = found->second;
+    speculated_.erase(found);
+    // Within a live entry c_best and g(v) only fall, but g(u) can fall with an ancestor's
+    // rewiring, so the threshold is checked rather than assumed.
+    if (spec.generation == edge.generation && threshold <= spec.prepared.threshold)
+      return evaluator_.decide(spec.prepared, threshold, hit_.data(), counters_);
+    count_unused_time(spec.prepared);
+  }
+  // Prepare this edge together with the next ones the queue would process, as far as they pass
+  // the same cheap tests now; the entries go back into the queue unchanged (EdgeOrder is a total
+  // order, so the processing order is unaffected).
+  const std::size_t threads = static_cast<std::size_t>(std::max(1, workers_.threads()));
+  const std::size_t lookahead =
+      s_.edge_batch > 0 ? static_cast<std::size_t>(s_.edge_batch) : (threads == 1 ? 1 : 8 * threads);
+  if (lookahead <= 1) return evaluator_.evaluate(x(u), x(v), threshold, s_.cascade, hit_.data(), counters_);
+  lookahead_.assign(1, edge);
+  lookahead_thresholds_.assign(1, threshold);
+  popped_.clear();
+  while (lookahead_.size() < lookahead && !edge_queue_.empty()) {
+    const EdgeEntry next = edge_queue_.top();
+    edge_queue_.pop();
+    popped_.push_back(next);
+    if (!(next.key < c_best_)) break;  // the batch ends there
+    const std::uint32_t a = next.source, b = next.target;
+    if (!is_live(next) || !worth_evaluating(next)) continue;
+    if (speculated_.count((static_cast<std::uint64_t>(a) << 32) | b)) continue;
+    lookahead_.push_back(next);
+    lookahead_thresholds_.push_back(edge_threshold(a, b));
+  }
+  for (const EdgeEntry& e : popped_) edge_queue_.push(e);
+  // The batch goes through the cascade kernels (EdgeEvaluator::prepare_costs) in one contiguous
+  // share per worker; an edge's values do not depend on its share or its position in it.
+  const std::size_t count = lookahead_.size();
+  prepared_.resize(count);
+  batch_from_.resize(count);
+  batch_to_.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    batch_from_[i] = x(lookahead_[i].source);
+    batch_to_[i] = x(lookahead_[i].target);
+  }
+  const std::size_t share = (count + threads - 1) / threads;
+  workers_.for_each_index((count + share - 1) / share, [&](std::size_t part) {
+    const std::size_t begin = part * share;
+    evaluator_.prepare_costs(batch_from_.data() + begin, batch_to_.data() + begin,
+                             lookahead_thresholds_.data() + begin, static_cast<int>(std::min(share, count - begin)),
+                             s_.cascade, prepared_.data() + begin);
+  });
+  // The edges that passed L3 are collision-checked in groups of 16 (one Embree packet each for
+  // a point robot), the groups split over the workers.
+  check_from_.clear();
+  check_to_.clear();
+  check_edges_.clear();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!prepared_[i].needs_collision) continue;
+    check_from_.push_back(batch_from_[i]);
+    check_to_.push_back(batch_to_[i]);
+    check_edges_.push_back(&prepared_[i]);
+  }
+  constexpr std::size_t kPacket = 16;
+  workers_.for_each_index((check_edges_.size() + kPacket - 1) / kPacket, [&](std::size_t group) {
+    const std::size_t begin = group * kPacket;
+    const int count = static_cast<int>(std::min(kPacket, check_edges_.size() - begin));
+    evaluator_.prepare_collisions(check_from_.data() + begin, check_to_.data() + begin, check_edges_.data() + begin,
+                                  count);
+  });
+  for (std::size_t i = 1; i < count; ++i) {
+    const EdgeEntry& e = lookahead_[i];
+    speculated_[(static_cast<std::uint64_t>(e.source) << 32) | e.target] = Speculated{e.generation, prepared_[i]};
+  }
+  return evaluator_.decide(prepared_[0], threshold, hit_.data(), counters_);
+}
+
+void Search::process_batch() {
+  discard_speculation();
+  vertex_queue_ = {};
+  edge_queue_ = {};
+  for (std::uint32_t v = 0; v < tree_.size(); ++v) {
+    if (!is(v, Status::kVertex)) continue;
+    ++generation_[v];
+    vertex_queue_.push(VertexEntry{tree_.cost_to_come(v) + h_hat_[v], v, generation_[v]});
+  }
+  while (true) {
+    if ((++pops_ & 63u) == 0 && time_up()) return;
+    // Expand vertices while the best vertex could still beat the best edge (BIT*).
+    while (!vertex_queue_.empty()) {
+      const VertexEntry top = vertex_queue_.top();
+      if (top.generation != generation_[top.id] || !is(top.id, Status::kVertex)) {
+        vertex_queue_.pop();
+        continue;
+      }
+      if (!edge_queue_.empty() && top.key > edge_queue_.top().key) break;
+      if (!(top.key < c_best_)) {
+        vertex_queue_ = {};
+        break;
+      }
+      vertex_queue_.pop();
+      expand(top.id);
+    }
+    if (edge_queue_.empty()) return;
+    const EdgeEntry edge = edge_queue_.top();
+    edge_queue_.pop();
+    const std::uint32_t u = edge.source;
+    const std::uint32_t v = edge.target;
+    if (!is_live(edge)) continue;  // stale
+    if (!(edge.key < c_best_)) {
+      // Nothing left in this batch can improve the solution.
+      edge_queue_ = {};
+      vertex_queue_ = {};
+      return;
+    }
+    if (!worth_evaluating(edge)) continue;
+    // Algorithm 1, line 12: the cascade.
+    const EdgeEvaluation eval = evaluate_edge(edge, edge_threshold(u, v));
+    if (eval.outcome == EdgeOutcome::kInCollision) {
+      invalid_edges_.insert(edge_key(u, v));
+      if (s_.carm.enabled && eval.has_hit) {  // Algorithm 1, line 15
+        carm_.record_collision(hit_.data());
+        ++counters_.collision_points;
+      }
+      continue;
+    }
+    if (eval.outcome != EdgeOutcome::kAccepted) continue;
+    connect(u, v, eval.cost);
+    check_improvement();  // Algorithm 1, line 14
+  }
+}
+
+void Search::carm_update() {
+  // Algorithm 2: KDE, scale field, refined metric; then the cache, the informed set (G_bar and
+  // the whitening) and the tree follow: every tree edge is re-costed exactly under G_CARM so that
+  // c_best, pruning and new edges refer to one metric, and the next batch prunes.
+  ScopedTimer timer(counters_.time_carm_s);
+  carm_.update(cache_.grid(), &workers_);
+  ++counters_.carm_updates;
+  cache_.build(*problem_.metric, &carm_, problem_.bounds, s_.cache_resolution, s_.cascade_deflation);
+  configure_geometry();
+  // The edge costs are independent: computed by child index over the workers, each with its own
+  // timing counters, added in index order.
+  recost_.assign(tree_.size(), 0.0);
+  recost_counters_.assign(tree_.size(), Counters{});
+  workers_.for_each_index(tree_.size(), [&](std::size_t i) {
+    const auto child = static_cast<std::uint32_t>(i);
+    const std::int32_t parent = tree_.parent(child);
+    if (parent != StateTree::kNoParent)
+      recost_[i] = evaluator_.exact_cost(x(static_cast<std::uint32_t>(parent)), x(child), recost_counters_[i]);
+  });
+  for (const Counters& c : recost_counters_) counters_.time_metric_s += c.time_metric_s;
+  tree_.recost(start_id_, [&](std::uint32_t, std::uint32_t child) { return recost_[child]; });
+  c_best_ = is(goal_id_, Status::kVertex) ? tree_.cost_to_come(goal_id_) : kInf;
+  final_internal_cost_ = c_best_;
+  metric_changed_ = true;
+}
+
+PlanResult Search::run() {
+  hit_.assign(static_cast<std::size_t>(d_), 0.0);
+  geometry_ = make_heuristic_geometry(problem_, s_.riemannian_heuristic);
+  {
+    ScopedTimer timer(counters_.time_metric_s);
+    cache_.build(*problem_.metric, nullptr, problem_.bounds, s_.cache_resolution, s_.cascade_deflation);
+  }
+  evaluator_.set_cache(&cache_);
+  evaluator_.set_carm(&carm_);
+  configure_geometry();
+
+  // Algorithm 1, line 1: the tree holds the start; the goal waits among the samples (BIT*),
+  // both belonging to the first batch.
+  batch_ = 1;
+  start_id_ = add_state(problem_.start.data(), Status::kVertex);
+  goal_id_ = add_state(problem_.goal.data(), Status::kSample);
+  tree_.set_root(start_id_);
+  g_hat_[goal_id_] = h_hat_[start_id_] = heuristic(start_id_, goal_id_);
+
+  for (batch_ = 1; batch_ <= static_cast<std::uint32_t>(s_.max_batches); ++batch_) {
+    if (time_up()) break;
+    ++counters_.batches;
+    if (c_best_ < c_pruned_ || metric_changed_) prune();  // line 5
+    sample_batch();                                        // line 3
+    rebuild_neighbours();
+    radius_ = current_radius();  // line 6, eq. (8)
+    process_batch();             // lines 7-15
+    if (stopped_) break;
+    if (s_.carm.enabled && batch_ % static_cast<std::uint32_t>(s_.carm.update_every) == 0 && carm_.recorded() > 0 &&
+        !carm_.frozen()) {
+      carm_update();  // line 16
+    }
+    // Opt-in plot snapshots (off by default); they only read the search.
+    if (s_.snapshots != nullptr) s_.snapshots->record(batch_, c_best_, tree_, carm_, sampler_.whitening(), problem_.bounds);
+  }
+  discard_speculation();
+  for (std::uint32_t i = 0; i < tree_.size(); ++i) counters_.vertices += is(i, Status::kVertex);
+  PlanResult result = solutions_.finish(counters_, clock_.elapsed());
+  result.final_internal_cost = final_internal_cost_;
+  return result;
+}
+
+}  // namespace
+
+std::unique_ptr<Planner> make_batch_informed_trees(PlannerSettings settings, std::string name) {
+  validate_settings(settings);
+  return make_search_planner<Search>(std::move(name), std::move(settings));
+}
+
+}  // namespace ritstar

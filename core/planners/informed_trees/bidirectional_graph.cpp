@@ -1,0 +1,324 @@
+#include "core/planners/informed_trees/bidirectional_graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <utility>
+
+namespace ritstar {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+BidirectionalGraph::BidirectionalGraph(const Problem& problem, const PlannerSettings& settings,
+                                       const RggSettings& rgg, std::uint64_t seed,
+                                       const ImprovementCallback& on_improvement, RggExtension* extension)
+    : problem_(problem),
+      s_(settings),
+      rgg_(rgg),
+      extension_(extension),
+      d_(problem.dim()),
+      rng_(seed, StreamId::kPlannerSampling),
+      sampler_(problem.bounds, problem.start, problem.goal),
+      evaluator_(*problem.metric, *problem.validity, settings.motion, settings.quadrature_nodes),
+      tree_(problem.dim()),
+      solutions_(problem, settings.report, on_improvement),
+      c_best_(kInf) {
+  hit_.assign(static_cast<std::size_t>(d_), 0.0);
+  // Sec. V-A: the baselines keep their Euclidean informed sets, neighbour metric and heuristic,
+  // scaled by sqrt(lambda_min) so that they stay admissible; the cascade and GL-n cost are shared.
+  geometry_ = make_heuristic_geometry(problem, /*riemannian=*/false);
+  sampler_.set_whitening(geometry_.matrix);
+  {
+    ScopedTimer timer(counters_.time_metric_s);
+    cache_.build(*problem.metric, nullptr, problem.bounds, settings.cache_resolution, settings.cascade_deflation);
+  }
+  evaluator_.set_cache(&cache_);
+  add_state(problem.start.data(), StateStatus::kVertex);
+  add_state(problem.goal.data(), StateStatus::kSample);
+  tree_.set_root(kStart);
+  for (std::uint32_t i = 0; i < 2; ++i) {
+    to_start_[i] = c_hat(kStart, i);
+    to_goal_[i] = c_hat(i, kGoal);
+    start_checks_[i] = full_checks(kStart, i);
+  }
+  rebuild_neighbours(/*complete=*/true);
+}
+
+double BidirectionalGraph::c_hat(std::uint32_t a, std::uint32_t b) const noexcept {
+  const double* za = z_.data() + static_cast<std::size_t>(a) * d_;
+  const double* zb = z_.data() + static_cast<std::size_t>(b) * d_;
+  double sum = 0.0;
+  for (int i = 0; i < d_; ++i) sum += (za[i] - zb[i]) * (za[i] - zb[i]);
+  return std::sqrt(sum);
+}
+
+std::uint64_t BidirectionalGraph::full_checks(std::uint32_t a, std::uint32_t b) const noexcept {
+  const double* xa = state(a);
+  const double* xb = state(b);
+  double sum = 0.0;
+  for (int i = 0; i < d_; ++i) sum += (xb[i] - xa[i]) * (xb[i] - xa[i]);
+  const double steps = std::ceil(std::sqrt(sum) / s_.motion.max_step);
+  return std::max(static_cast<std::uint64_t>(s_.motion.checks_per_edge), static_cast<std::uint64_t>(steps));
+}
+
+std::uint32_t BidirectionalGraph::add_state(const double* x, StateStatus status) {
+  const std::uint32_t id = tree_.add(x, status);
+  const VectorX z = geometry_.matrix * Eigen::Map<const VectorX>(x, d_);
+  z_.insert(z_.end(), z.data(), z.data() + d_);
+  to_start_.push_back(0.0);
+  to_goal_.push_back(0.0);
+  start_checks_.push_back(0);
+  neighbours_.emplace_back();
+  if (id >= 2) {
+    to_start_[id] = c_hat(kStart, id);
+    to_goal_[id] = c_hat(id, kGoal);
+    start_checks_[id] = full_checks(kStart, id);
+  }
+  return id;
+}
+
+void BidirectionalGraph::sample_batch() {
+  // B valid samples from the informed set (uniform in the bounds before a solution); OMPL's
+  // addSamples draws until B are valid. Bounded effort: an almost-full space gives a short batch.
+  std::vector<double> point(static_cast<std::size_t>(d_));
+  int accepted = 0;
+  const int batch = extension_ ? extension_->batch_size(sampler_, c_best_) : s_.batch_size;
+  const long max_draws = 100L * batch;
+  for (long draw = 0; draw < max_draws && accepted < batch; ++draw) {
+    if (!sampler_.sample(rng_, c_best_, point.data(), 1000)) continue;
+    bool ok;
+    {
+      ScopedTimer timer(counters_.time_collision_s);
+      ok = problem_.validity->is_state_valid(point.data());
+    }
+    ++counters_.collision_checks;
+    if (!ok) {
+      ++counters_.samples_rejected;
+      if (extension_) {
+        const VectorX z = geometry_.matrix * Eigen::Map<const VectorX>(point.data(), d_);
+        extension_->on_invalid_sample(z.data());
+      }
+      continue;
+    }
+    add_state(point.data(), StateStatus::kSample);
+    ++accepted;
+    ++counters_.samples;
+  }
+}
+
+void BidirectionalGraph::prune() {
+  // A state whose admissible solution estimate c_hat(x_s, x) + c_hat(x, x_g) cannot beat c_best
+  // leaves the graph (and both trees); its forward descendants become samples again, to be
+  // reconnected by the forward search (OMPL prune(): invalidateForwardBranch).
+  if (!rgg_.prune || !std::isfinite(c_best_)) return;
+  for (std::uint32_t i = 2; i < size(); ++i) {
+    if (!live(i)) continue;
+    const double bound = to_start_[i] + to_goal_[i];
+    if (rgg_.prune_at_equality ? bound < c_best_ : !(bound > c_best_)) continue;
+    ++counters_.pruned_vertices;
+    if (in_tree(i)) {
+      tree_.disconnect_subtree(i, [&](std::uint32_t v) { tree_.set_status(v, StateStatus::kSample); });
+    }
+    tree_.set_status(i, StateStatus::kDead);
+  }
+}
+
+double BidirectionalGraph::squared_distance(std::uint32_t a, std::uint32_t b) const noexcept {
+  // Summed in the order of nanoflann's L2_Simple_Adaptor, so ties break as the index's do.
+  const double* za = z_.data() + static_cast<std::size_t>(a) * d_;
+  const double* zb = z_.data() + static_cast<std::size_t>(b) * d_;
+  double sum = 0.0;
+  for (int i = 0; i < d_; ++i) {
+    const double diff = za[i] - zb[i];
+    sum += diff * diff;
+  }
+  return sum;
+}
+
+void BidirectionalGraph::rebuild_neighbours(bool complete) {
+  ScopedTimer timer(counters_.time_neighbours_s);
+  std::vector<std::uint32_t> ids;
+  std::vector<double> points;
+  for (std::uint32_t i = 0; i < size(); ++i) {
+    neighbours_[i].clear();
+    if (!live(i)) continue;
+    ids.push_back(i);
+    points.insert(points.end(), z_.begin() + static_cast<std::ptrdiff_t>(i) * d_,
+                  z_.begin() + static_cast<std::ptrdiff_t>(i + 1) * d_);
+  }
+  // n counts the uniformly distributed samples only: the start and goal are not (OMPL subtracts
+  // them from the informed-sample count).
+  const std::size_t n = ids.size() >= 2 ? ids.size() - 2 : 0;
+  std::size_t k = ids.size();
+  double radius = kInf;
+  const bool connect_all = complete || n < 2;
+  if (!connect_all) {
+    if (rgg_.use_k_nearest) {
+      // k_RGG = e + e/d (OMPL computeNumberOfNeighbors); the query returns the state itself too,
+      // as OMPL's nearestK does, so k - 1 others remain.
+      const double k_rgg = std::exp(1.0) + std::exp(1.0) / d_;
+      k = static_cast<std::size_t>(std::ceil(rgg_.rewire_factor * s_.radius_factor * k_rgg * std::log(double(n))));
+    } else {
+      // The r-disc radius over the informed measure in the scaled coordinates (Sec. V-A: the
+      // baselines' own Euclidean radii, scaled by sqrt(lambda_min) like the costs).
+      radius = connection_radius(d_, sampler_.informed_measure(c_best_), n, rgg_.rewire_factor * s_.radius_factor);
+      if (rgg_.rrt_star_radius) radius *= std::pow(2.0, 1.0 / d_) / 2.0;
+    }
+  }
+  radius_ = radius;
+  // The k nearest of an old state are, exactly, the k best of its previous k nearest and the k
+  // nearest among this batch's new states -- provided k did not change and none of its previous
+  // neighbours was pruned (the old states only lost states farther than those). Ties break by
+  // (squared distance, id) on both paths, so the result is the full query's; only the search
+  // over all states is saved, which was most of AIT*'s time (every state is re-queried each
+  // batch, whereas OMPL asks lazily and caches per batch).
+  const bool incremental = !connect_all && rgg_.use_k_nearest && k == knn_k_;
+  NeighbourIndex fresh_index;
+  std::vector<std::uint32_t> fresh;
+  if (incremental) {
+    std::vector<double> fresh_points;
+    for (const std::uint32_t i : ids) {
+      if (i < knn_first_new_) continue;
+      fresh.push_back(i);
+      fresh_points.insert(fresh_points.end(), z_.begin() + static_cast<std::ptrdiff_t>(i) * d_,
+                          z_.begin() + static_cast<std::ptrdiff_t>(i + 1) * d_);
+    }
+    fresh_index.build(fresh_points.data(), fresh.data(), fresh.size(), d_);
+  }
+  index_.build(points.data(), ids.data(), ids.size(), d_);
+  const bool extended = extension_ && !connect_all && !rgg_.use_k_nearest;
+  if (extended) extension_->on_batch(*this);
+  knn_.resize(size());
+  std::vector<std::uint32_t> found;
+  std::vector<std::pair<double, std::uint32_t>> merged;
+  std::vector<std::vector<std::uint32_t>> own_sorted(size()), reverse(size());
+  const auto with_distances = [&](std::uint32_t i, const std::vector<std::uint32_t>& list,
+                                  std::vector<std::pair<double, std::uint32_t>>& out) {
+    out.clear();
+    for (const std::uint32_t j : list) out.emplace_back(squared_distance(i, j), j);
+  };
+  for (const std::uint32_t i : ids) {
+    const double* query = z_.data() + static_cast<std::size_t>(i) * d_;
+    auto& own = knn_[i];
+    if (connect_all) {
+      found = ids;
+    } else if (rgg_.use_k_nearest) {
+      bool reuse = incremental && i < knn_first_new_ && own.size() == std::min(k, ids.size() - fresh.size());
+      if (reuse) {
+        for (const auto& [dist, j] : own) reuse = reuse && live(j);
+      }
+      if (reuse) {
+        fresh_index.knn_search(query, k, found);
+        with_distances(i, found, merged);
+        std::vector<std::pair<double, std::uint32_t>> best;
+        std::merge(own.begin(), own.end(), merged.begin(), merged.end(), std::back_inserter(best));
+        if (best.size() > k) best.resize(k);
+        own.swap(best);
+      } else {
+        index_.knn_search(query, k, found);
+        with_distances(i, found, own);
+      }
+      found.clear();
+      for (const auto& [dist, j] : own) found.push_back(j);
+    } else {
+      if (extended && extension_->finds_ball()) {
+        found.clear();
+      } else {
+        index_.radius_search(query, radius, found);
+      }
+      if (extended) extension_->select_neighbours(*this, i, found);
+    }
+    ++counters_.neighbour_queries;
+    auto& mine = own_sorted[i];
+    for (const std::uint32_t j : found)
+      if (j != i) mine.push_back(j);
+    std::sort(mine.begin(), mine.end());
+    mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+    // Symmetric closure: the reverse searches need predecessors and successors to agree. States
+    // are visited in increasing id, so every reverse list is built sorted.
+    for (const std::uint32_t j : mine) reverse[j].push_back(i);
+  }
+  knn_k_ = !connect_all && rgg_.use_k_nearest ? k : 0;
+  knn_first_new_ = size();
+  for (const std::uint32_t i : ids) {
+    auto& list = neighbours_[i];
+    std::set_union(own_sorted[i].begin(), own_sorted[i].end(), reverse[i].begin(), reverse[i].end(),
+                   std::back_inserter(list));
+  }
+}
+
+void BidirectionalGraph::add_batch() {
+  ++counters_.batches;
+  sample_batch();
+  prune();
+  rebuild_neighbours(/*complete=*/false);
+}
+
+ForwardEdge BidirectionalGraph::evaluate(std::uint32_t u, std::uint32_t v, double threshold) {
+  ForwardEdge result;
+  if (invalid(u, v)) {
+    result.outcome = ForwardOutcome::kInvalid;
+    return result;
+  }
+  if (const double* known = valid_cost_.find(edge_key(u, v))) {
+    // OMPL whitelists collision-checked edges; their cost is the one computed then.
+    result.cost = *known;
+    result.outcome = *known < threshold ? ForwardOutcome::kValid : ForwardOutcome::kRejected;
+    return result;
+  }
+  const EdgeEvaluation eval = evaluator_.evaluate(state(u), state(v), threshold, s_.cascade, hit_.data(), counters_);
+  if (eval.outcome == EdgeOutcome::kInCollision) {
+    mark_invalid(u, v);
+    result.outcome = ForwardOutcome::kInvalid;
+  } else if (eval.outcome == EdgeOutcome::kAccepted) {
+    valid_cost_.try_emplace(edge_key(u, v), eval.cost);
+    result.outcome = ForwardOutcome::kValid;
+    result.cost = eval.cost;
+  }
+  return result;
+}
+
+void BidirectionalGraph::connect(std::uint32_t u, std::uint32_t v, double cost) {
+  if (tree_.connect(u, v, cost)) ++counters_.rewirings;
+  const double g_goal = tree_.cost_to_come(kGoal);
+  if (in_tree(kGoal) && g_goal < c_best_) {
+    c_best_ = g_goal;
+    solutions_.offer(tree_.path_to(kGoal), clock_.elapsed(), counters_);
+  }
+}
+
+bool BidirectionalGraph::time_up() {
+  if (!stopped_ && clock_.elapsed() >= s_.time_limit_s) stopped_ = true;
+  return stopped_;
+}
+
+PlanResult BidirectionalGraph::finish() {
+  for (std::uint32_t i = 0; i < size(); ++i) counters_.vertices += in_tree(i);
+  PlanResult result = solutions_.finish(counters_, clock_.elapsed());
+  result.final_internal_cost = c_best_;
+  return result;
+}
+
+PlanResult AsymmetricSearch::run() {
+  begin_batch();
+  const auto max_batches = static_cast<std::uint64_t>(graph_.settings().max_batches);
+  for (std::uint64_t iteration = 0;; ++iteration) {
+    if ((iteration & 63u) == 0 && graph_.time_up()) break;
+    if (continue_reverse()) {
+      reverse_iteration();
+    } else if (continue_forward()) {
+      forward_iteration();
+    } else {
+      if (graph_.counters().batches >= max_batches || graph_.time_up()) break;
+      graph_.add_batch();
+      begin_batch();
+    }
+  }
+  return graph_.finish();
+}
+
+}  // namespace ritstar

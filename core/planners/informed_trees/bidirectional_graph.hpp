@@ -1,0 +1,451 @@
+#pragma once
+// What AIT* and EIT* (Strub & Gammell, IJRR 2022) share: the batch's edge-implicit random
+// geometric graph (RGG) over the informed samples, the forward tree grown on it, the lists of
+// edges known to be valid or invalid, and the keyed edge queues both searches are ordered by.
+// The reverse searches themselves differ (LPA* with repair in AIT*, a restarted edge-queue search
+// with sparse collision checking and effort estimates in EIT*) and live in ait_star.cpp and
+// eit_star.cpp; APT* (Zhang et al., RA-L 2025) is EIT* on this graph with an RggExtension
+// (apt_star.cpp). AsymmetricSearch holds the loop all three share.
+//
+// Geometry: all are baselines, so the heuristic c_hat(a, b) = sqrt(lambda_min) ||a - b||, the
+// informed set and the neighbour search are Euclidean scaled by sqrt(lambda_min) (Sec. V-A; the
+// scaling keeps them admissible when G has eigenvalues below 1). Every true edge evaluation goes
+// through the shared EdgeEvaluator (cascade, exact GL-n, collision).
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <algorithm>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "core/evaluation/edge_evaluator.hpp"
+#include "core/model/flat_hash.hpp"
+#include "core/evaluation/metric_cache.hpp"
+#include "core/search/neighbours.hpp"
+#include "core/planners/planner.hpp"
+#include "core/planners/planner_settings.hpp"
+#include "core/search/planning_support.hpp"
+#include "core/model/rng.hpp"
+#include "core/search/sampler.hpp"
+#include "core/search/tree.hpp"
+
+namespace ritstar {
+
+// How the RGG connects and prunes its states (OMPL aitstar::ImplicitGraph and
+// eitstar::RandomGeometricGraph).
+enum class RggFlavour { kAit, kEit };
+struct RggSettings {
+  bool use_k_nearest = true;  // k = ceil(f (e + e/d) log n); false: the r-disc model
+  double rewire_factor = 1.0;
+  bool prune = true;
+  // OMPL's AIT* r-disc radius takes the leading 2 inside the d-th root,
+  // f (2 (1 + 1/d) mu / zeta_d log n / n)^{1/d}; EIT*'s is the PRM* form of eq. (8).
+  bool rrt_star_radius = false;
+  // AIT* prunes a state whose admissible solution estimate reaches c_best (ImplicitGraph
+  // canPossiblyImproveSolution), EIT* only one strictly above it (RandomGeometricGraph canBePruned).
+  bool prune_at_equality = false;
+
+  // The graph of AIT* or EIT* with a planner's settings (AitSettings, EitSettings).
+  template <class Settings>
+  static RggSettings from(const Settings& s, RggFlavour flavour) {
+    const bool ait = flavour == RggFlavour::kAit;
+    return {s.use_k_nearest, s.rewire_factor, s.use_graph_pruning, ait, ait};
+  }
+};
+
+class BidirectionalGraph;
+
+// What a planner built on EIT*'s graph may change (APT*, Zhang et al. RA-L 2025, extends
+// FDIT*/EIT*: core/planners/informed_trees/apt_star.cpp). Without an extension the graph is AIT*'s/EIT*'s unchanged.
+// One object serves one run.
+class RggExtension {
+ public:
+  virtual ~RggExtension() = default;
+  // Valid samples to draw for the coming batch; c_best is the internal best cost (infinite
+  // before a solution), measured by `sampler`'s informed set.
+  virtual int batch_size(const InformedSampler& sampler, double c_best) = 0;
+  // A drawn state that failed the validity check, in the neighbour-search coordinates.
+  virtual void on_invalid_sample(const double* z) = 0;
+  // The batch's states are indexed (graph.index()) and its r-disc radius is graph.radius();
+  // every state's neighbours are selected next.
+  virtual void on_batch(const BidirectionalGraph& graph) = 0;
+  // `found` holds state i's r-disc neighbours from graph.index() (by distance, then id, i
+  // itself included); the extension may replace them with other live states. The graph then
+  // takes the symmetric closure. With finds_ball(), found arrives empty instead, and the
+  // extension puts those r-disc neighbours (or its own) there itself.
+  virtual void select_neighbours(const BidirectionalGraph& graph, std::uint32_t i, std::vector<std::uint32_t>& found) = 0;
+  // True for an extension whose own, larger query yields the r-disc neighbours anyway: the graph
+  // then skips its query of them.
+  virtual bool finds_ball() const noexcept { return false; }
+};
+using RggExtensionFactory = std::function<std::unique_ptr<RggExtension>(const Problem&, const PlannerSettings&)>;
+
+enum class ForwardOutcome { kValid, kInvalid, kRejected };
+struct ForwardEdge {
+  ForwardOutcome outcome = ForwardOutcome::kRejected;
+  double cost = 0.0;  // the exact edge cost when valid
+};
+
+class BidirectionalGraph {
+ public:
+  static constexpr std::uint32_t kStart = 0;
+  static constexpr std::uint32_t kGoal = 1;
+
+  // `extension` (optional, not owned) must outlive the graph.
+  BidirectionalGraph(const Problem& problem, const PlannerSettings& settings, const RggSettings& rgg,
+                     std::uint64_t seed, const ImprovementCallback& on_improvement,
+                     RggExtension* extension = nullptr);
+
+  // --- The graph.
+  std::uint32_t size() const noexcept { return tree_.size(); }
+  bool live(std::uint32_t i) const noexcept { return tree_.status(i) != StateStatus::kDead; }
+  const double* state(std::uint32_t i) const noexcept { return tree_.state(i); }
+  // The neighbour-search coordinates H x of state i (c_hat is their Euclidean distance).
+  const double* coordinates(std::uint32_t i) const noexcept { return z_.data() + static_cast<std::size_t>(i) * d_; }
+  // The current batch's index of the live states and its r-disc radius (infinite for the
+  // k-nearest model and the complete first graph).
+  const NeighbourIndex& index() const noexcept { return index_; }
+  double radius() const noexcept { return radius_; }
+  // The admissible edge-cost heuristic sqrt(lambda_min) ||a - b|| (Remark 1, Euclidean form).
+  double c_hat(std::uint32_t a, std::uint32_t b) const noexcept;
+  double h_start(std::uint32_t i) const noexcept { return to_start_[i]; }  // c_hat(start, i)
+  double h_goal(std::uint32_t i) const noexcept { return to_goal_[i]; }    // c_hat(i, goal)
+  // The RGG neighbours of a live state (sorted, without itself), symmetric: b is a neighbour of a
+  // exactly when a is one of b. Invalid edges are not filtered here.
+  const std::vector<std::uint32_t>& neighbours(std::uint32_t i) const noexcept { return neighbours_[i]; }
+  bool invalid(std::uint32_t a, std::uint32_t b) const { return invalid_.contains(edge_key(a, b)); }
+  bool valid(std::uint32_t a, std::uint32_t b) const { return valid_cost_.contains(edge_key(a, b)); }
+  void mark_invalid(std::uint32_t a, std::uint32_t b) { invalid_.try_emplace(edge_key(a, b), 1); }
+  // States a discrete check at full resolution tests on the edge: max(n_c, ceil(|b - a| / l_max))
+  // (Table III) -- EIT*'s unit of effort (OMPL's validSegmentCount).
+  std::uint64_t full_checks(std::uint32_t a, std::uint32_t b) const noexcept;
+  // full_checks(start, i), kept per state: EIT*'s every reverse key asks for it.
+  std::uint64_t start_checks(std::uint32_t i) const noexcept { return start_checks_[i]; }
+  // Calls f(j) for every state j the searches may step to from i: the RGG neighbours plus the
+  // forward tree's parent and children of i (OMPL adds the tree relatives since an edge of an
+  // earlier, denser batch need not be in the current RGG), skipping i, the start (no edge
+  // improves it), dead states and edges known to be invalid. A relative may be reported twice.
+  template <class F>
+  void for_each_successor(std::uint32_t i, F&& f) const {
+    for_each_successor_if(i, [](std::uint32_t) { return true; }, f);
+  }
+  // The same for the successors j that also pass `wanted(j)`, which is asked before the
+  // invalid-edge lookup: the searches discard most successors by their costs alone, and the
+  // lookup is a cache miss in a large table. wanted(j) must not change the graph or the search;
+  // it may leave a value for f (f(j), if called, follows wanted(j) with no other call between).
+  // Each successor is tested once, except a tree relative that is also a neighbour.
+  template <class Wanted, class F>
+  void for_each_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const;
+
+  static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) noexcept {
+    const std::uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
+    return (static_cast<std::uint64_t>(lo) << 32) | hi;
+  }
+
+  // --- Batches. The graph starts as {start, goal}, fully connected (OMPL's first search runs
+  // before any sample is drawn, with k = infinity). add_batch draws B valid samples from the
+  // informed set, prunes (when enabled) and rebuilds the RGG; it counts one batch.
+  void add_batch();
+
+  // --- The forward tree (rooted at the start).
+  const StateTree& tree() const noexcept { return tree_; }
+  double g(std::uint32_t i) const noexcept { return tree_.cost_to_come(i); }
+  std::int32_t parent(std::uint32_t i) const noexcept { return tree_.parent(i); }
+  bool in_tree(std::uint32_t i) const noexcept { return tree_.status(i) == StateStatus::kVertex; }
+  // The true edge evaluation: a known-valid edge reuses its exact cost, otherwise the shared
+  // cascade + GL-n + collision check (only useful if its cost is below `threshold`). Edges found
+  // in collision are marked invalid.
+  ForwardEdge evaluate(std::uint32_t u, std::uint32_t v, double threshold);
+  // Makes u the parent of v and records the solution if the goal improved.
+  void connect(std::uint32_t u, std::uint32_t v, double cost);
+  double c_best() const noexcept { return c_best_; }
+
+  const Problem& problem() const noexcept { return problem_; }
+  const PlannerSettings& settings() const noexcept { return s_; }
+  Counters& counters() noexcept { return counters_; }
+  const Counters& counters() const noexcept { return counters_; }
+  bool time_up();
+  PlanResult finish();
+
+ private:
+  std::uint32_t add_state(const double* x, StateStatus status);
+  void sample_batch();
+  void prune();
+  void rebuild_neighbours(bool complete);
+  double squared_distance(std::uint32_t a, std::uint32_t b) const noexcept;
+
+  const Problem& problem_;
+  const PlannerSettings& s_;
+  RggSettings rgg_;
+  RggExtension* extension_;
+  const int d_;
+  RandomStream rng_;
+  InformedSampler sampler_;
+  EdgeEvaluator evaluator_;
+  MetricCache cache_;
+  NeighbourIndex index_;
+  StateTree tree_;
+  SolutionTracker solutions_;
+  Counters counters_;
+  RunClock clock_;
+  bool stopped_ = false;
+  HeuristicGeometry geometry_;
+
+  std::vector<double> z_;  // H x per state: c_hat and the neighbour search use these coordinates
+  std::vector<double> to_start_, to_goal_;
+  std::vector<std::uint64_t> start_checks_;
+  std::vector<std::vector<std::uint32_t>> neighbours_;
+  // Each state's own k nearest (itself included) by (squared distance, id), the k they were
+  // computed for (0: none) and the first state added since, for the incremental update.
+  std::vector<std::vector<std::pair<double, std::uint32_t>>> knn_;
+  std::size_t knn_k_ = 0;
+  std::uint32_t knn_first_new_ = 0;
+  double radius_ = 0.0;  // the batch's r-disc radius (infinite for k-nearest or a complete graph)
+  FlatU64Map<std::uint8_t> invalid_;  // a set: the value is unused
+  FlatU64Map<double> valid_cost_;
+  std::vector<double> hit_;
+  double c_best_;
+};
+
+template <class Wanted, class F>
+void BidirectionalGraph::for_each_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const {
+  const auto visit = [&](std::uint32_t j) {
+    if (j == i || j == kStart || !live(j) || !wanted(j) || invalid(i, j)) return;
+    f(j);
+  };
+  for (const std::uint32_t j : neighbours_[i]) visit(j);
+  if (tree_.parent(i) != StateTree::kNoParent) visit(static_cast<std::uint32_t>(tree_.parent(i)));
+  for (const std::uint32_t j : tree_.children(i)) visit(j);
+}
+
+// A queue of directed edges (u, v) ordered by a lexicographic key, then by (u, v) so the order is
+// total and seeded runs are bit-identical; one entry per edge, so keys can be updated in place
+// (OMPL's insertOrUpdate / updateIfExists), and (with IndexTargets) an index of the queued edges
+// into each target; a queue nobody asks that of (EIT*'s reverse and lower-bound queues) skips
+// its upkeep, a push on every insertion and a scan on every erasure.
+// A binary heap with lazy deletion: an update pushes a new version and the map remembers the
+// current one, so an update costs one heap push and one map write instead of a re-sift of a
+// located entry; stale versions are dropped when they reach the top. The pop order is the
+// total order over the current entries, whatever the heap's layout.
+namespace edge_queue_detail {
+inline const double* key_begin(const double& k) noexcept { return &k; }
+template <std::size_t N>
+const double* key_begin(const std::array<double, N>& k) noexcept {
+  return k.data();
+}
+}  // namespace edge_queue_detail
+
+template <class Key, bool IndexTargets = true>
+class EdgeQueue {
+ public:
+  struct Entry {
+    Key key;
+    std::uint32_t u, v;
+    // Exactly `key != o.key ? key < o.key : (u, v) < (o.u, o.v)` (std::array's lexicographic
+    // operators), in one pass over the key instead of two: the heap compares on every sift.
+    // Elements neither less nor greater but unequal (NaN) make the keys unequal yet equivalent,
+    // so the entries compare false both ways, as with the operators.
+    bool operator<(const Entry& o) const noexcept {
+      constexpr std::size_t n = sizeof(Key) / sizeof(double);
+      const double* a = edge_queue_detail::key_begin(key);
+      const double* b = edge_queue_detail::key_begin(o.key);
+      bool equal = true;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (a[k] < b[k]) return true;
+        if (b[k] < a[k]) return false;
+        equal = equal && a[k] == b[k];
+      }
+      if (!equal) return false;
+      if (u != o.u) return u < o.u;
+      return v < o.v;
+    }
+  };
+  static_assert(std::is_same_v<Key, double> || std::is_same_v<Key, std::array<double, sizeof(Key) / sizeof(double)>>,
+                "EdgeQueue keys are a double or an array of doubles");
+
+  void clear() {
+    if constexpr (IndexTargets)
+      for (const Versioned& e : heap_) incoming_[e.entry.v].clear();
+    heap_.clear();
+    current_.clear();
+    top_current_ = false;
+  }
+  void reserve_states(std::size_t n) {
+    if constexpr (IndexTargets)
+      if (incoming_.size() < n) incoming_.resize(n);
+  }
+  bool empty() const noexcept { return current_.size() == 0; }
+  std::size_t size() const noexcept { return current_.size(); }
+  const Entry& top() const {
+    drop_stale();
+    return heap_.front().entry;
+  }
+  bool contains(std::uint32_t u, std::uint32_t v) const { return current_.contains(directed(u, v)); }
+  // The queued key of (u, v), or null.
+  const Key* find(std::uint32_t u, std::uint32_t v) const {
+    const Current* c = current_.find(directed(u, v));
+    return c ? &c->key : nullptr;
+  }
+
+  // Returns true when the edge was not queued before.
+  bool insert_or_update(std::uint32_t u, std::uint32_t v, const Key& key) {
+    const auto [c, inserted] = current_.try_emplace(directed(u, v), Current{key, 0});
+    if constexpr (IndexTargets)
+      if (inserted) incoming_[v].push_back(u);
+    c->key = key;
+    c->version = ++version_;
+    push(Versioned{Entry{key, u, v}, version_});
+    return inserted;
+  }
+  void erase(std::uint32_t u, std::uint32_t v) {
+    if (!current_.erase(directed(u, v))) return;  // its heap versions are stale now
+    top_current_ = false;
+    if constexpr (!IndexTargets) return;
+    auto& in = incoming_[v];
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      if (in[k] == u) {
+        in[k] = in.back();
+        in.pop_back();
+        break;
+      }
+    }
+  }
+  Entry pop() {
+    const Entry e = top();
+    erase(e.u, e.v);
+    return e;
+  }
+  // The sources of the queued edges into v. Not a copy (this ran once per reverse step): the list
+  // stays valid while callers re-key those edges, since insert_or_update of a queued edge and the
+  // heap never touch it; only inserting or erasing an edge into v changes it.
+  const std::vector<std::uint32_t>& sources_into(std::uint32_t v) const noexcept
+    requires IndexTargets
+  {
+    return incoming_[v];
+  }
+  std::size_t count_into(std::uint32_t v) const noexcept
+    requires IndexTargets
+  {
+    return incoming_[v].size();
+  }
+  // Every queued edge, in queue order.
+  std::vector<Entry> entries() const {
+    std::vector<Entry> all;
+    all.reserve(size());
+    for (const Versioned& e : heap_)
+      if (is_current(e)) all.push_back(e.entry);
+    std::sort(all.begin(), all.end());
+    return all;
+  }
+
+ private:
+  struct Current {
+    Key key;
+    std::uint64_t version;
+  };
+  struct Versioned {
+    Entry entry;
+    std::uint64_t version;
+    // std::push_heap builds a max-heap: the greater element is the later in queue order.
+    bool operator<(const Versioned& o) const noexcept { return o.entry < entry; }
+  };
+  static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
+    return (static_cast<std::uint64_t>(u) << 32) | v;
+  }
+  bool is_current(const Versioned& e) const noexcept {
+    const Current* c = current_.find(directed(e.entry.u, e.entry.v));
+    return c && c->version == e.version;
+  }
+  void push(const Versioned& e) {
+    heap_.push_back(e);
+    std::push_heap(heap_.begin(), heap_.end());
+    top_current_ = false;
+  }
+  void drop_stale() const {
+    // The searches ask for the top several times between two changes of the queue (the loop's
+    // continue tests, then the pop): once the front is known current it stays so until a push,
+    // erase or clear, so the map is not asked again.
+    if (top_current_) return;
+    while (!heap_.empty() && !is_current(heap_.front())) {
+      std::pop_heap(heap_.begin(), heap_.end());
+      heap_.pop_back();
+    }
+    top_current_ = !heap_.empty();
+  }
+  mutable std::vector<Versioned> heap_;  // top() drops stale versions: a cache, not state
+  mutable bool top_current_ = false;     // heap_.front() is known to be a current version
+  FlatU64Map<Current> current_;
+  std::uint64_t version_ = 0;
+  std::vector<std::vector<std::uint32_t>> incoming_;
+};
+
+// What one run of AIT*, EIT* or APT* is given (AsymmetricPlanner builds it for each solve).
+struct SearchRun {
+  const Problem& problem;
+  const PlannerSettings& settings;
+  std::uint64_t seed;
+  const ImprovementCallback& on_improvement;
+  RggExtension* extension;  // null: the graph unchanged
+};
+
+// The shape AIT* and EIT* share: a search owns the batch's graph and implements five steps that
+// run() drives (OMPL AITstar::iterate, EITstar::iterate): a reverse step while the reverse
+// search must continue, else a forward step while the forward search can still improve the
+// solution, else the next batch -- until T batches or the time limit. The first search runs on
+// {start, goal} before any sample, so a free straight line is found at once.
+class AsymmetricSearch {
+ public:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  static constexpr std::uint32_t kStart = BidirectionalGraph::kStart;
+  static constexpr std::uint32_t kGoal = BidirectionalGraph::kGoal;
+
+  virtual ~AsymmetricSearch() = default;
+  AsymmetricSearch(const AsymmetricSearch&) = delete;
+  AsymmetricSearch& operator=(const AsymmetricSearch&) = delete;
+  PlanResult run();
+
+ protected:
+  AsymmetricSearch(const SearchRun& run, const RggSettings& rgg)
+      : graph_(run.problem, run.settings, rgg, run.seed, run.on_improvement, run.extension) {}
+  // A new batch's graph (or the first, {start, goal}) is ready.
+  virtual void begin_batch() = 0;
+  virtual bool continue_reverse() const = 0;
+  virtual void reverse_iteration() = 0;
+  virtual bool continue_forward() const = 0;
+  virtual void forward_iteration() = 0;
+
+  BidirectionalGraph graph_;
+};
+
+// The Planner of AIT*, EIT* and APT*: one Search (an AsymmetricSearch constructed from a
+// SearchRun) per solve. The search classes stay private to their .cpp files, which expose
+// factories (core/planners/informed_trees/informed_trees.hpp).
+template <class Search>
+class AsymmetricPlanner final : public Planner {
+ public:
+  AsymmetricPlanner(PlannerSettings settings, std::string name, RggExtensionFactory extension = {})
+      : settings_(std::move(settings)), name_(std::move(name)), extension_(std::move(extension)) {}
+  std::string name() const override { return name_; }
+  PlanResult solve(const Problem& problem, std::uint64_t seed,
+                   const ImprovementCallback& on_improvement = {}) override {
+    const std::unique_ptr<RggExtension> extension = extension_ ? extension_(problem, settings_) : nullptr;
+    Search search(SearchRun{problem, settings_, seed, on_improvement, extension.get()});
+    return search.run();
+  }
+
+ private:
+  PlannerSettings settings_;
+  std::string name_;
+  RggExtensionFactory extension_;
+};
+
+// EIT* whose graph carries `extension` (core/planners/informed_trees/eit_star.cpp): the base APT* builds on. Throws
+// InputError for settings EIT* cannot use.
+std::unique_ptr<Planner> make_extended_eit_star(PlannerSettings settings, std::string name,
+                                                RggExtensionFactory extension);
+
+}  // namespace ritstar

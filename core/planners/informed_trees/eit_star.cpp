@@ -1,0 +1,378 @@
+#include "core/planners/informed_trees/informed_trees.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "core/planners/informed_trees/bidirectional_graph.hpp"
+#include "core/model/error.hpp"
+
+namespace ritstar {
+namespace {
+
+// Forward key: (effort, lower-bound cost) while the suboptimality factor is infinite (before the
+// first solution), (lower-bound cost, effort) once it is 1 (OMPL eitstar::ForwardQueue::
+// getFrontIter; efforts are integers held exactly in a double).
+using ForwardKey = std::array<double, 2>;
+// Reverse key, cost order (non-multiquery EIT*, OMPL ReverseQueue::getCostComparisonOperator):
+// [h(s) + c_hat(s, t) + c_hat(x_s, t), h(s) + c_hat(s, t), admissible solution effort].
+using ReverseKey = std::array<double, 3>;
+
+class EitSearch final : public AsymmetricSearch {
+ public:
+  explicit EitSearch(const SearchRun& run)
+      : AsymmetricSearch(run, RggSettings::from(run.settings.eit, RggFlavour::kEit)), e_(run.settings.eit) {}
+
+ private:
+  // A new batch resets the sparse-check level, restarts the reverse search and starts the
+  // forward queue from the start.
+  void begin_batch() override;
+
+  // The reverse search, restarted whenever the forward search finds one of its edges invalid.
+  bool continue_reverse() const override;
+  void reverse_iteration() override;
+  // The current reverse search's values; a state outside its tree reads infinite.
+  bool member(std::uint32_t x) const noexcept { return member_tag_[x] == tag_; }
+  bool closed(std::uint32_t x) const noexcept { return closed_tag_[x] == tag_; }
+  double h(std::uint32_t x) const noexcept { return member(x) ? h_[x] : kInf; }
+  double effort(std::uint32_t x) const noexcept { return member(x) ? effort_[x] : kInf; }
+  void close(std::uint32_t x);
+  // Collision checks still needed to validate the edge at full resolution (0 once known valid).
+  double checks_to_come(std::uint32_t a, std::uint32_t b) const;
+  // Whether the edge passes the current level's sparse check (performing it if needed); when it
+  // does, to_come is set to checks_to_come(s, t) from the lookups the check made anyway.
+  bool sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come);
+
+  ReverseKey reverse_key(std::uint32_t s, std::uint32_t t) const { return reverse_key(s, t, graph_.c_hat(s, t)); }
+  // The same with c = c_hat(s, t) already computed (by the caller's own test of the edge).
+  ReverseKey reverse_key(std::uint32_t s, std::uint32_t t, double c) const;
+  void restart_reverse();
+
+  // The forward search: ordered by effort until the first solution, then by cost.
+  bool continue_forward() const override;
+  void forward_iteration() override;
+  ForwardKey forward_key(std::uint32_t u, std::uint32_t v) const;
+  void fq_put(std::uint32_t u, std::uint32_t v);
+  EdgeQueue<ForwardKey>::Entry fq_pop();
+  void fq_clear();
+  void fq_rebuild();
+  // The queued edges' least lower-bound cost: the top's first key once the queue is ordered by
+  // cost, else the top of the lower-bound queue.
+  double fq_min_lower_bound() const noexcept {
+    if (!infinite_factor_) return fqueue_.empty() ? kInf : fqueue_.top().key[0];
+    return lower_bounds_.empty() ? kInf : lower_bounds_.top().key;
+  }
+
+  const EitSettings& e_;
+
+  // The reverse search: an edge-queue search from the goal whose edges cost c_hat and are only
+  // sparsely checked; restarted (new tag) with every batch and whenever the forward search finds
+  // one of its edges invalid.
+  std::uint32_t tag_ = 0;
+  std::vector<std::uint32_t> member_tag_, closed_tag_;
+  std::vector<std::int32_t> rparent_;
+  std::vector<double> h_, effort_;
+  EdgeQueue<ReverseKey, /*IndexTargets=*/false> rqueue_;
+  // Sparse collision detection: n interior states at i / (n + 1), n_{l+1} = 2 n_l + 1 after each
+  // restart caused by an invalid reverse-tree edge, reset with every batch (OMPL EITstar
+  // numSparseCollisionChecksCurrentLevel_).
+  std::uint64_t level_ = 1;
+  // edge -> n of its finest check, or kValidated once the forward search found it valid: a
+  // valid edge has no checks to come (min(kValidated, full) = full), and the edge's checks to
+  // come take this one lookup instead of the graph's valid-edge lookup first (the two edge
+  // tables were most of a reverse key's cost). Every edge of the graph that is valid was
+  // validated by forward_iteration, which records it here.
+  static constexpr std::uint64_t kValidated = std::numeric_limits<std::uint64_t>::max();
+  FlatU64Map<std::uint64_t> sparse_done_;
+  std::vector<double> point_;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> segments_;
+
+  // The forward search.
+  bool infinite_factor_ = true;  // the suboptimality factor: infinite until the first solution
+  EdgeQueue<ForwardKey> fqueue_;
+  // The queued edges' lower-bound costs, kept only while the forward queue is ordered by effort.
+  EdgeQueue<double, /*IndexTargets=*/false> lower_bounds_;
+  std::size_t open_targets_ = 0;        // queued edges whose target the reverse search has not closed
+  std::vector<std::uint32_t> stack_;
+};
+
+void EitSearch::close(std::uint32_t x) {
+  if (closed(x)) return;
+  closed_tag_[x] = tag_;
+  open_targets_ -= fqueue_.count_into(x);
+}
+
+double EitSearch::checks_to_come(std::uint32_t a, std::uint32_t b) const {
+  // OMPL estimateEffort: the full-resolution segment count minus the checks already performed.
+  const std::uint64_t* done = sparse_done_.find(BidirectionalGraph::edge_key(a, b));
+  if (done && *done == kValidated) return 0.0;  // graph_.valid(a, b)
+  const std::uint64_t full = graph_.full_checks(a, b);
+  const std::uint64_t performed = done ? std::min(*done, full) : 0;
+  return static_cast<double>(full - performed);
+}
+
+bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come) {
+  // OMPL couldBeValid / isValidAtResolution: the edge is tested at n evenly spaced interior
+  // states, midpoints first (bisection order), skipping states a coarser level already tested.
+  // A valid edge is never invalid, so the invalid test may come first.
+  if (graph_.invalid(s, t)) return false;
+  const std::uint64_t key = BidirectionalGraph::edge_key(s, t);
+  const std::uint64_t* done_it = sparse_done_.find(key);
+  if (done_it && *done_it == kValidated) {  // graph_.valid(s, t)
+    to_come = 0.0;
+    return true;
+  }
+  const std::uint64_t full = graph_.full_checks(s, t);
+  const std::uint64_t n = std::min(level_, full > 0 ? full - 1 : 0);
+  const std::uint64_t done = done_it ? *done_it : 0;
+  // checks_to_come's value with `done` checks recorded: full - min(done, full).
+  to_come = static_cast<double>(full - std::min(done, full));
+  if (n == 0 || done >= n) return true;
+  const Problem& problem = graph_.problem();
+  const int d = problem.dim();
+  const double* a = graph_.state(s);
+  const double* b = graph_.state(t);
+  point_.resize(static_cast<std::size_t>(d));
+  auto& segments = segments_;
+  segments.assign(1, {1, n});
+  Counters& counters = graph_.counters();
+  for (std::size_t next = 0; next < segments.size(); ++next) {
+    const auto [lo, hi] = segments[next];
+    const std::uint64_t mid = (lo + hi) / 2;
+    if (lo < mid) segments.emplace_back(lo, mid - 1);
+    if (hi > mid) segments.emplace_back(mid + 1, hi);
+    if (done > 0 && (mid * (done + 1)) % (n + 1) == 0) continue;  // tested at the coarser level
+    const double fraction = static_cast<double>(mid) / static_cast<double>(n + 1);
+    for (int i = 0; i < d; ++i) point_[static_cast<std::size_t>(i)] = a[i] + fraction * (b[i] - a[i]);
+    bool ok;
+    {
+      ScopedTimer timer(counters.time_collision_s);
+      ok = problem.validity->is_state_valid(point_.data());
+    }
+    ++counters.collision_checks;
+    if (!ok) {
+      graph_.mark_invalid(s, t);
+      return false;
+    }
+  }
+  sparse_done_[key] = n;
+  to_come = static_cast<double>(full - std::min(n, full));
+  return true;
+}
+
+ReverseKey EitSearch::reverse_key(std::uint32_t s, std::uint32_t t, double c) const {
+  const double to_target = h(s) + c;
+  // The admissible solution effort adds the fewest checks any path from the start to t needs
+  // (OMPL lowerBoundEffortToCome: the start-to-t segment count).
+  const double solution_effort =
+      effort(s) + checks_to_come(s, t) + static_cast<double>(graph_.start_checks(t));
+  return {to_target + graph_.h_start(t), to_target, solution_effort};
+}
+
+void EitSearch::restart_reverse() {
+  // OMPL restartReverseSearch: a new tag empties the reverse tree; the goal is its root again.
+  ++tag_;
+  rqueue_.clear();
+  member_tag_[kGoal] = tag_;
+  rparent_[kGoal] = -1;
+  h_[kGoal] = 0.0;
+  effort_[kGoal] = 0.0;
+  open_targets_ = fqueue_.size();  // nothing is closed under the new tag
+  graph_.for_each_successor(kGoal, [&](std::uint32_t t) { rqueue_.insert_or_update(kGoal, t, reverse_key(kGoal, t)); });
+}
+
+void EitSearch::reverse_iteration() {
+  const auto edge = rqueue_.pop();
+  const std::uint32_t s = edge.u, t = edge.v;
+  close(s);
+  const auto expand = [&](bool filter) {
+    // OMPL: the target's outgoing edges, except the one back to the source and, with a solution,
+    // those that cannot lead to a better one.
+    bool any = false;
+    // An edge that cannot lower y's cost-to-go now never will (h only decreases within a
+    // search), so it is not queued: OMPL would pop it, check it sparsely and then discard it by
+    // doesImproveReverseTree. Only collision checks of discarded edges are saved.
+    // The test's c_hat(t, y) is kept for the key: the graph asks wanted(y) right before f(y).
+    const double h_t = h(t);
+    double c_ty = 0.0;
+    const auto improves = [&](std::uint32_t y) {
+      if (y == s) return false;
+      c_ty = graph_.c_hat(t, y);
+      return h_t + c_ty < h(y);
+    };
+    graph_.for_each_successor_if(t, improves, [&](std::uint32_t y) {
+      const ReverseKey key = reverse_key(t, y, c_ty);
+      if (filter && std::isfinite(graph_.c_best()) && graph_.c_best() < key[0]) return;
+      rqueue_.insert_or_update(t, y, key);
+      any = true;
+    });
+    if (!any) close(t);  // nothing to expand: t counts as expanded
+  };
+  // An edge already in the reverse tree is a freebie.
+  if (member(t) && rparent_[t] == static_cast<std::int32_t>(s)) {
+    expand(false);
+    return;
+  }
+  double to_come;
+  if (!sparse_valid(s, t, to_come)) return;
+  const double c = graph_.c_hat(s, t);
+  if (!(h(s) + c < h(t))) return;  // doesImproveReverseTree
+  const double effort_through = effort(s) + to_come;
+  if (!member(t)) {
+    member_tag_[t] = tag_;
+    effort_[t] = kInf;
+  }
+  rparent_[t] = static_cast<std::int32_t>(s);
+  h_[t] = h(s) + c;
+  effort_[t] = std::min(effort_through, effort_[t]);
+  // The forward edges into t are keyed by its new estimates.
+  for (const std::uint32_t u : fqueue_.sources_into(t)) fq_put(u, t);
+  expand(true);
+}
+
+ForwardKey EitSearch::forward_key(std::uint32_t u, std::uint32_t v) const {
+  // OMPL ForwardQueue::lowerBoundCost and estimateEffort. The best cost estimate of OMPL equals
+  // the lower bound here (the path-length objective's best estimate is its heuristic), so the
+  // estimated-cost order coincides with the lower-bound order.
+  const double lb = graph_.g(u) + graph_.c_hat(u, v) + h(v);
+  const double eff = checks_to_come(u, v) + effort(v);
+  return infinite_factor_ ? ForwardKey{eff, lb} : ForwardKey{lb, eff};
+}
+
+void EitSearch::fq_put(std::uint32_t u, std::uint32_t v) {
+  const ForwardKey key = forward_key(u, v);
+  if (fqueue_.insert_or_update(u, v, key) && !closed(v)) ++open_targets_;
+  if (infinite_factor_) lower_bounds_.insert_or_update(u, v, key[1]);
+}
+
+EdgeQueue<ForwardKey>::Entry EitSearch::fq_pop() {
+  const auto entry = fqueue_.pop();
+  if (infinite_factor_) lower_bounds_.erase(entry.u, entry.v);
+  if (!closed(entry.v)) --open_targets_;
+  return entry;
+}
+
+void EitSearch::fq_clear() {
+  fqueue_.clear();
+  lower_bounds_.clear();
+  open_targets_ = 0;
+}
+
+void EitSearch::fq_rebuild() {
+  const auto entries = fqueue_.entries();
+  fq_clear();
+  for (const auto& e : entries) fq_put(e.u, e.v);
+}
+
+void EitSearch::forward_iteration() {
+  const auto edge = fq_pop();
+  const std::uint32_t u = edge.u, v = edge.v;
+  // An edge already in the forward tree: expand its target unless it is the goal.
+  if (graph_.parent(v) == static_cast<std::int32_t>(u)) {
+    if (v != kGoal) graph_.for_each_successor(v, [&](std::uint32_t y) { fq_put(v, y); });
+    return;
+  }
+  const double g_u = graph_.g(u);
+  if (!(g_u + graph_.c_hat(u, v) < graph_.g(v))) return;  // couldImproveForwardTree
+  // EIT* only adds a target whose path through the edge, with the reverse search's admissible
+  // cost-to-go, beats the solution (doesImproveForwardPath): never one the reverse search missed.
+  const double h_v = h(v);
+  if (!std::isfinite(h_v)) return;
+  // The shared cascade with exactly that requirement as its threshold (Sec. IV-C, V-A).
+  const double threshold = std::min(graph_.c_best() - g_u - h_v, graph_.g(v) - g_u);
+  const ForwardEdge result = graph_.evaluate(u, v, threshold);
+  if (result.outcome == ForwardOutcome::kValid) {
+    sparse_done_[BidirectionalGraph::edge_key(u, v)] = kValidated;  // graph_.valid(u, v) from now on
+    graph_.connect(u, v, result.cost);
+    if (infinite_factor_ && std::isfinite(graph_.c_best())) {
+      // The first solution sets the suboptimality factor to 1 (OMPL updateExactSolution:
+      // "empirically, this results in faster convergence"): the forward queue is reordered by cost.
+      infinite_factor_ = false;
+      fq_rebuild();
+    }
+    // The descendants' costs changed: their tree edges in the queue are re-keyed (OMPL
+    // updateCurrentCostOfChildren + updateIfExists).
+    stack_.assign(graph_.tree().children(v).begin(), graph_.tree().children(v).end());
+    while (!stack_.empty()) {
+      const std::uint32_t w = stack_.back();
+      stack_.pop_back();
+      const auto p = static_cast<std::uint32_t>(graph_.parent(w));
+      if (fqueue_.contains(p, w)) fq_put(p, w);
+      for (const std::uint32_t c : graph_.tree().children(w)) stack_.push_back(c);
+    }
+    if (v != kGoal) {
+      graph_.for_each_successor(v, [&](std::uint32_t y) {
+        if (y != u) fq_put(v, y);
+      });
+    }
+  } else if (result.outcome == ForwardOutcome::kInvalid) {
+    // An invalid edge of the reverse tree means its heuristic was wrong: the sparse checks get
+    // finer, n <- 2 n + 1, and the reverse search restarts (IJRR 2022 Sec. 5; OMPL
+    // iterateForwardSearch).
+    const bool in_reverse_tree = (member(u) && rparent_[u] == static_cast<std::int32_t>(v)) ||
+                                 (member(v) && rparent_[v] == static_cast<std::int32_t>(u));
+    if (in_reverse_tree) {
+      level_ = 2 * level_ + 1;
+      restart_reverse();
+      fq_rebuild();
+    }
+  }
+}
+
+bool EitSearch::continue_reverse() const {
+  // OMPL continueReverseSearch (non-multiquery): the reverse search is suspended when (1) the
+  // best forward edge has a closed target and the forward queue's lower bound beats the reverse
+  // queue's, (2) no forward edge has an open target, or (3) the suboptimality factor is infinite
+  // and the best forward edge's target is in the reverse tree.
+  if (rqueue_.empty()) return false;
+  if (fqueue_.empty()) return true;
+  const auto& best = fqueue_.top();
+  const bool suspend_1 = closed(best.v) && fq_min_lower_bound() < rqueue_.top().key[0];
+  const bool suspend_2 = open_targets_ == 0;
+  const bool suspend_3 = infinite_factor_ && member(best.v);
+  return !(suspend_1 || suspend_2 || suspend_3);
+}
+
+bool EitSearch::continue_forward() const {
+  return !fqueue_.empty() && fq_min_lower_bound() < graph_.c_best();
+}
+
+void EitSearch::begin_batch() {
+  // OMPL improveApproximation: reset the sparse-check level, restart the reverse search and
+  // start the forward queue from the start's edges; the forward tree is kept.
+  const std::size_t n = graph_.size();
+  member_tag_.resize(n, 0);
+  closed_tag_.resize(n, 0);
+  rparent_.resize(n, -1);
+  h_.resize(n, kInf);
+  effort_.resize(n, kInf);
+  rqueue_.reserve_states(n);
+  fqueue_.reserve_states(n);
+  lower_bounds_.reserve_states(n);
+  level_ = static_cast<std::uint64_t>(e_.initial_sparse_checks);
+  restart_reverse();
+  fq_clear();
+  graph_.for_each_successor(kStart, [&](std::uint32_t y) { fq_put(kStart, y); });
+}
+
+}  // namespace
+
+std::unique_ptr<Planner> make_extended_eit_star(PlannerSettings settings, std::string name,
+                                                RggExtensionFactory extension) {
+  validate_settings(settings);
+  if (!(settings.eit.rewire_factor > 0.0) || !std::isfinite(settings.eit.rewire_factor))
+    throw InputError("eit.rewire_factor", "must be positive");
+  if (settings.eit.initial_sparse_checks < 1) throw InputError("eit.initial_sparse_checks", "must be at least 1");
+  // Sec. V-A: the baselines do not use CARM.
+  if (settings.carm.enabled) throw InputError("carm.enabled", "EIT* does not use CARM (a baseline, Sec. V-A)");
+  return std::make_unique<AsymmetricPlanner<EitSearch>>(std::move(settings), std::move(name), std::move(extension));
+}
+
+std::unique_ptr<Planner> make_eit_star(PlannerSettings settings, std::string name) {
+  return make_extended_eit_star(std::move(settings), std::move(name), {});
+}
+
+}  // namespace ritstar

@@ -1,0 +1,83 @@
+#include "core/search/planning_support.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "core/model/error.hpp"
+
+namespace ritstar {
+
+HeuristicGeometry make_heuristic_geometry(const Problem& problem, bool riemannian) {
+  const int d = problem.dim();
+  HeuristicGeometry geometry;
+  geometry.lambda_min = problem.metric->eigen_bounds(problem.bounds.lower.data(), problem.bounds.upper.data()).lower;
+  if (riemannian && problem.metric->is_constant()) {
+    std::vector<double> g(static_cast<std::size_t>(d * d));
+    problem.metric->evaluate(problem.start.data(), g.data());
+    const MatrixX gm = Eigen::Map<const Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(g.data(), d, d);
+    geometry.matrix = Eigen::LLT<MatrixX>(gm).matrixL().transpose();
+  } else {
+    geometry.matrix = std::sqrt(geometry.lambda_min) * MatrixX::Identity(d, d);
+  }
+  return geometry;
+}
+
+MatrixX mean_metric_whitening(const Problem& problem, const CollisionAdaptiveMetric* carm, int n_seg) {
+  const int d = problem.dim();
+  MatrixX mean = MatrixX::Zero(d, d);
+  std::vector<double> g(static_cast<std::size_t>(d * d));
+  VectorX point(d);
+  for (int k = 0; k < n_seg; ++k) {
+    const double t = n_seg == 1 ? 0.5 : static_cast<double>(k) / (n_seg - 1);
+    point = problem.start + t * (problem.goal - problem.start);
+    problem.metric->evaluate(point.data(), g.data());
+    const double scale = carm != nullptr && carm->active() ? carm->scale(point.data()) : 1.0;
+    for (int i = 0; i < d; ++i)
+      for (int j = 0; j < d; ++j) mean(i, j) += scale * g[static_cast<std::size_t>(i * d + j)] / n_seg;
+  }
+  mean = 0.5 * (mean + mean.transpose());
+  Eigen::LLT<MatrixX> llt(mean);
+  if (llt.info() != Eigen::Success)
+    throw InputError("metric", "the mean metric on the start-goal segment is not positive definite");
+  return llt.matrixL().transpose();
+}
+
+SolutionTracker::SolutionTracker(const Problem& problem, const PathCostSettings& report,
+                                 const ImprovementCallback& callback)
+    : problem_(problem), report_(report), callback_(callback) {}
+
+bool SolutionTracker::offer(Path path, double elapsed_s, const Counters& counters) {
+  const MetricField& reported = problem_.report_metric != nullptr ? *problem_.report_metric : *problem_.metric;
+  const double base_cost = path_cost(reported, path, report_);
+  if (!(base_cost < result_.final_cost)) return false;
+  if (!result_.success) {
+    result_.success = true;
+    result_.time_to_first_s = elapsed_s;
+    result_.initial_cost = base_cost;
+  }
+  result_.final_cost = base_cost;
+  result_.path = std::move(path);
+  const ProgressPoint point{elapsed_s, base_cost, counters.batches, counters.collision_checks};
+  result_.progress.push_back(point);
+  if (callback_) callback_(point);
+  return true;
+}
+
+bool path_is_valid_exact(const Problem& problem, const Path& path) {
+  MotionCheckSettings exact;
+  exact.mode = CollisionMode::kContinuous;
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (!problem.validity->is_state_valid(path.at(i))) return false;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    if (!problem.validity->check_motion(path.at(i), path.at(i + 1), exact, nullptr).valid) return false;
+  return true;
+}
+
+PlanResult SolutionTracker::finish(const Counters& counters, double wall_s) {
+  result_.counters = counters;
+  result_.path_valid_exact = result_.success && path_is_valid_exact(problem_, result_.path);
+  result_.wall_s = wall_s;
+  return std::move(result_);
+}
+
+}  // namespace ritstar

@@ -1,0 +1,81 @@
+#pragma once
+// What every planner of the engine shares besides the sampler, the neighbour index and the edge
+// evaluator: the heuristic geometry of Remark 1, the mean-metric whitening of Sec. IV-A, the run
+// clock, and the anytime solution record whose costs are recomputed under the base metric.
+#include <chrono>
+
+#include "core/evaluation/carm.hpp"
+#include "core/evaluation/path_cost.hpp"
+#include "core/model/problem.hpp"
+#include "core/model/result.hpp"
+
+namespace ritstar {
+
+// Admissible heuristics c_hat(a, b) = ||H (a - b)|| (Remark 1). Riemannian with a constant base
+// metric: H = L^T with G = L L^T, so c_hat is the exact edge cost; otherwise (a spatially varying
+// metric, or a Euclidean planner) H = sqrt(lambda_min) I, with lambda_min the least eigenvalue of
+// G over the bounds, which keeps Euclidean heuristics admissible when G has eigenvalues below 1.
+// G_CARM = s G with s >= 1, so these stay admissible under CARM.
+struct HeuristicGeometry {
+  double lambda_min = 1.0;
+  MatrixX matrix;
+};
+HeuristicGeometry make_heuristic_geometry(const Problem& problem, bool riemannian);
+
+// W = L^T with L = chol(G_bar), G_bar the mean of the current metric (base times the CARM scale
+// when carm is active) at n_seg evenly spaced points of the start-goal segment, endpoints
+// included (Sec. IV-A); ||W D||^2 = D^T G_bar D.
+MatrixX mean_metric_whitening(const Problem& problem, const CollisionAdaptiveMetric* carm, int n_seg);
+
+class RunClock {
+ public:
+  RunClock() : start_(std::chrono::steady_clock::now()) {}
+  double elapsed() const noexcept {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Adds the seconds since `start` to `total` when it goes out of scope.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// The anytime solution: every path a planner finds is offered; its cost is recomputed under the
+// base metric G (never G_CARM) and it replaces the reported solution only if that cost is lower,
+// so reported costs never increase. Records the progress properties and calls the callback.
+class SolutionTracker {
+ public:
+  SolutionTracker(const Problem& problem, const PathCostSettings& report, const ImprovementCallback& callback);
+
+  // Returns true when the path became the reported solution.
+  bool offer(Path path, double elapsed_s, const Counters& counters);
+  double best_cost() const noexcept { return result_.final_cost; }
+
+  // Re-checks the reported path with the exact (continuous) check, stamps the wall time and hands
+  // the result over; counters are the run's.
+  PlanResult finish(const Counters& counters, double wall_s);
+
+  PlanResult& result() noexcept { return result_; }
+
+ private:
+  const Problem& problem_;
+  PathCostSettings report_;
+  const ImprovementCallback& callback_;
+  PlanResult result_;
+};
+
+// Every waypoint valid and every segment free under the exact (continuous) check.
+bool path_is_valid_exact(const Problem& problem, const Path& path);
+
+}  // namespace ritstar

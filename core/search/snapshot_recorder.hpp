@@ -1,0 +1,48 @@
+#pragma once
+// Opt-in snapshots of a batch-informed search (BIT*/RIT*, core/planners/batch_informed_trees.cpp) for the
+// plots of `ritstar report`: the tree, the informed set and the CARM scale s(x) (Sec. IV-E) as
+// they are at the end of chosen batches. Off unless PlannerSettings::snapshots points at a
+// recorder (`ritstar plan --snapshots N`); the search then makes one call at the end of each
+// batch and the recorder keeps batch 1 and every N-th. One recorder serves one run (not shared
+// between threads). Recording reads the search's state; it changes nothing, so a run with
+// snapshots gives the same result as one without.
+#include <cstdint>
+#include <vector>
+
+#include "core/evaluation/carm.hpp"
+#include "core/search/tree.hpp"
+#include "core/model/types.hpp"
+
+namespace ritstar {
+
+struct SearchSnapshot {
+  std::uint32_t batch = 0;
+  double c_best = 0.0;         // internal best cost (under the current metric), inf before a solution
+  MatrixX whitening;           // W of the informed set { ||W (x - x_s)|| + ||W (x - x_g)|| <= c_best }
+  int dim = 0;
+  std::vector<double> states;              // every state of the tree's store, row-major
+  std::vector<std::int32_t> parent;        // tree parent index, -1 for none
+  std::vector<StateStatus> status;
+  int carm_updates = 0;
+  // 2-D only: s(x) as L3 reads it (CollisionAdaptiveMetric::l3_scale) at field_res x field_res
+  // points spanning the bounds, the first coordinate fastest; empty in other dimensions.
+  int field_res = 0;
+  std::vector<double> scale;
+};
+
+class SnapshotRecorder {
+ public:
+  // every >= 1: keep batch 1 and every batch divisible by `every`.
+  explicit SnapshotRecorder(int every, int field_resolution = 64);
+
+  void record(std::uint32_t batch, double c_best, const StateTree& tree, const CollisionAdaptiveMetric& carm,
+              const MatrixX& whitening, const Bounds& bounds);
+  const std::vector<SearchSnapshot>& snapshots() const noexcept { return snapshots_; }
+
+ private:
+  int every_;
+  int field_resolution_;
+  std::vector<SearchSnapshot> snapshots_;
+};
+
+}  // namespace ritstar

@@ -1,0 +1,122 @@
+#include "experiments/app/campaign.hpp"
+
+#include "core/model/error.hpp"
+#include "experiments/scenes/yaml_document.hpp"
+
+namespace ritstar {
+namespace {
+
+std::vector<std::string> string_list(const YamlNode& node) {
+  std::vector<std::string> out;
+  if (node.is_scalar()) {
+    out.push_back(node.as_string());
+    return out;
+  }
+  if (!node.is_sequence()) throw InputError(node.where(), "expected a list");
+  for (std::size_t i = 0; i < node.size(); ++i) out.push_back(node.at(i).as_string());
+  return out;
+}
+
+void read_budget(const YamlNode& node, CampaignSpec& spec) {
+  for (const std::string& key : node.keys()) {
+    if (key == "trials") {
+      const long n = node[key].as_integer();
+      if (n < 1) throw InputError(node[key].where(), "must be at least 1");
+      spec.trials = static_cast<int>(n);
+    } else if (key == "seed") {
+      const long s = node[key].as_integer();
+      if (s < 0) throw InputError(node[key].where(), "must be non-negative");
+      spec.seed = static_cast<std::uint64_t>(s);
+    } else if (key == "max_batches") {
+      const long t = node[key].as_integer();
+      if (t < 1) throw InputError(node[key].where(), "must be at least 1");
+      spec.max_batches = static_cast<int>(t);
+    } else if (key == "time_limit") {
+      const double t = node[key].as_double();
+      if (!(t > 0.0)) throw InputError(node[key].where(), "must be positive");
+      spec.time_limit_s = t;
+    } else if (key == "set") {
+      for (const auto& s : string_list(node[key])) spec.set.push_back(s);
+    } else {
+      throw InputError(node.where() + "." + key, "unknown key (known: trials, seed, max_batches, time_limit, set)");
+    }
+  }
+}
+
+}  // namespace
+
+CampaignSpec load_campaign_config(const std::string& path, bool quick) {
+  const YamlNode root = YamlNode::load_file(path);
+  CampaignSpec spec;
+  spec.config_file = path;
+  spec.quick = quick;
+  for (const std::string& key : root.keys()) {
+    const YamlNode node = root[key];
+    if (key == "name") spec.name = node.as_string();
+    else if (key == "description") spec.description = node.as_string();
+    else if (key == "report") spec.report = node.as_string();
+    else if (key == "envs") spec.envs = string_list(node);
+    else if (key == "planners") {
+      for (const auto& p : string_list(node)) spec.variants.push_back({p, p, {}});
+    } else if (key == "variants") {
+      if (!node.is_sequence()) throw InputError(node.where(), "expected a list of {label, planner, set}");
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        const YamlNode v = node.at(i);
+        for (const std::string& k : v.keys())
+          if (k != "label" && k != "planner" && k != "set" && k != "cost_metric")
+            throw InputError(v.where() + "." + k, "unknown key (known: label, planner, set, cost_metric)");
+        Variant variant;
+        variant.planner = v["planner"].as_string();
+        variant.label = v.has("label") ? v["label"].as_string() : variant.planner;
+        if (v.has("set")) variant.set = string_list(v["set"]);
+        if (v.has("cost_metric")) {
+          const std::string m = v["cost_metric"].as_string();
+          if (m != "run" && m != "scene") throw InputError(v["cost_metric"].where(), "must be run or scene, got '" + m + "'");
+          variant.cost_under_scene_metric = m == "scene";
+        }
+        spec.variants.push_back(std::move(variant));
+      }
+    } else if (key == "protocol") {
+      read_budget(node, spec);
+    } else if (key == "quick") {
+      if (quick) read_budget(node, spec);
+    } else if (key == "paper") {
+      // paper: {ENV: {PLANNER: {COLUMN: value}}}
+      for (const std::string& env : node.keys())
+        for (const std::string& planner : node[env].keys())
+          for (const std::string& column : node[env][planner].keys())
+            spec.paper.push_back({env, planner, column, node[env][planner][column].as_double()});
+    } else {
+      throw InputError(node.where(),
+                       "unknown key (known: name, description, report, envs, planners, variants, protocol, quick, paper)");
+    }
+  }
+  if (spec.envs.empty()) throw InputError(path + ": envs", "name at least one environment");
+  if (spec.variants.empty()) throw InputError(path + ": planners", "name at least one planner or variant");
+  for (std::size_t i = 0; i < spec.variants.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.variants[i].label == spec.variants[j].label)
+        throw InputError(path + ": variants", "label '" + spec.variants[i].label + "' is used twice");
+  return spec;
+}
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard shard;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    shard.index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("trailing");
+    const std::string count = text.substr(slash + 1);
+    shard.count = std::stoi(count, &used);
+    if (used != count.size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw InputError("--shard " + text, "expected i/N, e.g. 2/8");
+  }
+  if (shard.count < 1 || shard.index < 1 || shard.index > shard.count)
+    throw InputError("--shard " + text, "needs 1 <= i <= N");
+  return shard;
+}
+
+}  // namespace ritstar

@@ -1,0 +1,499 @@
+#include "experiments/app/report.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <vector>
+
+#include "core/model/error.hpp"
+#include "experiments/app/results_io.hpp"
+#include "experiments/scenes/robot_environment.hpp"
+#include "experiments/app/runner.hpp"
+#include "experiments/scenes/yaml_document.hpp"
+
+#ifndef RITSTAR_SOURCE_DIR
+#define RITSTAR_SOURCE_DIR "."
+#endif
+
+namespace ritstar {
+namespace fs = std::filesystem;
+namespace {
+
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  int column(const std::string& name) const {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+Table read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), "cannot open file (is this a `ritstar bench` results directory?)");
+  Table t;
+  std::string line;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::stringstream s(l);
+    std::string x;
+    while (std::getline(s, x, ',')) f.push_back(x);
+    return f;
+  };
+  if (std::getline(in, line)) t.columns = split(line);
+  while (std::getline(in, line))
+    if (!line.empty()) t.rows.push_back(split(line));
+  return t;
+}
+
+double number(const std::string& text) {
+  if (text == "inf") return INFINITY;
+  if (text == "nan" || text.empty()) return NAN;
+  return std::strtod(text.c_str(), nullptr);
+}
+
+// One group of trials: an (environment, planner label) pair, in first-seen order.
+struct Group {
+  std::string env, planner;
+  std::vector<const std::vector<std::string>*> rows;
+};
+
+std::vector<Group> group_rows(const Table& t) {
+  std::vector<Group> groups;
+  std::map<std::pair<std::string, std::string>, std::size_t> index;
+  for (const auto& row : t.rows) {
+    const auto key = std::make_pair(row[0], row[1]);
+    auto it = index.find(key);
+    if (it == index.end()) {
+      it = index.emplace(key, groups.size()).first;
+      groups.push_back({row[0], row[1], {}});
+    }
+    groups[it->second].rows.push_back(&row);
+  }
+  return groups;
+}
+
+std::vector<double> values(const Group& g, const Table& t, const std::string& column, bool successful_only = true) {
+  const int c = t.column(column);
+  const int success = t.column("success");
+  std::vector<double> out;
+  for (const auto* row : g.rows) {
+    if (successful_only && (*row)[static_cast<std::size_t>(success)] != "1") continue;
+    out.push_back(number((*row)[static_cast<std::size_t>(c)]));
+  }
+  return out;
+}
+
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return NAN;
+  double s = 0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+double stddev(const std::vector<double>& v) {
+  if (v.size() < 2) return NAN;
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+std::string fixed(double v, int digits) {
+  if (std::isnan(v)) return "-";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+  return buffer;
+}
+
+struct Cell {
+  double value = NAN;       // what "best" compares
+  std::string text;         // ours
+  std::string paper;        // the paper's value, or empty
+};
+
+// A table with one row per planner label and one column per (environment, metric). The best value
+// per column (lowest, or highest where higher_is_better) is bold.
+struct Layout {
+  std::string title;
+  std::string row_heading = "planner";
+  std::vector<std::string> column_names;
+  std::vector<bool> higher_is_better;
+  std::vector<std::string> row_names;
+  std::vector<std::vector<Cell>> cells;  // [row][column]
+};
+
+std::string render_markdown(const Layout& l) {
+  std::ostringstream out;
+  out << "### " << l.title << "\n\n| " << l.row_heading << " |";
+  for (const auto& c : l.column_names) out << " " << c << " |";
+  out << "\n|---|";
+  for (std::size_t i = 0; i < l.column_names.size(); ++i) out << "---:|";
+  out << "\n";
+  for (std::size_t r = 0; r < l.row_names.size(); ++r) {
+    out << "| " << l.row_names[r] << " |";
+    for (std::size_t c = 0; c < l.column_names.size(); ++c) {
+      const Cell& cell = l.cells[r][c];
+      bool best = !std::isnan(cell.value);
+      for (std::size_t o = 0; o < l.row_names.size() && best; ++o) {
+        const double other = l.cells[o][c].value;
+        if (!std::isnan(other) && (l.higher_is_better[c] ? other > cell.value : other < cell.value)) best = false;
+      }
+      out << " " << (best ? "**" + cell.text + "**" : cell.text);
+      if (!cell.paper.empty()) out << " (paper " << cell.paper << ")";
+      out << " |";
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string latex_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '^') {
+      out += "\\textasciicircum{}";
+      continue;
+    }
+    if (c == '_' || c == '%' || c == '&' || c == '#') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string render_latex(const Layout& l) {
+  std::ostringstream out;
+  out << "% " << l.title << "\n\\begin{tabular}{@{}l";
+  for (std::size_t i = 0; i < l.column_names.size(); ++i) out << "r";
+  std::string heading = l.row_heading;
+  if (!heading.empty()) heading[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(heading[0])));
+  out << "@{}}\n\\toprule\n" << latex_escape(heading);
+  for (const auto& c : l.column_names) out << " & " << latex_escape(c);
+  out << " \\\\\n\\midrule\n";
+  for (std::size_t r = 0; r < l.row_names.size(); ++r) {
+    out << latex_escape(l.row_names[r]);
+    for (std::size_t c = 0; c < l.column_names.size(); ++c) {
+      const Cell& cell = l.cells[r][c];
+      bool best = !std::isnan(cell.value);
+      for (std::size_t o = 0; o < l.row_names.size() && best; ++o) {
+        const double other = l.cells[o][c].value;
+        if (!std::isnan(other) && (l.higher_is_better[c] ? other > cell.value : other < cell.value)) best = false;
+      }
+      out << " & " << (best ? "\\textbf{" + latex_escape(cell.text) + "}" : latex_escape(cell.text));
+      if (!cell.paper.empty()) out << " (" << cell.paper << ")";
+    }
+    out << " \\\\\n";
+  }
+  out << "\\bottomrule\n\\end{tabular}\n";
+  return out.str();
+}
+
+using PaperValues = std::map<std::string, double>;  // "env/planner/column" -> value
+
+PaperValues read_paper(const fs::path& campaign) {
+  PaperValues paper;
+  if (!fs::exists(campaign)) return paper;
+  const YamlNode root = YamlNode::load_file(campaign.string());
+  if (!root.has("paper") || !root["paper"].is_sequence()) return paper;
+  const YamlNode list = root["paper"];
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YamlNode p = list.at(i);
+    paper[p["env"].as_string() + "/" + p["planner"].as_string() + "/" + p["column"].as_string()] = p["value"].as_double();
+  }
+  return paper;
+}
+
+std::vector<std::string> unique_in_order(const std::vector<Group>& groups, bool env) {
+  std::vector<std::string> out;
+  for (const auto& g : groups) {
+    const std::string& name = env ? g.env : g.planner;
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  }
+  return out;
+}
+
+const Group* find_group(const std::vector<Group>& groups, const std::string& env, const std::string& planner) {
+  for (const auto& g : groups)
+    if (g.env == env && g.planner == planner) return &g;
+  return nullptr;
+}
+
+struct Metric {
+  std::string name;    // column heading suffix
+  std::string key;     // paper column key
+  bool higher_is_better;
+  std::function<Cell(const Group&)> compute;
+};
+
+Layout build_layout(const std::string& title, const std::vector<Group>& groups, const std::vector<Metric>& metrics,
+                    const PaperValues& paper) {
+  Layout l;
+  l.title = title;
+  const auto envs = unique_in_order(groups, true);
+  l.row_names = unique_in_order(groups, false);
+  for (const auto& env : envs)
+    for (const auto& m : metrics) {
+      l.column_names.push_back(env + " " + m.name);
+      l.higher_is_better.push_back(m.higher_is_better);
+    }
+  for (const auto& planner : l.row_names) {
+    std::vector<Cell> row;
+    for (const auto& env : envs) {
+      const Group* g = find_group(groups, env, planner);
+      for (const auto& m : metrics) {
+        Cell cell = g ? m.compute(*g) : Cell{NAN, "-", ""};
+        const auto it = paper.find(env + "/" + planner + "/" + m.key);
+        if (it != paper.end()) cell.paper = fixed(it->second, 4);
+        row.push_back(cell);
+      }
+    }
+    l.cells.push_back(std::move(row));
+  }
+  return l;
+}
+
+std::string general(double v) {
+  if (std::isnan(v)) return "-";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+// Sec. IV-A's volume mismatch: one row per (beta, cost factor) of volume_mismatch.csv, every
+// estimate with its Monte Carlo standard error, the paper's median mismatch beside ours. Nothing
+// is bold: no column has a "best" value.
+Layout volume_mismatch_layout(const Table& t, const PaperValues& paper, const std::string& env) {
+  Layout l;
+  l.title = "Whitening volume mismatch (Sec. IV-A): Monte Carlo volumes (± standard error)";
+  l.row_heading = "metric";
+  l.column_names = {"c",        "vol(L^-T E)",        "closed form",         "vol(I_R)",     "vol(both)",
+                    "mismatch %", "I_R missed by L^-T E %", "L^-T E outside I_R %", "sampler draws outside I_R %",
+                    "vol(I_R): 2K - K segments"};
+  l.higher_is_better.assign(l.column_names.size(), false);
+  const auto col = [&t](const std::string& name) {
+    const int c = t.column(name);
+    if (c < 0) throw InputError("volume_mismatch.csv", "has no column " + name);
+    return static_cast<std::size_t>(c);
+  };
+  for (const auto& row : t.rows) {
+    const auto v = [&](const std::string& name) { return number(row.at(col(name))); };
+    const auto pm = [&](const std::string& value, const std::string& se, double scale) {
+      return Cell{NAN, general(scale * v(value)) + " ± " + general(scale * v(se)), ""};
+    };
+    l.row_names.push_back("beta = " + row.at(col("beta")) + ", c = " + row.at(col("cost_factor")) + " d_R");
+    std::vector<Cell> cells = {Cell{NAN, general(v("c")), ""},
+                               pm("vol_whitened", "se_vol_whitened", 1.0),
+                               Cell{NAN, general(v("vol_whitened_formula")), ""},
+                               pm("vol_true", "se_vol_true", 1.0),
+                               pm("vol_intersection", "se_vol_intersection", 1.0),
+                               pm("mismatch", "se_mismatch", 100.0),
+                               pm("missed_fraction", "se_missed_fraction", 100.0),
+                               pm("outside_fraction", "se_outside_fraction", 100.0),
+                               pm("sampler_outside_fraction", "se_sampler_outside_fraction", 100.0),
+                               pm("refinement_change", "se_refinement_change", 1.0)};
+    const auto it = paper.find(env + "/beta=" + row.at(col("beta")) + "/mismatch_median_pct");
+    if (it != paper.end()) cells[5].paper = fixed(it->second, 1);
+    l.cells.push_back(std::move(cells));
+  }
+  return l;
+}
+
+// The plots plot_results.py may draw, in the order the report shows them.
+constexpr const char* kPlots[] = {"convergence", "tree", "carm_field", "frames", "scaling"};
+
+// A `ritstar plan` directory of a robot scene (metadata.yaml names its source and path.csv
+// exists): the path as frames of the collision-sphere model, and the scene's boxes, for the
+// frames plot.
+void write_robot_frames(const fs::path& dir) {
+  if (!fs::exists(dir / "path.csv") || !fs::exists(dir / "metadata.yaml")) return;
+  const YamlNode meta = YamlNode::load_file((dir / "metadata.yaml").string());
+  if (!meta.has("source")) return;
+  const auto env = load_environment(meta["source"].as_string(), {});
+  if (!env->robot) return;
+  constexpr int kFrames = 5;
+  write_file_atomically((dir / "report" / "frames_spheres.csv").string(),
+                        sphere_frames_csv(*env, (dir / "path.csv").string(), kFrames));
+  std::string boxes = "lx,ly,lz,ux,uy,uz\n";
+  for (const auto& box : env->boxes) {
+    if (box.lower.size() != 3) continue;
+    for (int i = 0; i < 6; ++i) boxes += (i ? "," : "") + format_number(i < 3 ? box.lower[i] : box.upper[i - 3]);
+    boxes += "\n";
+  }
+  write_file_atomically((dir / "report" / "robot_boxes.csv").string(), boxes);
+}
+
+}  // namespace
+
+std::string write_report(const ReportOptions& options, std::ostream& log) {
+  const fs::path dir(options.dir);
+  if (fs::exists(dir / "volume_mismatch.csv") && fs::exists(dir / "campaign.yaml")) {
+    const YamlNode campaign = YamlNode::load_file((dir / "campaign.yaml").string());
+    const Table t = read_csv(dir / "volume_mismatch.csv");
+    if (t.rows.empty()) throw InputError(options.dir + "/volume_mismatch.csv", "has no rows");
+    const Layout l = volume_mismatch_layout(t, read_paper(dir / "campaign.yaml"), campaign["environment"].as_string());
+    const std::string note =
+        "Volumes are Lebesgue measures in configuration space, within the bounds. \"mismatch\" is the paper's "
+        "|vol(L^-T E) - vol(I_R)| / vol(I_R); in brackets the paper's median (for beta = 0 an upper bound, "
+        "\"< 0.5 %\"). The last column is the change of vol(I_R) when the geodesics use twice as many segments "
+        "(same draws): the discretisation error of d_R.\n\n";
+    const std::string markdown = "# Report: " + options.dir + "\n\n" + render_markdown(l) + "\n" + note;
+    fs::create_directories(dir / "report");
+    write_file_atomically((dir / "report" / "report.md").string(), markdown);
+    write_file_atomically((dir / "report" / "tables.tex").string(), render_latex(l));
+    log << markdown << "report written to " << (dir / "report").string() << "\n";
+    return markdown;
+  }
+  if (!fs::exists(dir / "trials.csv")) throw InputError(options.dir, "holds no trials.csv (run `ritstar bench --out DIR` first)");
+  const Table trials = read_csv(dir / "trials.csv");
+  if (trials.rows.empty()) throw InputError(options.dir + "/trials.csv", "has no trials");
+  const std::vector<Group> groups = group_rows(trials);
+  const PaperValues paper = read_paper(dir / "campaign.yaml");
+  std::string kind = "benchmark";
+  if (fs::exists(dir / "campaign.yaml")) {
+    const YamlNode root = YamlNode::load_file((dir / "campaign.yaml").string());
+    if (root.has("report")) kind = root["report"].as_string();
+  }
+
+  const auto median_of = [&](const std::string& column, int digits) {
+    return [&trials, column, digits](const Group& g) {
+      const double v = median(values(g, trials, column));
+      return Cell{v, fixed(v, digits), ""};
+    };
+  };
+  const auto min_of = [&](const std::string& column, int digits) {
+    return [&trials, column, digits](const Group& g) {
+      const auto v = values(g, trials, column);
+      const double m = v.empty() ? NAN : *std::min_element(v.begin(), v.end());
+      return Cell{m, fixed(m, digits), ""};
+    };
+  };
+  const Metric success{"succ. %", "success", true, [&trials](const Group& g) {
+                         const auto all = values(g, trials, "success", false);
+                         const double s = 100.0 * mean(all);
+                         return Cell{s, fixed(s, 0), ""};
+                       }};
+  const Metric mean_cost{"mean cost", "c_final_mean", false, [&trials](const Group& g) {
+                           const auto v = values(g, trials, "c_final");
+                           return Cell{mean(v), fixed(mean(v), 4) + " ± " + fixed(stddev(v), 4), ""};
+                         }};
+
+  std::vector<Layout> layouts;
+  if (kind == "ablation") {
+    layouts.push_back(build_layout("Ablation: mean final cost (± std) under the base metric", groups,
+                                   {mean_cost, success}, paper));
+  } else if (kind == "carm") {
+    // Table VI reports means, the CARM analysis of Sec. V-E medians: both columns, so that each
+    // config's paper numbers stand beside the statistic they are.
+    layouts.push_back(build_layout("CARM quality: final cost under the base metric (mean ± std, median)", groups,
+                                   {mean_cost, {"c_fin med", "c_final_median", false, median_of("c_final", 4)}, success},
+                                   paper));
+  } else if (kind == "sweep") {
+    layouts.push_back(build_layout("Sweep: median final cost under the base metric", groups,
+                                   {{"c_fin med", "c_final_median", false, median_of("c_final", 4)}, success}, paper));
+  } else if (kind == "profile") {
+    const auto share = [&trials](const std::string& column) {
+      return [&trials, column](const Group& g) {
+        const auto part = values(g, trials, column, false);
+        const auto wall = values(g, trials, "wall_s", false);
+        double a = 0, b = 0;
+        for (double x : part) a += x;
+        for (double x : wall) b += x;
+        const double s = b > 0 ? 100.0 * a / b : NAN;
+        return Cell{NAN, fixed(s, 1) + "%", ""};
+      };
+    };
+    const auto rate = [&trials](const std::string& column) {
+      return [&trials, column](const Group& g) {
+        const auto part = values(g, trials, column, false);
+        const auto all = values(g, trials, "edges_considered", false);
+        double a = 0, b = 0;
+        for (double x : part) a += x;
+        for (double x : all) b += x;
+        return Cell{NAN, fixed(b > 0 ? 100.0 * a / b : NAN, 1) + "%", ""};
+      };
+    };
+    layouts.push_back(build_layout("Runtime profile: share of wall time", groups,
+                                   {{"collision", "", false, share("time_collision_s")},
+                                    {"neighbours", "", false, share("time_neighbours_s")},
+                                    {"metric", "", false, share("time_metric_s")},
+                                    {"CARM", "", false, share("time_carm_s")}},
+                                   paper));
+    layouts.push_back(build_layout("Cascade: share of candidate edges", groups,
+                                   {{"rejected L1", "", false, rate("rejected_l1")},
+                                    {"rejected L2", "", false, rate("rejected_l2")},
+                                    {"rejected L3 cost", "", false, rate("rejected_l3")},
+                                    {"in collision", "", false, rate("rejected_collision")}},
+                                   paper));
+  } else if (kind == "scaling") {
+    // Every result but the timings is identical across the thread variants (settings.threads),
+    // so the median wall times compare like for like; the speed-up plot is plots/scaling.
+    layouts.push_back(build_layout("Scaling: median wall time per run (s) and median final cost", groups,
+                                   {{"wall med", "wall_median", false,
+                                     [&trials](const Group& g) {
+                                       // Every run, solved or not: the time is what scales.
+                                       const double v = median(values(g, trials, "wall_s", false));
+                                       return Cell{v, fixed(v, 3), ""};
+                                     }},
+                                    {"c_fin med", "c_final_median", false, median_of("c_final", 4)},
+                                    success},
+                                   paper));
+  } else {
+    layouts.push_back(build_layout("Benchmark: min/median time to first solution (s), median initial and final cost",
+                                   groups,
+                                   {{"t_min", "t_init_min", false, min_of("t_init_s", 4)},
+                                    {"t_med", "t_init_median", false, median_of("t_init_s", 4)},
+                                    {"c_init med", "c_init_median", false, median_of("c_init", 4)},
+                                    {"c_fin med", "c_final_median", false, median_of("c_final", 4)},
+                                    success},
+                                   paper));
+  }
+
+  std::string markdown = "# Report: " + options.dir + "\n\n";
+  std::string latex;
+  for (const auto& l : layouts) {
+    markdown += render_markdown(l) + "\n";
+    latex += render_latex(l) + "\n";
+  }
+  fs::create_directories(dir / "report");
+  if (options.plots) {
+    // Stale plots of an earlier report must not be linked again.
+    for (const char* name : kPlots) {
+      fs::remove(dir / "report" / (std::string(name) + ".svg"));
+      fs::remove(dir / "report" / (std::string(name) + ".png"));
+    }
+    fs::remove(dir / "report" / "frames_spheres.csv");
+    fs::remove(dir / "report" / "robot_boxes.csv");
+    try {
+      write_robot_frames(dir);
+    } catch (const InputError& e) {
+      // The tables do not depend on the scene file; a moved or edited one costs only this plot.
+      log << "frames plot skipped: " << e.what() << "\n";
+    }
+    const std::string script = std::string(RITSTAR_SOURCE_DIR) + "/experiments/plots/plot_results.py";
+    const std::string command = options.python + " " + script + " " + dir.string() + " > " + (dir / "report" / "plot.log").string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    if (status != 0) {
+      log << "plots skipped: " << command << " failed (needs python3-matplotlib; see " << (dir / "report" / "plot.log").string() << ")\n";
+    } else {
+      for (const char* name : kPlots)
+        if (fs::exists(dir / "report" / (std::string(name) + ".svg")))
+          markdown += "![" + std::string(name) + "](" + name + ".svg)\n";
+    }
+  }
+  write_file_atomically((dir / "report" / "report.md").string(), markdown);
+  write_file_atomically((dir / "report" / "tables.tex").string(), latex);
+  log << markdown;
+  log << "report written to " << (dir / "report").string() << "\n";
+  return markdown;
+}
+
+}  // namespace ritstar

@@ -1,0 +1,202 @@
+#include "experiments/app/results_io.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <system_error>
+
+#include "core/model/error.hpp"
+
+#include "git_revision.hpp"  // generated at build time (experiments/app/git_revision.cmake)
+#ifndef RITSTAR_GIT_REVISION
+#define RITSTAR_GIT_REVISION "unknown"
+#endif
+#ifndef RITSTAR_BUILD_FLAGS
+#define RITSTAR_BUILD_FLAGS ""
+#endif
+#ifndef RITSTAR_BUILD_TYPE
+#define RITSTAR_BUILD_TYPE ""
+#endif
+
+namespace ritstar {
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, r.ptr);
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+const std::vector<std::string>& trial_columns() {
+  static const std::vector<std::string> columns = {
+      "env", "planner", "trial", "seed", "success", "t_init_s", "c_init", "c_final", "batches", "wall_s",
+      "samples", "samples_rejected", "vertices", "edges_considered", "rejected_l1", "rejected_l2", "rejected_l3",
+      "rejected_collision", "collision_checks", "neighbour_queries", "rewirings", "carm_updates",
+      "collision_points", "pruned_vertices", "time_collision_s", "time_neighbours_s", "time_metric_s",
+      "time_carm_s", "c_final_internal", "path_valid_exact", "path_waypoints", "threads"};
+  return columns;
+}
+
+bool is_timing_column(const std::string& column) {
+  return column == "t_init_s" || column == "wall_s" || column.rfind("time_", 0) == 0;
+}
+
+std::vector<std::string> trial_row(const TrialRecord& r) {
+  const PlanResult& p = r.result;
+  const Counters& c = p.counters;
+  return {r.env, r.planner, std::to_string(r.trial), std::to_string(r.seed), p.success ? "1" : "0",
+          format_number(p.time_to_first_s), format_number(p.initial_cost), format_number(p.final_cost),
+          std::to_string(c.batches), format_number(p.wall_s), std::to_string(c.samples),
+          std::to_string(c.samples_rejected), std::to_string(c.vertices), std::to_string(c.edges_considered),
+          std::to_string(c.rejected_l1), std::to_string(c.rejected_l2), std::to_string(c.rejected_l3),
+          std::to_string(c.rejected_collision), std::to_string(c.collision_checks),
+          std::to_string(c.neighbour_queries), std::to_string(c.rewirings), std::to_string(c.carm_updates),
+          std::to_string(c.collision_points), std::to_string(c.pruned_vertices), format_number(c.time_collision_s),
+          format_number(c.time_neighbours_s), format_number(c.time_metric_s), format_number(c.time_carm_s),
+          format_number(p.final_internal_cost), p.path_valid_exact ? "1" : "0", std::to_string(p.path.size()),
+          std::to_string(r.threads)};
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path, "cannot write file");
+    out << content;
+    out.flush();
+    if (!out) throw InputError(path, "write failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) throw InputError(path, "cannot rename into place: " + ec.message());
+}
+
+std::string trials_csv(const std::vector<TrialRecord>& records) {
+  std::ostringstream out;
+  const auto& columns = trial_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
+  out << "\n";
+  for (const auto& r : records) {
+    const auto row = trial_row(r);
+    for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string progress_csv(const std::vector<TrialRecord>& records) {
+  std::ostringstream out;
+  out << "env,planner,trial,t_s,best_cost,iterations,collision_checks\n";
+  for (const auto& r : records) {
+    for (const auto& p : r.result.progress) {
+      out << r.env << "," << r.planner << "," << r.trial << "," << format_number(p.time_s) << ","
+          << format_number(p.best_cost) << "," << p.iterations << "," << p.collision_checks << "\n";
+    }
+  }
+  return out.str();
+}
+
+std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& records) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& r : records) rows.push_back(trial_row(r));
+  return summarise_rows(rows);
+}
+
+std::vector<SummaryRow> summarise_rows(const std::vector<std::vector<std::string>>& rows) {
+  // Columns 0 env, 1 planner, 4 success, 5 t_init_s, 6 c_init, 7 c_final (trial_columns()).
+  std::vector<SummaryRow> out;
+  std::map<std::pair<std::string, std::string>, std::size_t> index;
+  std::vector<std::vector<double>> t_init, c_init, c_final;
+  for (const auto& row : rows) {
+    if (row.size() < 8) continue;
+    const auto key = std::make_pair(row[0], row[1]);
+    auto it = index.find(key);
+    if (it == index.end()) {
+      it = index.emplace(key, out.size()).first;
+      out.push_back(SummaryRow{row[0], row[1]});
+      t_init.emplace_back();
+      c_init.emplace_back();
+      c_final.emplace_back();
+    }
+    SummaryRow& s = out[it->second];
+    ++s.trials;
+    if (row[4] == "1") {
+      ++s.successes;
+      t_init[it->second].push_back(std::stod(row[5]));
+      c_init[it->second].push_back(std::stod(row[6]));
+      c_final[it->second].push_back(std::stod(row[7]));
+    }
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].t_init_min = t_init[i].empty() ? std::nan("") : *std::min_element(t_init[i].begin(), t_init[i].end());
+    out[i].t_init_median = median(t_init[i]);
+    out[i].c_init_median = median(c_init[i]);
+    out[i].c_final_median = median(c_final[i]);
+  }
+  return out;
+}
+
+std::string summary_markdown(const std::vector<SummaryRow>& rows) {
+  std::ostringstream out;
+  out << "| env | planner | trials | success % | t_init min (s) | t_init median (s) | c_init median | c_final median |\n";
+  out << "|---|---|---:|---:|---:|---:|---:|---:|\n";
+  char buffer[256];
+  for (const auto& r : rows) {
+    std::snprintf(buffer, sizeof buffer, "| %s | %s | %d | %.0f | %.4f | %.4f | %.4f | %.4f |\n", r.env.c_str(),
+                  r.planner.c_str(), r.trials, r.trials ? 100.0 * r.successes / r.trials : 0.0, r.t_init_min,
+                  r.t_init_median, r.c_init_median, r.c_final_median);
+    out << buffer;
+  }
+  return out.str();
+}
+
+std::string path_csv(const Path& path) {
+  std::ostringstream out;
+  for (int i = 0; i < path.dim; ++i) out << (i ? "," : "") << "q" << i;
+  out << "\n";
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    for (int i = 0; i < path.dim; ++i) out << (i ? "," : "") << format_number(path.at(k)[i]);
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string trace_csv(const PlanResult& result) {
+  std::ostringstream out;
+  out << "t_s,best_cost,iterations,collision_checks\n";
+  for (const auto& p : result.progress)
+    out << format_number(p.time_s) << "," << format_number(p.best_cost) << "," << p.iterations << ","
+        << p.collision_checks << "\n";
+  return out.str();
+}
+
+std::string program_version() { return std::string("ritstar 0.1.0 (git ") + RITSTAR_GIT_REVISION + ")"; }
+
+std::string build_description() { return std::string(RITSTAR_BUILD_TYPE) + " " + RITSTAR_BUILD_FLAGS; }
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown";
+}
+
+}  // namespace ritstar

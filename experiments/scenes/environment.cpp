@@ -1,0 +1,270 @@
+#include "experiments/scenes/environment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "core/model/error.hpp"
+#include "core/model/rng.hpp"
+#include "experiments/scenes/robot_environment.hpp"
+#include "experiments/scenes/key_value.hpp"
+#include "experiments/scenes/yaml_document.hpp"
+#include "geometry/embree_scene.hpp"
+#include "core/model/metric_fields.hpp"
+#include "geometry/point_robot.hpp"
+
+#ifndef RITSTAR_DEFAULT_DATA_DIR
+#define RITSTAR_DEFAULT_DATA_DIR "experiments/environments"
+#endif
+
+namespace ritstar {
+namespace fs = std::filesystem;
+
+std::string environment_directory() {
+  if (const char* env = std::getenv("RITSTAR_DATA_DIR"); env != nullptr && *env != '\0') return env;
+  return RITSTAR_DEFAULT_DATA_DIR;
+}
+
+std::vector<std::string> builtin_environment_names() {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(environment_directory(), ec)) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+namespace {
+
+VectorX to_vector(const std::vector<double>& v) { return Eigen::Map<const VectorX>(v.data(), static_cast<int>(v.size())); }
+
+std::vector<double> coordinates(const YamlNode& node, int dim) {
+  const std::vector<double> v = node.as_doubles();
+  if (static_cast<int>(v.size()) != dim)
+    throw InputError(node.where(), "expected " + std::to_string(dim) + " coordinates, got " + std::to_string(v.size()));
+  return v;
+}
+
+// A number given on the command line for a metric override.
+double override_number(const std::string& key, const std::string& text) { return parse_setting_number(key, text); }
+
+std::vector<double> override_list(const std::string& key, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(override_number(key, item));
+  return out;
+}
+
+MatrixX base_matrix(const YamlNode& metric, int dim, const KeyValues& overrides) {
+  std::vector<double> diagonal;
+  bool have_diagonal = false;
+  for (const auto& [k, v] : overrides) {
+    if (k == "metric.diagonal") {
+      diagonal = override_list(k, v);
+      have_diagonal = true;
+    }
+  }
+  if (!have_diagonal && metric.has("diagonal")) {
+    diagonal = coordinates(metric["diagonal"], dim);
+    have_diagonal = true;
+  }
+  if (have_diagonal) {
+    if (static_cast<int>(diagonal.size()) != dim) throw InputError(metric.where() + ".diagonal", "needs one entry per dimension");
+    for (double w : diagonal)
+      if (!(w > 0.0)) throw InputError(metric.where() + ".diagonal", "entries must be positive (the metric must be SPD)");
+    return to_vector(diagonal).asDiagonal();
+  }
+  if (metric.has("matrix")) {
+    const YamlNode rows = metric["matrix"];
+    if (!rows.is_sequence() || static_cast<int>(rows.size()) != dim)
+      throw InputError(rows.where(), "expected " + std::to_string(dim) + " rows");
+    MatrixX m(dim, dim);
+    for (int i = 0; i < dim; ++i) {
+      const std::vector<double> row = coordinates(rows.at(static_cast<std::size_t>(i)), dim);
+      for (int j = 0; j < dim; ++j) m(i, j) = row[static_cast<std::size_t>(j)];
+    }
+    return m;
+  }
+  return MatrixX::Identity(dim, dim);
+}
+
+std::unique_ptr<MetricField> make_metric(const YamlNode& scene, int dim, const KeyValues& overrides) {
+  if (!scene.has("metric")) return std::make_unique<ConstantMetric>(MatrixX::Identity(dim, dim));
+  const YamlNode metric = scene["metric"];
+  std::string type = metric.has("type") ? metric["type"].as_string() : "identity";
+  for (const auto& [k, v] : overrides) {
+    if (k == "metric.type") type = v;
+    else if (k != "metric.beta" && k != "metric.diagonal" && k != "metric.center")
+      throw InputError("--set " + k, "unknown metric setting (known: metric.type, metric.diagonal, metric.beta, metric.center)");
+  }
+  try {
+    if (type == "identity") return std::make_unique<ConstantMetric>(MatrixX::Identity(dim, dim));
+    if (type == "diagonal" || type == "matrix") return std::make_unique<ConstantMetric>(base_matrix(metric, dim, overrides));
+    if (type == "radial") {
+      // Sec. IV-A: G(x) = G0 (1 + beta ||x - x_c||^2).
+      double beta = metric.has("beta") ? metric["beta"].as_double() : 1.0;
+      std::vector<double> centre(static_cast<std::size_t>(dim), 0.0);
+      if (metric.has("center")) centre = coordinates(metric["center"], dim);
+      for (const auto& [k, v] : overrides) {
+        if (k == "metric.beta") beta = override_number(k, v);
+        if (k == "metric.center") centre = override_list(k, v);
+      }
+      if (static_cast<int>(centre.size()) != dim) throw InputError("metric.center", "needs one coordinate per dimension");
+      return std::make_unique<RadialConformalMetric>(base_matrix(metric, dim, overrides), to_vector(centre), beta);
+    }
+  } catch (const InputError& e) {
+    // The metric classes name only "metric.<field>": say which file it came from.
+    if (e.input().rfind("metric", 0) == 0) throw InputError(scene.where() + ": " + e.input(), e.problem());
+    throw;
+  }
+  throw InputError(metric.where() + ".type", "unknown metric type '" + type + "' (known: identity, diagonal, matrix, radial)");
+}
+
+// The scene's `obstacles:` list into the Embree scene. Boxes have dim coordinates (2-D rectangles
+// become prisms through the plane z = 0); manipulator scenes pass dim = 3 (world coordinates).
+void add_obstacles(const YamlNode& scene, const std::string& path, int dim, EmbreeScene& embree, Environment& env) {
+  if (scene.has("obstacles")) {
+    const YamlNode obstacles = scene["obstacles"];
+    if (!obstacles.is_sequence()) throw InputError(obstacles.where(), "expected a list of obstacles");
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const YamlNode item = obstacles.at(i);
+      if (item.has("box")) {
+        const YamlNode box = item["box"];
+        BoxObstacle b{coordinates(box["min"], dim), coordinates(box["max"], dim)};
+        for (int k = 0; k < dim; ++k)
+          if (!(b.upper[static_cast<std::size_t>(k)] > b.lower[static_cast<std::size_t>(k)]))
+            throw InputError(box.where(), "a box needs max > min along every axis");
+        // 2-D rectangles become prisms through the plane z = 0.
+        std::array<double, 3> lo{b.lower[0], b.lower[1], dim == 3 ? b.lower[2] : -1.0};
+        std::array<double, 3> hi{b.upper[0], b.upper[1], dim == 3 ? b.upper[2] : 1.0};
+        embree.add_mesh(make_box(lo, hi));
+        env.boxes.push_back(std::move(b));
+      } else if (item.has("mesh")) {
+        const YamlNode mesh = item["mesh"];
+        fs::path file = mesh["file"].as_string();
+        if (file.is_relative()) file = fs::path(path).parent_path() / file;
+        TriangleMesh triangles = load_mesh(file.string());
+        const double scale = mesh.has("scale") ? mesh["scale"].as_double() : 1.0;
+        std::array<double, 3> translate{0.0, 0.0, 0.0};
+        if (mesh.has("translate")) {
+          const std::vector<double> t = coordinates(mesh["translate"], 3);
+          translate = {t[0], t[1], t[2]};
+        }
+        transform_mesh(triangles, scale, translate);
+        embree.add_mesh(triangles);
+        env.mesh_files.push_back(file.string());
+      } else {
+        throw InputError(item.where(), "an obstacle is either `box: {min, max}` or `mesh: {file, scale, translate}`");
+      }
+    }
+  }
+}
+
+void read_planner_defaults(const YamlNode& scene, Environment& env) {
+  if (!scene.has("planner")) return;
+  const YamlNode planner = scene["planner"];
+  for (const std::string& key : planner.keys()) env.planner_settings.emplace_back(key, planner[key].as_string());
+}
+
+}  // namespace
+
+std::unique_ptr<Environment> load_scene_file(const std::string& path, const KeyValues& metric_overrides) {
+  const YamlNode scene = YamlNode::load_file(path);
+  auto env = std::make_unique<Environment>();
+  env->file = path;
+  env->name = scene.has("name") ? scene["name"].as_string() : fs::path(path).stem().string();
+  env->description = scene.has("description") ? scene["description"].as_string() : "";
+  env->metric_overrides = metric_overrides;
+
+  if (scene.has("robot")) {
+    // A manipulator: joint-space bounds from the URDF, obstacles in world coordinates.
+    auto embree = std::make_unique<EmbreeScene>();
+    add_obstacles(scene, path, 3, *embree, *env);
+    embree->commit();
+    load_robot_scene(scene, path, metric_overrides, std::move(embree), *env);
+    read_planner_defaults(scene, *env);
+    validate_problem(env->problem, path);
+    return env;
+  }
+
+  const YamlNode bounds = scene["bounds"];
+  const std::vector<double> lower = bounds["lower"].as_doubles();
+  const int dim = static_cast<int>(lower.size());
+  if (dim != 2 && dim != 3) throw InputError(bounds.where(), "point-robot scenes are 2-D or 3-D, got " + std::to_string(dim) + " coordinates");
+  const std::vector<double> upper = coordinates(bounds["upper"], dim);
+  Problem& problem = env->problem;
+  problem.name = env->name;
+  problem.bounds.lower = to_vector(lower);
+  problem.bounds.upper = to_vector(upper);
+  for (int i = 0; i < dim; ++i)
+    if (!(upper[static_cast<std::size_t>(i)] > lower[static_cast<std::size_t>(i)]))
+      throw InputError(bounds.where(), "bounds are empty along axis " + std::to_string(i) + " (upper must exceed lower)");
+  problem.start = to_vector(coordinates(scene["start"], dim));
+  problem.goal = to_vector(coordinates(scene["goal"], dim));
+
+  env->metric = make_metric(scene, dim, metric_overrides);
+
+  auto embree = std::make_unique<EmbreeScene>();
+  add_obstacles(scene, path, dim, *embree, *env);
+  embree->commit();
+  env->validity = std::make_unique<PointRobotChecker>(dim, problem.bounds, std::move(embree));
+  problem.metric = env->metric.get();
+  problem.validity = env->validity.get();
+
+  read_planner_defaults(scene, *env);
+  validate_problem(problem, path);
+  return env;
+}
+
+std::unique_ptr<Environment> load_builtin_environment(const std::string& name, const KeyValues& metric_overrides) {
+  const auto names = builtin_environment_names();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("--env " + name, "unknown environment (known: " + known + ")");
+  }
+  return load_scene_file((fs::path(environment_directory()) / (name + ".yaml")).string(), metric_overrides);
+}
+
+std::string generate_random_world(std::uint64_t seed, int count) {
+  RandomStream rng(seed, StreamId::kEnvironmentGeneration);
+  const double lo = -0.5, hi = 0.5, clearance = 0.06;
+  const double start[2] = {-0.1, -0.1};
+  const double goal[2] = {0.4, 0.4};
+  const auto distance_to_rect = [](const double* p, double x0, double y0, double x1, double y1) {
+    const double dx = std::max({x0 - p[0], 0.0, p[0] - x1});
+    const double dy = std::max({y0 - p[1], 0.0, p[1] - y1});
+    return std::sqrt(dx * dx + dy * dy);
+  };
+  std::ostringstream out;
+  out << std::setprecision(6) << std::fixed;
+  out << "# Generated by `ritstar generate-random-world --seed " << seed << " --count " << count << "`.\n";
+  out << "name: random_world_2d\n";
+  out << "description: \"2-D Random World (Table III): " << count
+      << " axis-aligned rectangles, G = I, seed " << seed << "\"\n";
+  out << "bounds:\n  lower: [-0.5, -0.5]\n  upper: [0.5, 0.5]\n";
+  out << "start: [-0.1, -0.1]\ngoal: [0.4, 0.4]\n";
+  out << "metric:\n  type: identity\n";
+  out << "planner:\n  collision.max_step: 0.05\n  collision.checks_per_edge: 10\n";
+  out << "obstacles:\n";
+  int accepted = 0;
+  while (accepted < count) {
+    const double x0 = rng.uniform(lo, hi);
+    const double y0 = rng.uniform(lo, hi);
+    const double w = rng.uniform(0.1, 0.2);
+    const double h = rng.uniform(0.1, 0.2);
+    const double x1 = std::min(x0 + w, hi);
+    const double y1 = std::min(y0 + h, hi);
+    if (distance_to_rect(start, x0, y0, x1, y1) < clearance || distance_to_rect(goal, x0, y0, x1, y1) < clearance) continue;
+    out << "  - box: {min: [" << x0 << ", " << y0 << "], max: [" << x1 << ", " << y1 << "]}\n";
+    ++accepted;
+  }
+  return out.str();
+}
+
+}  // namespace ritstar

@@ -1,0 +1,266 @@
+#include "experiments/scenes/robot_environment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "core/model/error.hpp"
+#include "geometry/inertia_metric.hpp"
+#include "core/model/metric_fields.hpp"
+#include "geometry/manipulator_checker.hpp"
+#include "geometry/robot_kinematics.hpp"
+#include "geometry/urdf_model.hpp"
+
+namespace ritstar {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<double> numbers(const YamlNode& node, std::size_t count) {
+  const std::vector<double> v = node.as_doubles();
+  if (v.size() != count)
+    throw InputError(node.where(), "expected " + std::to_string(count) + " numbers, got " + std::to_string(v.size()));
+  return v;
+}
+
+Eigen::Isometry3d read_pose(const YamlNode& node) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  if (node.has("xyz")) {
+    const auto p = numbers(node["xyz"], 3);
+    t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  }
+  if (node.has("rpy")) {
+    // URDF's convention: fixed-axis roll-pitch-yaw, R = Rz(y) Ry(p) Rx(r).
+    const auto r = numbers(node["rpy"], 3);
+    t.linear() = (Eigen::AngleAxisd(r[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r[1], Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(r[0], Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+  }
+  return t;
+}
+
+std::vector<double> override_values(const std::string& key, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument("bad");
+      out.push_back(v);
+    } catch (const std::exception&) {
+      throw InputError("--set " + key, "expected finite numbers separated by commas, got '" + text + "'");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyValues& metric_overrides,
+                      std::unique_ptr<EmbreeScene> obstacles, Environment& env) {
+  const YamlNode robot = scene["robot"];
+  fs::path urdf = robot["urdf"].as_string();
+  if (urdf.is_relative()) urdf = fs::path(path).parent_path() / urdf;
+  auto model = std::make_shared<RobotModel>(load_urdf_file(urdf.string()));
+
+  KinematicOptions options;
+  if (robot.has("base")) options.base = read_pose(robot["base"]);
+  if (robot.has("fixed_joints")) {
+    const YamlNode fixed = robot["fixed_joints"];
+    for (const std::string& name : fixed.keys()) options.fixed_joints.emplace_back(name, fixed[name].as_double());
+  }
+  if (robot.has("collision_margin")) {
+    options.margin = robot["collision_margin"].as_double();
+    if (!(options.margin >= 0.0)) throw InputError(robot["collision_margin"].where(), "must be >= 0");
+  }
+  std::vector<double> armature;
+  if (robot.has("armature")) {
+    const YamlNode a = robot["armature"];
+    armature = a.is_sequence() ? a.as_doubles() : std::vector<double>{a.as_double()};
+  }
+  std::string kind = robot.has("metric") ? robot["metric"].as_string() : "diag";
+  for (const auto& [k, v] : metric_overrides) {
+    if (k == "metric.type") kind = v;
+    else if (k == "metric.armature") armature = override_values(k, v);
+    else throw InputError("--set " + k, "unknown setting for a robot scene (known: metric.type=diag|full|identity, metric.armature)");
+  }
+  // identity: G = I, no inertia prior (the CARM-without-prior study of Sec. V-E).
+  if (kind != "diag" && kind != "full" && kind != "identity")
+    throw InputError(path + ": robot.metric", "unknown metric '" + kind + "' (known: diag, full, identity)");
+
+  // The DOF count is known only once the fixed joints are merged: build once to learn it, then
+  // broadcast a single armature value to every joint.
+  if (armature.size() == 1) {
+    KinematicOptions probe = options;
+    probe.armature.clear();
+    armature.assign(static_cast<std::size_t>(KinematicTree(*model, probe).dof()), armature[0]);
+  }
+  options.armature = armature;
+  auto tree = std::make_shared<KinematicTree>(*model, options);
+  const int d = tree->dof();
+
+  if (robot.has("joints")) {
+    const YamlNode joints = robot["joints"];
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < joints.size(); ++i) names.push_back(joints.at(i).as_string());
+    if (names != tree->joint_names()) {
+      std::string actual;
+      for (const auto& n : tree->joint_names()) actual += (actual.empty() ? "" : ", ") + n;
+      throw InputError(joints.where(), "the joints in configuration order are [" + actual + "]");
+    }
+  }
+
+  std::vector<std::pair<int, int>> ignored;
+  if (robot.has("ignore_self_collision")) {
+    const YamlNode pairs = robot["ignore_self_collision"];
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const YamlNode pair = pairs.at(i);
+      if (!pair.is_sequence() || pair.size() != 2) throw InputError(pair.where(), "expected a pair [link_a, link_b]");
+      int bodies[2];
+      for (std::size_t k = 0; k < 2; ++k) {
+        const std::string name = pair.at(k).as_string();
+        const int link = model->link_index(name);
+        if (link < 0) throw InputError(pair.where(), "unknown link '" + name + "'");
+        bodies[k] = tree->body_of_link(link);
+      }
+      ignored.emplace_back(bodies[0], bodies[1]);
+    }
+  }
+
+  Problem& problem = env.problem;
+  problem.name = env.name;
+  problem.bounds.lower.resize(d);
+  problem.bounds.upper.resize(d);
+  for (int i = 0; i < d; ++i) {
+    problem.bounds.lower[i] = tree->lower(i);
+    problem.bounds.upper[i] = tree->upper(i);
+  }
+  const auto start = numbers(scene["start"], static_cast<std::size_t>(d));
+  const auto goal = numbers(scene["goal"], static_cast<std::size_t>(d));
+  problem.start = Eigen::Map<const VectorX>(start.data(), d);
+  problem.goal = Eigen::Map<const VectorX>(goal.data(), d);
+
+  auto checker = std::make_unique<ManipulatorChecker>(*tree, problem.bounds, std::move(obstacles), ignored);
+  // Say which part collides: validate_problem only knows that a state is invalid.
+  for (const auto& [what, q] : {std::pair<const char*, const VectorX*>{"start", &problem.start}, {"goal", &problem.goal}}) {
+    if (!checker->is_state_valid(q->data()))
+      throw InputError(path, std::string(what) + " is invalid: " + checker->explain(q->data()));
+  }
+  if (kind == "identity") {
+    env.metric = std::make_unique<ConstantMetric>(MatrixX::Identity(problem.dim(), problem.dim()));
+  } else {
+    env.metric = std::make_unique<InertiaMetric>(*tree, kind == "full" ? InertiaMetricKind::kFull : InertiaMetricKind::kDiagonal,
+                                                 model->name);
+  }
+  env.validity = std::move(checker);
+  env.robot_model = std::move(model);
+  env.robot = std::move(tree);
+  problem.metric = env.metric.get();
+  problem.validity = env.validity.get();
+}
+
+namespace {
+
+// The rows of a path.csv written by `ritstar plan` (a header, then one configuration per row).
+std::vector<std::vector<double>> read_joint_path(const std::string& path_csv_file, int dof) {
+  std::ifstream in(path_csv_file);
+  if (!in) throw InputError(path_csv_file, "cannot read the path file");
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  std::getline(in, line);  // header q0..q{d-1}
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::string where = path_csv_file + " (row " + std::to_string(rows.size() + 1) + ")";
+    std::vector<double> q;
+    std::stringstream fields(line);
+    std::string item;
+    while (std::getline(fields, item, ',')) {
+      try {
+        q.push_back(std::stod(item));
+      } catch (const std::exception&) {
+        throw InputError(where, "not a number: '" + item + "'");
+      }
+    }
+    if (static_cast<int>(q.size()) != dof)
+      throw InputError(where, "expected " + std::to_string(dof) + " joint values, got " + std::to_string(q.size()));
+    rows.push_back(std::move(q));
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::string link_positions_csv(const Environment& env, const std::string& path_csv_file, std::vector<std::string> links) {
+  if (!env.robot) throw InputError(env.file, "not a robot scene (no `robot:` section)");
+  const RobotModel& model = *env.robot_model;
+  const KinematicTree& tree = *env.robot;
+  if (links.empty()) {
+    for (std::size_t l = 0; l < model.links.size(); ++l) {
+      bool leaf = true;
+      for (const RobotJoint& j : model.joints) leaf &= j.parent_link != static_cast<int>(l);
+      if (leaf && tree.body_of_link(static_cast<int>(l)) > 0) links.push_back(model.links[l].name);
+    }
+  }
+  std::vector<int> ids;
+  for (const std::string& name : links) {
+    const int id = model.link_index(name);
+    if (id < 0 || tree.body_of_link(id) < 0) throw InputError("--link " + name, "no such link in " + model.source);
+    ids.push_back(id);
+  }
+  std::ostringstream out;
+  out << std::setprecision(9) << "waypoint,link,x,y,z\n";
+  const std::vector<std::vector<double>> path = read_joint_path(path_csv_file, tree.dof());
+  for (std::size_t row = 0; row < path.size(); ++row) {
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const Eigen::Vector3d p = tree.link_pose(path[row].data(), ids[k]).translation();
+      out << row << "," << links[k] << "," << p.x() << "," << p.y() << "," << p.z() << "\n";
+    }
+  }
+  return out.str();
+}
+
+std::string sphere_frames_csv(const Environment& env, const std::string& path_csv_file, int frames) {
+  if (!env.robot) throw InputError(env.file, "not a robot scene (no `robot:` section)");
+  if (frames < 2) throw InputError("frames", "must be at least 2 (the start and the goal)");
+  const KinematicTree& tree = *env.robot;
+  const int dof = tree.dof();
+  const std::vector<std::vector<double>> path = read_joint_path(path_csv_file, dof);
+  if (path.empty()) throw InputError(path_csv_file, "holds no configuration");
+  // Evenly spaced in joint-space arc length along the piecewise-linear path, ends included.
+  std::vector<double> arc(path.size(), 0.0);
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    double sq = 0.0;
+    for (int j = 0; j < dof; ++j) sq += (path[k][j] - path[k - 1][j]) * (path[k][j] - path[k - 1][j]);
+    arc[k] = arc[k - 1] + std::sqrt(sq);
+  }
+  const int spheres = tree.sphere_count();
+  std::vector<double> q(static_cast<std::size_t>(dof)), centres(static_cast<std::size_t>(3 * spheres));
+  std::ostringstream out;
+  out << std::setprecision(9) << "frame,s,sphere,body,x,y,z,r\n";
+  std::size_t segment = 1;
+  for (int f = 0; f < frames; ++f) {
+    const double target = arc.back() * f / (frames - 1);
+    while (segment + 1 < arc.size() && arc[segment] < target) ++segment;
+    if (path.size() == 1) {
+      q = path[0];
+    } else {
+      const double span = arc[segment] - arc[segment - 1];
+      const double t = span > 0.0 ? std::clamp((target - arc[segment - 1]) / span, 0.0, 1.0) : 1.0;
+      for (int j = 0; j < dof; ++j) q[j] = path[segment - 1][j] + t * (path[segment][j] - path[segment - 1][j]);
+    }
+    tree.sphere_centres(q.data(), 1, centres.data());
+    const double s = arc.back() > 0.0 ? target / arc.back() : 0.0;
+    for (int i = 0; i < spheres; ++i)
+      out << f << "," << s << "," << i << "," << tree.sphere_body(i) << "," << centres[static_cast<std::size_t>(i)] << ","
+          << centres[static_cast<std::size_t>(spheres + i)] << "," << centres[static_cast<std::size_t>(2 * spheres + i)] << ","
+          << tree.sphere_radius(i) << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace ritstar

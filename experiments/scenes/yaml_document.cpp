@@ -1,0 +1,128 @@
+#include "experiments/scenes/yaml_document.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "core/model/error.hpp"
+
+namespace ritstar {
+
+struct YamlNode::Impl {
+  YAML::Node node;
+  std::string source;
+};
+
+YamlNode::YamlNode(std::shared_ptr<const Impl> impl, std::string key_path)
+    : impl_(std::move(impl)), key_path_(std::move(key_path)) {}
+YamlNode::~YamlNode() = default;
+YamlNode::YamlNode(const YamlNode&) = default;
+YamlNode& YamlNode::operator=(const YamlNode&) = default;
+
+YamlNode YamlNode::parse(const std::string& text, const std::string& source_name) {
+  auto impl = std::make_shared<Impl>();
+  impl->source = source_name;
+  try {
+    impl->node = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source_name, "malformed YAML: " + std::string(e.what()));
+  }
+  if (!impl->node.IsMap()) throw InputError(source_name, "the document must be a mapping of keys to values");
+  return YamlNode(std::move(impl), "");
+}
+
+YamlNode YamlNode::load_file(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw InputError(path, "cannot open file");
+  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  return parse(text, path);
+}
+
+std::string YamlNode::where() const {
+  std::string text = impl_->source;
+  if (!key_path_.empty()) text += ": " + key_path_;
+  const auto mark = impl_->node.Mark();
+  if (mark.line >= 0) text += " (line " + std::to_string(mark.line + 1) + ")";
+  return text;
+}
+
+bool YamlNode::is_map() const { return impl_->node.IsMap(); }
+bool YamlNode::is_sequence() const { return impl_->node.IsSequence(); }
+bool YamlNode::is_scalar() const { return impl_->node.IsScalar(); }
+bool YamlNode::has(const std::string& key) const { return impl_->node.IsMap() && impl_->node[key].IsDefined(); }
+
+YamlNode YamlNode::operator[](const std::string& key) const {
+  if (!impl_->node.IsMap()) throw InputError(where(), "expected a mapping");
+  const YAML::Node child = impl_->node[key];
+  const std::string child_path = key_path_.empty() ? key : key_path_ + "." + key;
+  if (!child.IsDefined() || child.IsNull()) throw InputError(impl_->source + ": " + child_path, "missing");
+  auto impl = std::make_shared<Impl>(Impl{child, impl_->source});
+  return YamlNode(std::move(impl), child_path);
+}
+
+YamlNode YamlNode::at(std::size_t index) const {
+  if (!impl_->node.IsSequence()) throw InputError(where(), "expected a list");
+  if (index >= impl_->node.size()) throw InputError(where(), "index " + std::to_string(index) + " out of range");
+  auto impl = std::make_shared<Impl>(Impl{impl_->node[index], impl_->source});
+  return YamlNode(std::move(impl), key_path_ + "[" + std::to_string(index) + "]");
+}
+
+std::size_t YamlNode::size() const {
+  if (!impl_->node.IsSequence() && !impl_->node.IsMap()) return 0;
+  return impl_->node.size();
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  std::vector<std::string> out;
+  if (!impl_->node.IsMap()) return out;
+  for (const auto& item : impl_->node) out.push_back(item.first.as<std::string>());
+  return out;
+}
+
+std::string YamlNode::as_string() const {
+  if (!impl_->node.IsScalar()) throw InputError(where(), "expected a single value");
+  return impl_->node.Scalar();
+}
+
+double YamlNode::as_double() const {
+  const std::string text = as_string();
+  double value = 0.0;
+  try {
+    std::size_t used = 0;
+    value = std::stod(text, &used);
+    if (used != text.size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw InputError(where(), "expected a number, got '" + text + "'");
+  }
+  if (!std::isfinite(value)) throw InputError(where(), "expected a finite number, got '" + text + "'");
+  return value;
+}
+
+long YamlNode::as_integer() const {
+  const std::string text = as_string();
+  try {
+    std::size_t used = 0;
+    const long value = std::stol(text, &used);
+    if (used != text.size()) throw std::invalid_argument("trailing");
+    return value;
+  } catch (const std::exception&) {
+    throw InputError(where(), "expected an integer, got '" + text + "'");
+  }
+}
+
+bool YamlNode::as_bool() const {
+  const std::string text = as_string();
+  if (text == "true" || text == "yes" || text == "on") return true;
+  if (text == "false" || text == "no" || text == "off") return false;
+  throw InputError(where(), "expected true or false, got '" + text + "'");
+}
+
+std::vector<double> YamlNode::as_doubles() const {
+  if (!impl_->node.IsSequence()) throw InputError(where(), "expected a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < impl_->node.size(); ++i) out.push_back(at(i).as_double());
+  return out;
+}
+
+}  // namespace ritstar
