@@ -1,0 +1,410 @@
+#include "core/search/path_refinement.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "core/model/error.hpp"
+
+namespace ritstar {
+
+const char* refine_mode_name(RefineMode mode) noexcept {
+  switch (mode) {
+    case RefineMode::kShortcut: return "shortcut";
+    case RefineMode::kOptimize: return "optimize";
+    case RefineMode::kNone: break;
+  }
+  return "none";
+}
+
+void RefineSettings::validate() const {
+  if (shortcut_pairs < 0) throw InputError("refine.shortcut_pairs", "must be 0 or more, got " + std::to_string(shortcut_pairs));
+  if (shortcut_rounds < 0)
+    throw InputError("refine.shortcut_rounds", "must be 0 (1 + max(0, d - 3)) or more, got " + std::to_string(shortcut_rounds));
+  if (!(optimize_tolerance >= 0.0) || !std::isfinite(optimize_tolerance))
+    throw InputError("refine.optimize_tolerance", "must be a finite number >= 0");
+  if (optimize_max_sweeps < 0) throw InputError("refine.optimize_max_sweeps", "must be 0 or more");
+  if (optimize_levels < 0) throw InputError("refine.optimize_levels", "must be 0 or more");
+  if (!std::isfinite(optimize_max_segment)) throw InputError("refine.optimize_max_segment", "must be finite");
+}
+
+namespace {
+
+constexpr int kQuietSweepsToStop = 5;  // sweeps below the tolerance in a row (steps halve each time)
+
+double euclidean(const double* a, const double* b, int d) noexcept {
+  double sum = 0.0;
+  for (int i = 0; i < d; ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(sum);
+}
+
+// The path through the kept waypoints, in order.
+Path select(const Path& path, const std::vector<std::size_t>& kept) {
+  Path out;
+  out.dim = path.dim;
+  out.waypoints.reserve(kept.size() * static_cast<std::size_t>(path.dim));
+  for (const std::size_t i : kept) out.waypoints.insert(out.waypoints.end(), path.at(i), path.at(i) + path.dim);
+  return out;
+}
+
+}  // namespace
+
+PathRefiner::PathRefiner(const Problem& problem, const MetricField& metric, const PathCostSettings& cost,
+                         const RefineSettings& settings)
+    : problem_(problem), metric_(metric), cost_(metric, cost), settings_(settings), d_(problem.dim()) {}
+
+bool PathRefiner::state_free(const double* x, RefineStats& stats) const {
+  ++stats.collision_checks;
+  return problem_.bounds.contains(x) && problem_.validity->is_state_valid(x);
+}
+
+bool PathRefiner::segment_free(const double* a, const double* b, RefineStats& stats) const {
+  // The exact check, as path_is_valid_exact applies it to every returned path.
+  MotionCheckSettings exact;
+  exact.mode = CollisionMode::kContinuous;
+  ++stats.collision_checks;
+  return problem_.validity->check_motion(a, b, exact, nullptr).valid;
+}
+
+double PathRefiner::span_cost(const std::vector<double>& costs, std::size_t i, std::size_t j) noexcept {
+  double sum = 0.0;
+  for (std::size_t k = i; k < j; ++k) sum += costs[k];
+  return sum;
+}
+
+Path PathRefiner::refine(const Path& path, RandomStream& rng, RefineStats* stats) {
+  RefineStats local;
+  RefineStats& s = stats != nullptr ? *stats : local;
+  s.cost_before = cost_.path(path);
+  Path out = path;
+  if (settings_.mode != RefineMode::kNone && path.size() >= 3) {
+    out = shortcut(path, rng, s);
+    if (settings_.mode == RefineMode::kOptimize) out = optimize(out, s);
+  }
+  s.cost_after = cost_.path(out);
+  // Each accepted step lowered the sum of segment costs and kept its segments free; the
+  // composite quadrature of the whole path is the same sum, and the final check repeats
+  // path_is_valid_exact's, so this fallback only guards against rounding at a grazing contact.
+  if (!(s.cost_after <= s.cost_before) || !path_free(out, s)) {
+    s.cost_after = s.cost_before;
+    return path;
+  }
+  return out;
+}
+
+Path PathRefiner::shortcut(const Path& path, RandomStream& rng, RefineStats& stats) {
+  // The authors' released strategy (rit_star.py, _shortcut_path): greedy forward, greedy
+  // backward, then random pairs; a direct edge replaces a sub-path when it is cheaper under the
+  // exact edge cost and free under the exact check. Costs are tested first: they are cheaper
+  // than the collision check and reject most candidates.
+  Path current = path;
+  std::vector<double> costs;
+  const auto recost = [&] {
+    costs.resize(current.size() - 1);
+    for (std::size_t k = 0; k + 1 < current.size(); ++k) costs[k] = segment_cost(current.at(k), current.at(k + 1));
+  };
+  recost();
+
+  // Forward: from each kept waypoint, the farthest later waypoint it reaches directly.
+  {
+    const std::size_t n = current.size();
+    std::vector<std::size_t> kept{0};
+    std::size_t i = 0;
+    while (i + 1 < n) {
+      std::size_t next = i + 1;
+      for (std::size_t j = n - 1; j > i + 1; --j) {
+        if (segment_cost(current.at(i), current.at(j)) < span_cost(costs, i, j) &&
+            segment_free(current.at(i), current.at(j), stats)) {
+          next = j;
+          ++stats.shortcuts;
+          break;
+        }
+      }
+      kept.push_back(next);
+      i = next;
+    }
+    current = select(current, kept);
+    recost();
+  }
+  // Backward: from each kept waypoint, the earliest earlier waypoint it reaches directly.
+  {
+    const std::size_t n = current.size();
+    std::vector<std::size_t> kept{n - 1};
+    std::size_t i = n - 1;
+    while (i > 0) {
+      std::size_t next = i - 1;
+      for (std::size_t j = 0; j + 1 < i; ++j) {
+        if (segment_cost(current.at(j), current.at(i)) < span_cost(costs, j, i) &&
+            segment_free(current.at(j), current.at(i), stats)) {
+          next = j;
+          ++stats.shortcuts;
+          break;
+        }
+      }
+      kept.push_back(next);
+      i = next;
+    }
+    std::reverse(kept.begin(), kept.end());
+    current = select(current, kept);
+    recost();
+  }
+  // Random pairs i < j - 1.
+  const int rounds = settings_.shortcut_rounds > 0 ? settings_.shortcut_rounds : 1 + std::max(0, d_ - 3);
+  for (int round = 0; round < rounds; ++round) {
+    for (int attempt = 0; attempt < settings_.shortcut_pairs; ++attempt) {
+      const std::size_t n = current.size();
+      if (n < 3) break;
+      std::size_t i = rng.below(n), j = rng.below(n);
+      if (i > j) std::swap(i, j);
+      if (j < i + 2) continue;
+      const double direct = segment_cost(current.at(i), current.at(j));
+      if (!(direct < span_cost(costs, i, j)) || !segment_free(current.at(i), current.at(j), stats)) continue;
+      std::vector<std::size_t> kept;
+      for (std::size_t k = 0; k < n; ++k)
+        if (k <= i || k >= j) kept.push_back(k);
+      current = select(current, kept);
+      costs.erase(costs.begin() + static_cast<std::ptrdiff_t>(i), costs.begin() + static_cast<std::ptrdiff_t>(j));
+      costs.insert(costs.begin() + static_cast<std::ptrdiff_t>(i), direct);
+      ++stats.shortcuts;
+    }
+  }
+  return current;
+}
+
+Path PathRefiner::split_long_segments(const Path& path) const {
+  const double diagonal = (problem_.bounds.upper - problem_.bounds.lower).norm();
+  const double longest = settings_.optimize_max_segment * diagonal;
+  if (!(longest > 0.0)) return path;
+  Path out;
+  out.dim = d_;
+  out.waypoints.insert(out.waypoints.end(), path.at(0), path.at(0) + d_);
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const double* a = path.at(k);
+    const double* b = path.at(k + 1);
+    const int pieces = std::max(1, static_cast<int>(std::ceil(euclidean(a, b, d_) / longest)));
+    for (int p = 1; p <= pieces; ++p) {
+      const double t = static_cast<double>(p) / pieces;
+      for (int i = 0; i < d_; ++i) out.waypoints.push_back(p == pieces ? b[i] : a[i] + t * (b[i] - a[i]));
+    }
+  }
+  return out;
+}
+
+Path PathRefiner::optimize(const Path& input, RefineStats& stats) {
+  // Descent on the shortcut path with its long segments split first, then on twice as many
+  // waypoints (every segment split at its midpoint), while that still pays: a path around an
+  // obstacle needs a waypoint at each corner or edge it wraps, and shortcutting leaves fewer
+  // (one waypoint below a box, its two segments pinned at the box's two corners, is a local
+  // optimum of the descent); waypoints spread along each leg slide into the corners. Splitting
+  // before the descent matters: a leg that already grazes a corner may have a half the exact
+  // check finds touching it, and then it cannot be split.
+  Path path = split_long_segments(input);
+  double cost = descend(path, stats);
+  for (int level = 0; level < settings_.optimize_levels; ++level) {
+    Path finer = split_in_halves(path, stats);
+    if (finer.size() == path.size()) break;
+    const double finer_cost = descend(finer, stats);
+    if (!(finer_cost < cost)) break;
+    const bool converged = cost - finer_cost < settings_.optimize_tolerance * cost;
+    path = std::move(finer);
+    cost = finer_cost;
+    if (converged) break;
+  }
+  return path;
+}
+
+Path PathRefiner::split_in_halves(const Path& path, RefineStats& stats) const {
+  Path finer;
+  finer.dim = d_;
+  std::vector<double> mid(static_cast<std::size_t>(d_));
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const double* a = path.at(k);
+    const double* b = path.at(k + 1);
+    finer.waypoints.insert(finer.waypoints.end(), a, a + d_);
+    for (int i = 0; i < d_; ++i) mid[i] = 0.5 * (a[i] + b[i]);
+    if (state_free(mid.data(), stats) && segment_free(a, mid.data(), stats) && segment_free(mid.data(), b, stats))
+      finer.waypoints.insert(finer.waypoints.end(), mid.begin(), mid.end());
+  }
+  const double* last = path.at(path.size() - 1);
+  finer.waypoints.insert(finer.waypoints.end(), last, last + d_);
+  return finer;
+}
+
+bool PathRefiner::path_free(const Path& path, RefineStats& stats) const {
+  for (std::size_t i = 0; i < path.size(); ++i)
+    if (!state_free(path.at(i), stats)) return false;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    if (!segment_free(path.at(i), path.at(i + 1), stats)) return false;
+  return true;
+}
+
+void PathRefiner::local_gradient(const Path& path, const std::vector<double>& costs, std::size_t i,
+                                 double* grad) const noexcept {
+  // The gradient of c(a, x) + c(x, b), the two terms of the path cost waypoint x enters: for a
+  // constant G, G (x - a) / c1 - G (b - x) / c2; otherwise central differences.
+  const double* a = path.at(i - 1);
+  const double* x = path.at(i);
+  const double* b = path.at(i + 1);
+  if (metric_.is_constant()) {
+    for (int r = 0; r < d_; ++r) {
+      double ga = 0.0, gb = 0.0;
+      for (int c = 0; c < d_; ++c) {
+        ga += g_matrix_[static_cast<std::size_t>(r * d_ + c)] * (x[c] - a[c]);
+        gb += g_matrix_[static_cast<std::size_t>(r * d_ + c)] * (b[c] - x[c]);
+      }
+      grad[r] = (costs[i - 1] > 0.0 ? ga / costs[i - 1] : 0.0) - (costs[i] > 0.0 ? gb / costs[i] : 0.0);
+    }
+    return;
+  }
+  std::array<double, kMaxDimension> probe;
+  std::copy(x, x + d_, probe.begin());
+  for (int r = 0; r < d_; ++r) {
+    probe[r] = x[r] + fd_step_;
+    const double up = segment_cost(a, probe.data()) + segment_cost(probe.data(), b);
+    probe[r] = x[r] - fd_step_;
+    const double down = segment_cost(a, probe.data()) + segment_cost(probe.data(), b);
+    probe[r] = x[r];
+    grad[r] = (up - down) / (2.0 * fd_step_);
+  }
+}
+
+double PathRefiner::descend(Path& path, RefineStats& stats) {
+  // Two kinds of step, every accepted one keeping each waypoint valid and each segment free
+  // under the exact check:
+  // - a joint step of every interior waypoint along a nonlinear conjugate-gradient direction
+  //   (Polak-Ribiere, restarted when refused) with a backtracking line search: a chain of
+  //   waypoints moved one at a time converges in O(n^2) sweeps, a joint step does not;
+  // - when the joint step is refused (it would collide), a sweep of the waypoints one at a time
+  //   (block coordinate descent): each moves along its own negative gradient, and when that
+  //   would collide it tries each coordinate direction alone (largest gradient component
+  //   first), which lets a waypoint slide along an obstacle's face or edge where the full
+  //   gradient points into it. A waypoint's step grows by half after an accepted move and halves
+  //   after a refused one.
+  const std::size_t n = path.size();
+  if (n < 2) return 0.0;
+  const std::size_t values = n * static_cast<std::size_t>(d_);
+  std::vector<double> costs(n - 1);
+  for (std::size_t k = 0; k + 1 < n; ++k) costs[k] = segment_cost(path.at(k), path.at(k + 1));
+  const double diagonal = (problem_.bounds.upper - problem_.bounds.lower).norm();
+  const double min_step = 1e-10 * diagonal;
+  fd_step_ = 1e-7 * diagonal;
+  if (metric_.is_constant()) {
+    g_matrix_.resize(static_cast<std::size_t>(d_ * d_));
+    metric_.evaluate(path.at(0), g_matrix_.data());
+  }
+  std::vector<double> step(n, 0.0);
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    step[i] = 0.25 * std::min(euclidean(path.at(i - 1), path.at(i), d_), euclidean(path.at(i), path.at(i + 1), d_));
+  std::vector<double> grad(values, 0.0), previous_grad(values, 0.0), direction(values, 0.0), trial_costs(n - 1);
+  std::vector<double> candidate(static_cast<std::size_t>(d_));
+  std::vector<int> order(static_cast<std::size_t>(d_));
+  Path trial;
+  double joint_step = 0.0;
+  bool restart = true;
+
+  double total = std::accumulate(costs.begin(), costs.end(), 0.0);
+  int quiet = 0;
+  for (int sweep = 0; sweep < settings_.optimize_max_sweeps && n >= 3; ++sweep) {
+    ++stats.sweeps;
+    const double before = total;
+    // The joint step.
+    double grad_dot = 0.0, cross = 0.0, previous_dot = 0.0;
+    for (std::size_t i = 1; i + 1 < n; ++i) local_gradient(path, costs, i, grad.data() + i * d_);
+    for (std::size_t k = 0; k < values; ++k) {
+      grad_dot += grad[k] * grad[k];
+      cross += grad[k] * previous_grad[k];
+      previous_dot += previous_grad[k] * previous_grad[k];
+    }
+    const double beta = restart || !(previous_dot > 0.0) ? 0.0 : std::max(0.0, (grad_dot - cross) / previous_dot);
+    double slope = 0.0, direction_norm = 0.0;
+    for (std::size_t k = 0; k < values; ++k) {
+      direction[k] = -grad[k] + beta * direction[k];
+      slope += direction[k] * grad[k];
+      direction_norm += direction[k] * direction[k];
+    }
+    if (!(slope < 0.0)) {  // not a descent direction: steepest descent instead
+      for (std::size_t k = 0; k < values; ++k) direction[k] = -grad[k];
+      direction_norm = grad_dot;
+    }
+    previous_grad = grad;
+    direction_norm = std::sqrt(direction_norm);
+    bool joint_accepted = false;
+    if (direction_norm > 0.0 && std::isfinite(direction_norm)) {
+      if (!(joint_step > 0.0)) joint_step = 0.01 * diagonal / direction_norm;
+      for (int attempt = 0; attempt < 6; ++attempt) {
+        if (attempt > 0) joint_step *= 0.25;
+        trial = path;
+        for (std::size_t k = static_cast<std::size_t>(d_); k + d_ < values; ++k) trial.waypoints[k] += joint_step * direction[k];
+        double trial_total = 0.0;
+        for (std::size_t k = 0; k + 1 < n; ++k) {
+          trial_costs[k] = segment_cost(trial.at(k), trial.at(k + 1));
+          trial_total += trial_costs[k];
+        }
+        if (!(trial_total < total) || !path_free(trial, stats)) continue;
+        path = std::move(trial);
+        costs = trial_costs;
+        total = trial_total;
+        joint_accepted = true;
+        ++stats.moves;
+        joint_step *= 2.0;
+        break;
+      }
+    }
+    restart = !joint_accepted;
+    if (!joint_accepted) {
+      joint_step = 0.0;
+      for (std::size_t i = 1; i + 1 < n; ++i) {
+        // A waypoint pressed against an obstacle halves its step on every refusal; once its
+        // neighbours have moved it may be free to move again, so a step that has shrunk to
+        // nothing starts over at a small fraction of its segments.
+        if (step[i] < min_step)
+          step[i] = 1e-3 * std::min(euclidean(path.at(i - 1), path.at(i), d_), euclidean(path.at(i), path.at(i + 1), d_));
+        if (!(step[i] >= min_step)) continue;
+        double* p = path.waypoints.data() + i * static_cast<std::size_t>(d_);
+        const double* a = path.at(i - 1);
+        const double* b = path.at(i + 1);
+        const double local = costs[i - 1] + costs[i];
+        double* g = grad.data() + i * d_;
+        local_gradient(path, costs, i, g);
+        double norm = 0.0;
+        for (int r = 0; r < d_; ++r) norm += g[r] * g[r];
+        norm = std::sqrt(norm);
+        if (!(norm > 0.0) || !std::isfinite(norm)) continue;
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), [&](int l, int r) { return std::abs(g[l]) > std::abs(g[r]); });
+        bool moved = false;
+        // Candidate -1: the full gradient step; then one coordinate at a time.
+        for (int c = -1; c < d_ && !moved; ++c) {
+          if (c >= 0 && !(std::abs(g[order[c]]) > 0.0)) break;
+          std::copy(p, p + d_, candidate.begin());
+          if (c < 0) {
+            for (int r = 0; r < d_; ++r) candidate[r] -= step[i] * g[r] / norm;
+          } else {
+            candidate[order[c]] -= step[i] * (g[order[c]] > 0.0 ? 1.0 : -1.0);
+          }
+          const double c1 = segment_cost(a, candidate.data());
+          const double c2 = segment_cost(candidate.data(), b);
+          if (!(c1 + c2 < local)) continue;
+          if (!state_free(candidate.data(), stats) || !segment_free(a, candidate.data(), stats) ||
+              !segment_free(candidate.data(), b, stats))
+            continue;
+          std::copy(candidate.begin(), candidate.end(), p);
+          costs[i - 1] = c1;
+          costs[i] = c2;
+          moved = true;
+          ++stats.moves;
+        }
+        step[i] *= moved ? 1.5 : 0.5;
+      }
+      total = std::accumulate(costs.begin(), costs.end(), 0.0);
+    }
+    quiet = before - total < settings_.optimize_tolerance * before ? quiet + 1 : 0;
+    if (quiet >= kQuietSweepsToStop) break;
+  }
+  return total;
+}
+
+}  // namespace ritstar

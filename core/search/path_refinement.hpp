@@ -1,0 +1,101 @@
+#pragma once
+// Path refinement (issue 12): shortening a planner's solution after it is found. The paper does
+// not describe it -- its planners keep `refine = none` so the tables stay the paper's -- but the
+// authors' released RIT* shortcuts its path after planning (greedy forward and backward
+// shortcutting, then random shortcuts, under the exact edge cost), which is how it reaches 1.2%
+// above the optimum of its 3-D scene. `shortcut` is that strategy; `optimize` adds a local
+// continuous optimiser of the waypoints, which closes the last percent that shortcuts between
+// existing waypoints cannot (the optimum bends at obstacle edges, not at sampled states).
+//
+// Every refinement minimises the reported objective: the a-posteriori cost under the base
+// metric (PathCostSettings, never G_CARM), and every segment it keeps passes the exact check
+// (the one path_is_valid_exact applies), so a refined path is as trustworthy as the planner's.
+// The refined cost is never above the input's: a step is only taken when it lowers the cost.
+#include <cstdint>
+#include <vector>
+
+#include "core/evaluation/path_cost.hpp"
+#include "core/model/problem.hpp"
+#include "core/model/rng.hpp"
+
+namespace ritstar {
+
+enum class RefineMode { kNone, kShortcut, kOptimize };
+const char* refine_mode_name(RefineMode mode) noexcept;
+
+struct RefineSettings {
+  RefineMode mode = RefineMode::kNone;
+  // shortcut (and the first stage of optimize): after the greedy forward and backward passes,
+  // `shortcut_pairs` random pairs per round over `shortcut_rounds` rounds (0: 1 + max(0, d - 3)),
+  // the authors' 50 pairs and round rule.
+  int shortcut_pairs = 50;
+  int shortcut_rounds = 0;
+  // optimize: waypoint sweeps stop when one improves the cost by less than this fraction, or
+  // after optimize_max_sweeps.
+  double optimize_tolerance = 1e-7;
+  int optimize_max_sweeps = 400;
+  // optimize: after the descent, the path with every segment split at its midpoint is descended
+  // again, at most this many times, while that lowers the cost by more than the tolerance.
+  int optimize_levels = 4;
+  // optimize: segments longer than this fraction of the bounds' diagonal are split into equal
+  // pieces before the descent, so the path can bend where G varies (a straight edge is only
+  // optimal under a constant metric) and wrap the obstacles' corners and edges. A split leaves
+  // the path and, up to quadrature rounding, its cost unchanged. <= 0: no split.
+  double optimize_max_segment = 0.05;
+  // Throws InputError naming the refine.* key of a value that cannot work.
+  void validate() const;
+};
+
+struct RefineStats {
+  double cost_before = 0.0;
+  double cost_after = 0.0;
+  std::uint64_t collision_checks = 0;  // state and motion queries spent
+  std::uint64_t shortcuts = 0;         // sub-paths replaced by a direct edge
+  std::uint64_t moves = 0;             // waypoint moves accepted by the optimiser
+  int sweeps = 0;
+};
+
+// One refiner serves one run; the problem and metric are borrowed.
+class PathRefiner {
+ public:
+  // `metric` is the one costs are minimised under (the problem's report metric, or its base
+  // metric); `cost` the a-posteriori quadrature of PathCostSettings.
+  PathRefiner(const Problem& problem, const MetricField& metric, const PathCostSettings& cost,
+              const RefineSettings& settings);
+
+  // The refined path for settings.mode (kNone returns the path unchanged). `path` must be valid
+  // under the exact check; random draws come from `rng`.
+  Path refine(const Path& path, RandomStream& rng, RefineStats* stats = nullptr);
+
+  // The two stages, usable on their own.
+  Path shortcut(const Path& path, RandomStream& rng, RefineStats& stats);
+  Path optimize(const Path& path, RefineStats& stats);
+
+  // The base cost of the segment a-b, exactly as path_cost reports a two-waypoint path.
+  double segment_cost(const double* a, const double* b) const noexcept { return cost_.segment(a, b); }
+
+ private:
+  bool state_free(const double* x, RefineStats& stats) const;
+  bool segment_free(const double* a, const double* b, RefineStats& stats) const;
+  // Cost of the sub-path from waypoint i to waypoint j of `costs` (per-segment costs).
+  static double span_cost(const std::vector<double>& costs, std::size_t i, std::size_t j) noexcept;
+  Path split_long_segments(const Path& path) const;
+  // The path with every segment split at its midpoint where both halves pass the exact check
+  // (a segment that grazes an obstacle can have a half the check finds touching it).
+  Path split_in_halves(const Path& path, RefineStats& stats) const;
+  bool path_free(const Path& path, RefineStats& stats) const;
+  // Block coordinate descent of the interior waypoints in place; returns the path's cost.
+  double descend(Path& path, RefineStats& stats);
+  // The gradient of the path cost with respect to interior waypoint i (costs: per segment).
+  void local_gradient(const Path& path, const std::vector<double>& costs, std::size_t i, double* grad) const noexcept;
+
+  const Problem& problem_;
+  const MetricField& metric_;
+  PathCost cost_;
+  RefineSettings settings_;
+  int d_;
+  std::vector<double> g_matrix_;  // G, for a constant metric's analytic gradient
+  double fd_step_ = 0.0;          // central-difference step, for any other metric
+};
+
+}  // namespace ritstar
