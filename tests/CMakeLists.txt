@@ -1,28 +1,93 @@
-# Every tests/test_*.cpp is one GoogleTest executable registered with ctest.
-file(GLOB RITSTAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# tests/ mirrors the sources: one GoogleTest executable per test file, each linked against the
+# smallest library that holds what it tests, so the tests check the layering too (a kernels test
+# cannot link core, a geometry test cannot link the planners). tests/support/ holds what several
+# test files share (problem builders, test metrics, the one runner of the `ritstar` binary), as
+# headers that need nothing above the wing of the tests that include them.
 include(GoogleTest)
-foreach(source ${RITSTAR_TEST_SOURCES})
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ritstar_app GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    RITSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    RITSTAR_BINARY="$<TARGET_FILE:ritstar>")
-  # The abstract planner suite holds the longest cases (the baselines' 200-batch runs): a high
-  # COST makes ctest start them first on a fresh build, which has no timing history.
-  set(cost 1)
-  if(name STREQUAL "test_planner")
-    set(cost 1000)
-  endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RITSTAR_DATA_DIR}" COST ${cost})
-endforeach()
 
-# orocos KDL is a test-only dependency: test_robots checks our CRBA mass matrix against
+# ritstar_add_test(<source> LINK <targets>... [COST <n>] [SOURCE_DIR] [BINARY])
+#   LINK        the wing under test (plus a lower or sibling wing a support builder needs)
+#   COST        ctest's COST: higher starts first (default 1)
+#   SOURCE_DIR  defines RITSTAR_SOURCE_DIR, for tests that read the shipped data files
+#   BINARY      defines RITSTAR_BINARY (the `ritstar` program) for tests/support/binary_runner.hpp
+function(ritstar_add_test source)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "SOURCE_DIR;BINARY" "COST" "LINK")
+  get_filename_component(name ${source} NAME_WE)
+  if(TARGET ${name})
+    message(FATAL_ERROR "two test files are named ${name}: test executables are named by file")
+  endif()
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${arg_LINK} GTest::gtest GTest::gtest_main)
+  if(arg_SOURCE_DIR)
+    target_compile_definitions(${name} PRIVATE RITSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
+  if(arg_BINARY)
+    target_compile_definitions(${name} PRIVATE RITSTAR_BINARY="$<TARGET_FILE:ritstar>")
+    add_dependencies(${name} ritstar)
+  endif()
+  if(NOT arg_COST)
+    set(arg_COST 1)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RITSTAR_DATA_DIR}" COST ${arg_COST})
+endfunction()
+
+# kernels/: numerics alone (the tests draw their inputs from tests/support/test_random.hpp, not
+# from core's RandomStream). Eigen is the independent reference of the quadratic forms and the
+# hyperspheroid transform, as a test-only dependency: the kernels themselves do not use it.
+foreach(component gauss_legendre interpolation kde simd_dispatch simd_distances simd_quadrature simd_kde
+                  simd_transforms)
+  ritstar_add_test(kernels/test_${component}.cpp LINK ritstar_kernels)
+endforeach()
+ritstar_add_test(kernels/test_quadrature.cpp LINK ritstar_kernels Eigen3::Eigen)
+ritstar_add_test(kernels/test_hyperspheroid.cpp LINK ritstar_kernels Eigen3::Eigen)
+
+# core/: each wing on its own library.
+ritstar_add_test(core/model/test_rng.cpp LINK ritstar_model)
+ritstar_add_test(core/model/test_metric.cpp LINK ritstar_model)
+ritstar_add_test(core/model/test_metric_fields.cpp LINK ritstar_model)
+ritstar_add_test(core/evaluation/test_metric_cache.cpp LINK ritstar_evaluation)
+ritstar_add_test(core/evaluation/test_carm.cpp LINK ritstar_evaluation)
+ritstar_add_test(core/evaluation/test_edge_evaluator.cpp LINK ritstar_evaluation)
+ritstar_add_test(core/search/test_sampler.cpp LINK ritstar_search)
+ritstar_add_test(core/search/test_neighbours.cpp LINK ritstar_search)
+# The bidirectional graph on a hand-built box problem (tests/support/box_problems.hpp: a point
+# robot in an Embree scene, hence geometry).
+ritstar_add_test(core/planners/informed_trees/test_bidirectional_graph.cpp LINK ritstar_planners ritstar_geometry)
+# The planners run with their published defaults, which the registry of experiments/app/planners
+# holds, so these link the app until a registry lives in core.
+# The abstract planner suite holds the longest cases (the baselines' 200-batch runs): a high
+# COST makes ctest start them first on a fresh build, which has no timing history.
+ritstar_add_test(core/planners/test_planner.cpp LINK ritstar_app COST 1000)
+ritstar_add_test(core/planners/test_batch_informed_trees.cpp LINK ritstar_app)
+ritstar_add_test(core/planners/test_informed_rrt_star.cpp LINK ritstar_app)
+ritstar_add_test(core/planners/informed_trees/test_ait_eit_star.cpp LINK ritstar_app)
+ritstar_add_test(core/planners/informed_trees/test_apt_star.cpp LINK ritstar_app)
+
+# geometry/: on the model wing alone.
+ritstar_add_test(geometry/test_mesh.cpp LINK ritstar_geometry)
+ritstar_add_test(geometry/test_embree_scene.cpp LINK ritstar_geometry)
+ritstar_add_test(geometry/test_point_robot.cpp LINK ritstar_geometry)
+ritstar_add_test(geometry/test_urdf_model.cpp LINK ritstar_geometry SOURCE_DIR)
+ritstar_add_test(geometry/test_robot_kinematics.cpp LINK ritstar_geometry SOURCE_DIR)
+ritstar_add_test(geometry/test_inertia_metric.cpp LINK ritstar_geometry SOURCE_DIR)
+# orocos KDL is a test-only dependency: test_robot_kinematics checks our CRBA mass matrix against
 # KDL::ChainDynParam on chains built from the same URDF models.
 find_package(orocos_kdl REQUIRED)
-target_include_directories(test_robots PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(test_robots PRIVATE ${orocos_kdl_LIBRARIES})
+target_include_directories(test_robot_kinematics PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(test_robot_kinematics PRIVATE ${orocos_kdl_LIBRARIES})
+
+# experiments/scenes/: the manipulator scenes, with the metric cache and cascade on their metric.
+ritstar_add_test(experiments/scenes/test_robot_environment.cpp LINK ritstar_scenes ritstar_evaluation)
+
+# experiments/app/: the program, through its library and through the binary.
+ritstar_add_test(experiments/app/test_planners.cpp LINK ritstar_app)
+ritstar_add_test(experiments/app/test_runner.cpp LINK ritstar_app)
+ritstar_add_test(experiments/app/test_volume_mismatch.cpp LINK ritstar_app SOURCE_DIR BINARY)
+ritstar_add_test(experiments/app/test_ompl_bridge.cpp LINK ritstar_app BINARY)
+ritstar_add_test(experiments/app/test_cli.cpp LINK ritstar_app SOURCE_DIR BINARY)
 
 # CI runs every campaign config of experiments/configs/ in quick mode, and renders its report.
-add_test(NAME ConfigsQuick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_configs_quick.sh $<TARGET_FILE:ritstar> ${PROJECT_SOURCE_DIR})
+add_test(NAME ConfigsQuick
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/app/run_configs_quick.sh $<TARGET_FILE:ritstar> ${PROJECT_SOURCE_DIR})
 set_tests_properties(ConfigsQuick PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RITSTAR_DATA_DIR}" TIMEOUT 1200)

@@ -1,7 +1,6 @@
 // Informed RRT* specifics (the shared EveryPlanner suite in test_planner.cpp covers convergence,
-// admissibility, monotone costs and collision-freedom): the incremental neighbour index it needs,
-// its registration with OMPL's defaults, the iteration budget, the range, the cascade, pruning
-// and determinism.
+// admissibility, monotone costs and collision-freedom): the iteration budget, the range, the
+// cascade, pruning and determinism (its registration: experiments/app/test_planners.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,101 +9,13 @@
 #include <vector>
 
 #include "core/model/error.hpp"
-#include "core/planners/informed_rrt_star.hpp"
-#include "core/search/neighbours.hpp"
-#include "core/model/rng.hpp"
-#include "experiments/scenes/environment.hpp"
-#include "experiments/app/planners.hpp"
 #include "core/model/metric_fields.hpp"
+#include "core/planners/informed_rrt_star.hpp"
+#include "experiments/app/planners.hpp"
+#include "experiments/scenes/environment.hpp"
 
 namespace ritstar {
 namespace {
-
-// ---- NeighbourIndex: incremental insertion and k-nearest search --------------------------------
-
-std::vector<double> random_points(std::uint64_t seed, std::size_t count, int d) {
-  RandomStream rng(seed, StreamId::kTesting);
-  std::vector<double> points(count * static_cast<std::size_t>(d));
-  for (auto& p : points) p = rng.uniform01();
-  return points;
-}
-
-// Ids (= insertion order) sorted by squared distance, then id: what every query must return.
-std::vector<std::uint32_t> brute_force(const std::vector<double>& points, std::size_t count, int d, const double* q) {
-  std::vector<std::pair<double, std::uint32_t>> all;
-  for (std::size_t i = 0; i < count; ++i) {
-    double sum = 0.0;
-    for (int a = 0; a < d; ++a) sum += (q[a] - points[i * d + a]) * (q[a] - points[i * d + a]);
-    all.emplace_back(sum, static_cast<std::uint32_t>(i));
-  }
-  std::sort(all.begin(), all.end());
-  std::vector<std::uint32_t> ids;
-  for (const auto& [dist, id] : all) ids.push_back(id);
-  return ids;
-}
-
-TEST(NeighbourIndexIncremental, KnnAndRadiusMatchBruteForceAcrossRebuilds) {
-  constexpr int d = 3;
-  constexpr std::size_t total = 1500;
-  const auto points = random_points(7, total, d);
-  const auto queries = random_points(8, 20, d);
-  NeighbourIndex index;
-  // A static start (200 points) then one insertion at a time, crossing many buffer merges.
-  std::vector<std::uint32_t> ids(200);
-  for (std::uint32_t i = 0; i < 200; ++i) ids[i] = i;
-  index.build(points.data(), ids.data(), 200, d);
-  std::vector<std::uint32_t> out;
-  for (std::size_t n = 200; n <= total; ++n) {
-    if (n > 200) index.insert(points.data() + (n - 1) * d, static_cast<std::uint32_t>(n - 1));
-    ASSERT_EQ(index.size(), n);
-    if (n % 53 != 0 && n != total) continue;
-    for (int q = 0; q < 20; ++q) {
-      const double* query = queries.data() + q * d;
-      const auto expected = brute_force(points, n, d, query);
-      for (const std::size_t k : {std::size_t{1}, std::size_t{7}, std::size_t{60}}) {
-        index.knn_search(query, k, out);
-        ASSERT_EQ(out, std::vector<std::uint32_t>(expected.begin(), expected.begin() + k)) << "n " << n << " k " << k;
-      }
-      const double radius = 0.2;
-      index.radius_search(query, radius, out);
-      std::vector<std::uint32_t> within;
-      for (const std::uint32_t id : expected) {
-        double sum = 0.0;
-        for (int a = 0; a < d; ++a) sum += (query[a] - points[id * d + a]) * (query[a] - points[id * d + a]);
-        if (sum < radius * radius) within.push_back(id);
-      }
-      ASSERT_EQ(out, within) << "n " << n;
-    }
-  }
-}
-
-TEST(NeighbourIndexIncremental, EmptyStartSmallKAndRebuild) {
-  constexpr int d = 2;
-  NeighbourIndex index;
-  const double p[2] = {0.5, 0.5};
-  EXPECT_THROW(index.insert(p, 0), std::logic_error);  // no dimension yet
-  index.build(nullptr, nullptr, 0, d);
-  std::vector<std::uint32_t> out{99};
-  index.knn_search(p, 3, out);
-  EXPECT_TRUE(out.empty());
-  const auto points = random_points(9, 10, d);
-  for (std::uint32_t i = 0; i < 10; ++i) index.insert(points.data() + i * d, 100 + i);
-  index.knn_search(p, 50, out);  // k > size: every point, nearest first
-  EXPECT_EQ(out.size(), 10u);
-  EXPECT_EQ(out, [&] {
-    auto ids = brute_force(points, 10, d, p);
-    for (auto& id : ids) id += 100;
-    return ids;
-  }());
-  index.knn_search(p, 0, out);
-  EXPECT_TRUE(out.empty());
-  // build() replaces everything, inserted points included.
-  const std::uint32_t one = 5;
-  index.build(p, &one, 1, d);
-  EXPECT_EQ(index.size(), 1u);
-  index.knn_search(points.data(), 4, out);
-  EXPECT_EQ(out, std::vector<std::uint32_t>{5});
-}
 
 // ---- The planner ----------------------------------------------------------------------------------
 
@@ -163,34 +74,6 @@ double longest_segment(const Path& path) {
     longest = std::max(longest, std::sqrt(sum));
   }
   return longest;
-}
-
-TEST(InformedRrt, RegisteredWithOmplInformedRrtStarDefaults) {
-  const PlannerSpec& spec = find_planner("informed_rrt");
-  EXPECT_EQ(spec.family, PlannerFamily::kInformedRrt);
-  EXPECT_FALSE(spec.defaults.carm.enabled);
-  const auto values = settings_to_key_values(spec.defaults, spec.family);
-  const auto value = [&](const std::string& key) {
-    for (const auto& [k, v] : values)
-      if (k == key) return v;
-    return std::string("<missing>");
-  };
-  EXPECT_EQ(value("rrt.goal_bias"), "0.050000000000000003");
-  EXPECT_EQ(value("rrt.rewire_factor"), "1.1000000000000001");
-  EXPECT_EQ(value("rrt.range"), "0");  // 0.2 x the maximum extent
-  EXPECT_EQ(value("rrt.k_nearest"), "true");
-  EXPECT_EQ(value("rrt.delay_collision_checking"), "true");
-  EXPECT_EQ(value("rrt.informed_sampling"), "true");
-  EXPECT_EQ(value("rrt.tree_pruning"), "true");
-  EXPECT_EQ(value("rrt.prune_threshold"), "0.050000000000000003");
-  EXPECT_EQ(value("rrt.pruned_measure"), "true");
-  EXPECT_EQ(value("rrt.new_state_rejection"), "false");
-  EXPECT_EQ(value("rrt.admissible_cost_to_come"), "true");
-  EXPECT_EQ(value("rrt.sampling_attempts"), "100");
-  // The batch planners do not list these settings.
-  for (const auto& d : setting_descriptions(PlannerFamily::kBatchInformed)) EXPECT_NE(d.key.rfind("rrt.", 0), 0u);
-  auto planner = make_planner(spec, spec.defaults);
-  EXPECT_EQ(planner->name(), "informed_rrt");
 }
 
 TEST(InformedRrt, RejectsSettingsThatCannotWork) {

@@ -1,86 +1,28 @@
-// Every SIMD kernel against its scalar reference (kernels/simd_*.hpp), on sizes that are not
-// multiples of any vector width (1, 3, 7, 9, 17, 31, 33, 1001), as Highway's own tests do, so the
-// masked remainder paths are exercised on whatever target this CPU dispatches to.
+// Every SIMD kernel against its scalar reference, on sizes that are not multiples of any vector
+// width (1, 3, 7, 9, 17, 31, 33, 1001), as Highway's own tests do, so the masked remainder paths are
+// exercised on whatever target this CPU dispatches to: quadratic forms and
+// cascade decisions (kernels/simd_quadrature.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <iostream>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include "core/evaluation/metric_cache.hpp"
-#include "core/model/rng.hpp"
-#include "core/model/metric_fields.hpp"
 #include "kernels/gauss_legendre.hpp"
-#include "kernels/hyperspheroid.hpp"
+#include "kernels/interpolation.hpp"
 #include "kernels/quadrature.hpp"
 #include "kernels/simd_dispatch.hpp"
-#include "kernels/simd_distances.hpp"
-#include "kernels/simd_kde.hpp"
 #include "kernels/simd_quadrature.hpp"
-#include "kernels/simd_transforms.hpp"
+#include "tests/support/simd_targets.hpp"
 
 namespace ritstar {
 namespace {
 
-const std::size_t kAwkwardSizes[] = {1, 2, 3, 5, 7, 9, 15, 17, 31, 33, 63, 65, 1001};
-const int kDims[] = {1, 2, 3, 6, 14};
-constexpr double kGuard = -7.0;  // one value past n checks that nothing beyond the batch is written
-
-std::vector<double> uniform_values(std::size_t count, std::uint64_t seed, double lo, double hi) {
-  RandomStream stream(seed, StreamId::kTesting);
-  std::vector<double> values(count);
-  for (double& v : values) v = stream.uniform(lo, hi);
-  return values;
-}
-
-// Runs body once per compiled target this CPU supports (AVX3, AVX2, SSE4, ... on an AVX-512
-// machine), so every code path is checked here, then restores the best target.
-template <class Body>
-void for_each_target(const Body& body) {
-  for (const std::string& target : kernels::simd_compiled_targets()) {
-    ASSERT_TRUE(kernels::simd_select_target_for_testing(target));
-    ASSERT_EQ(kernels::simd_target_name(), target);
-    SCOPED_TRACE("target " + target);
-    body();
-  }
-  kernels::simd_select_target_for_testing("");
-}
-
-TEST(SimdDispatch, ReportsATarget) {
-  EXPECT_FALSE(kernels::simd_target_name().empty());
-  EXPECT_NE(kernels::simd_target_name(), "none");
-  EXPECT_FALSE(kernels::simd_compiled_targets().empty());
-  const std::string best = kernels::simd_target_name();
-  EXPECT_FALSE(kernels::simd_select_target_for_testing("no such target"));
-  EXPECT_EQ(kernels::simd_target_name(), best);
-}
-
-TEST(SimdDistances, MatchesScalarReferenceOnAwkwardSizes) {
-  for_each_target([&] {
-    for (const int d : {1, 2, 3, 6, 14}) {
-      for (const std::size_t n : kAwkwardSizes) {
-        const std::size_t stride = n + 3;  // a stride larger than n, as a growing index has
-        const auto points = uniform_values(stride * static_cast<std::size_t>(d), 11 + n, -2.0, 2.0);
-        const auto query = uniform_values(static_cast<std::size_t>(d), 5 + n, -2.0, 2.0);
-        // One guard value past n checks that nothing beyond the batch is written.
-        std::vector<double> simd_out(n + 1, -7.0), scalar_out(n + 1, -7.0);
-        kernels::simd::squared_distances(points.data(), stride, n, d, query.data(), simd_out.data());
-        kernels::scalar::squared_distances(points.data(), stride, n, d, query.data(), scalar_out.data());
-        for (std::size_t i = 0; i < n; ++i) {
-          ASSERT_NEAR(simd_out[i], scalar_out[i], 1e-12 * (1.0 + scalar_out[i])) << "d=" << d << " n=" << n;
-        }
-        EXPECT_EQ(simd_out[n], -7.0) << "wrote past the batch, d=" << d << " n=" << n;
-      }
-    }
-  });
-}
-
-std::size_t rows(int d) { return static_cast<std::size_t>(d); }
+using namespace test_support;
 
 // A batch of edges as structure-of-arrays, with a stride larger than n as a growing index has.
 struct EdgeBatch {
@@ -182,46 +124,6 @@ TEST(SimdQuadrature, DiagonalGridMatchesScalarReference) {
   });
 }
 
-// The node layout is MetricCache's: its interpolated form for a full diagonal grid (a radial
-// conformal field on a diagonal base is not factored) equals the kernel's on values sampled
-// the way MetricCache::build samples them.
-TEST(SimdQuadrature, DiagonalGridLayoutIsMetricCaches) {
-  for_each_target([&] {
-    const int d = 3, res = 9;
-    RadialConformalMetric metric(Eigen::Vector3d(1, 3, 6).asDiagonal(), Eigen::Vector3d(0.5, 0.4, 0.6), 2.0);
-    Bounds bounds{Eigen::Vector3d(-1.0, 0.0, 0.5), Eigen::Vector3d(1.0, 2.0, 1.5)};
-    MetricCache cache;
-    cache.build(metric, nullptr, bounds, res);
-    ASSERT_FALSE(cache.factored());
-    const kernels::RegularGrid grid = cache.grid();
-    std::vector<double> values(kernels::grid_node_count(grid) * rows(d));
-    int index[3] = {0, 0, 0};
-    for (std::size_t node = 0; node < kernels::grid_node_count(grid); ++node) {
-      double x[3], g[9];
-      for (int a = 0; a < d; ++a) x[a] = grid.lower[a] + (grid.upper[a] - grid.lower[a]) / (res - 1) * index[a];
-      metric.evaluate(x, g);
-      for (int a = 0; a < d; ++a) values[node * rows(d) + rows(a)] = g[a * d + a];
-      for (int a = d - 1; a >= 0; --a) {
-        if (++index[a] < res) break;
-        index[a] = 0;
-      }
-    }
-    const std::size_t n = 101;
-    const auto points = uniform_values(n * rows(d), 90, -1.0, 2.0);
-    const auto delta = uniform_values(n * rows(d), 91, -0.5, 0.5);
-    std::vector<double> q(n);
-    kernels::simd::diagonal_grid_quadratic_forms(grid, values.data(), points.data(), delta.data(), n, n, q.data());
-    for (std::size_t i = 0; i < n; ++i) {
-      double x[3], dl[3];
-      for (int a = 0; a < d; ++a) {
-        x[a] = points[rows(a) * n + i];
-        dl[a] = delta[rows(a) * n + i];
-      }
-      ASSERT_EQ(q[i], cache.quadratic_form(x, dl)) << i;
-    }
-  });
-}
-
 // G(x) = diag(1 + x_k^2): a field only the callback knows.
 void growing_diagonal_forms(void* context, const double* points, std::size_t point_stride, const double* delta,
                             std::size_t delta_stride, std::size_t n, int d, double* q) noexcept {
@@ -312,87 +214,6 @@ TEST(SimdQuadrature, CascadeDecisionsAreBitIdentical) {
       EXPECT_EQ(out_simd[n], sentinel);
       EXPECT_EQ(l1_simd[n], kGuard);
       EXPECT_EQ(l2_simd[n], kGuard);
-    }
-  });
-}
-
-TEST(SimdKde, MatchesScalarReferenceOnAwkwardSizes) {
-  for_each_target([&] {
-    // exp(-y) amplifies an error in y = ||x - c||^2 / (2 sigma^2) into the same relative error of
-    // the term: the FMA-contracted distance (one rounding less than the reference's) differs by an
-    // ulp of y, so a term with y = 500 may differ by ~1e-13 relative although Highway's Exp is
-    // within 1 ulp. The bound is relative, 1e-12, with an absolute floor of 1e-18: CARM adds the
-    // sum to a scale s = 1 + alpha f(x) (eq. 14), where terms that small are invisible.
-    double max_rel = 0.0, max_rel_large = 0.0;
-    for (const double sigma : {0.05, 0.3}) {
-      const double inv_two_sigma_sq = 1.0 / (2.0 * sigma * sigma);
-      for (const int d : kDims) {
-        for (const std::size_t m : {std::size_t{0}, std::size_t{1}, std::size_t{37}, std::size_t{200}}) {
-          const auto centres = uniform_values((m + 1) * rows(d), 120 + m, 0.0, 1.0);
-          for (const std::size_t n : kAwkwardSizes) {
-            const std::size_t stride = n + 3;
-            const auto points = uniform_values(stride * rows(d), 130 + n, -0.5, 1.5);
-            std::vector<double> simd_out(n + 1, kGuard), scalar_out(n + 1, kGuard);
-            kernels::simd::kde_sums(points.data(), stride, n, centres.data(), m + 1, m, d, inv_two_sigma_sq,
-                                    simd_out.data());
-            kernels::scalar::kde_sums(points.data(), stride, n, centres.data(), m + 1, m, d, inv_two_sigma_sq,
-                                      scalar_out.data());
-            for (std::size_t i = 0; i < n; ++i) {
-              const double err = std::abs(simd_out[i] - scalar_out[i]);
-              ASSERT_LE(err, 1e-12 * scalar_out[i] + 1e-18) << "d=" << d << " m=" << m << " n=" << n << " i=" << i;
-              if (scalar_out[i] > 0.0) max_rel = std::max(max_rel, err / scalar_out[i]);
-              if (scalar_out[i] > 1e-6) max_rel_large = std::max(max_rel_large, err / scalar_out[i]);
-            }
-            EXPECT_EQ(simd_out[n], kGuard) << "wrote past the batch, d=" << d << " n=" << n;
-          }
-        }
-      }
-    }
-    std::cout << "[ measured ] KDE on " << kernels::simd_target_name() << ", Highway Exp vs std::exp: max relative error " << max_rel
-              << " over all sums, " << max_rel_large << " over sums > 1e-6\n";
-    RecordProperty("max_relative_error", std::to_string(max_rel));
-  });
-}
-
-// Output rows of stride n + 1: the last entry of each row is the guard.
-void expect_rows_close(const std::vector<double>& simd_out, const std::vector<double>& scalar_out, std::size_t n,
-                       int d, double rel, const char* what) {
-  for (int r = 0; r < d; ++r) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t at = rows(r) * (n + 1) + i;
-      ASSERT_NEAR(simd_out[at], scalar_out[at], rel * (1.0 + std::abs(scalar_out[at]))) << what << " d=" << d << " n=" << n;
-    }
-    EXPECT_EQ(simd_out[rows(r) * (n + 1) + n], kGuard) << what << " wrote past the batch, d=" << d << " n=" << n;
-  }
-}
-
-TEST(SimdTransforms, AffineAndHyperspheroidMatchScalarReference) {
-  for_each_target([&] {
-    for (const int d : kDims) {
-      const auto matrix = uniform_values(rows(d) * rows(d), 140 + static_cast<std::uint64_t>(d), -1.0, 1.0);
-      const auto radii = uniform_values(rows(d), 150, 0.1, 3.0);
-      const auto centre = uniform_values(rows(d), 160, -2.0, 2.0);
-      for (const std::size_t n : kAwkwardSizes) {
-        const std::size_t stride = n + 3;
-        const auto in = uniform_values(stride * rows(d), 170 + n, -1.0, 1.0);
-        std::vector<double> simd_out((n + 1) * rows(d), kGuard), scalar_out((n + 1) * rows(d), kGuard);
-        kernels::simd::affine_transform(matrix.data(), nullptr, in.data(), stride, n, d, simd_out.data(), n + 1);
-        kernels::scalar::affine_transform(matrix.data(), nullptr, in.data(), stride, n, d, scalar_out.data(), n + 1);
-        expect_rows_close(simd_out, scalar_out, n, d, 1e-13, "whitening");
-        kernels::simd::prolate_hyperspheroid_batch(matrix.data(), radii.data(), centre.data(), in.data(), stride, n, d,
-                                                   simd_out.data(), n + 1);
-        kernels::scalar::prolate_hyperspheroid_batch(matrix.data(), radii.data(), centre.data(), in.data(), stride, n,
-                                                     d, scalar_out.data(), n + 1);
-        expect_rows_close(simd_out, scalar_out, n, d, 1e-13, "hyperspheroid");
-        // The scalar batch is the single-sample kernel of kernels/hyperspheroid.hpp, point by point.
-        std::vector<double> ball(rows(d)), one(rows(d));
-        for (std::size_t i = 0; i < n; i += 13) {
-          for (int a = 0; a < d; ++a) ball[rows(a)] = in[rows(a) * stride + i];
-          kernels::prolate_hyperspheroid_transform(ball.data(), 1, d, matrix.data(), radii.data(), centre.data(),
-                                                   one.data());
-          for (int a = 0; a < d; ++a) ASSERT_EQ(scalar_out[rows(a) * (n + 1) + i], one[rows(a)]);
-        }
-      }
     }
   });
 }

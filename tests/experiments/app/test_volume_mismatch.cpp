@@ -14,6 +14,7 @@
 #include "core/model/error.hpp"
 #include "experiments/app/volume_mismatch.hpp"
 #include "core/model/metric_fields.hpp"
+#include "tests/support/binary_runner.hpp"
 
 namespace ritstar {
 namespace {
@@ -130,10 +131,7 @@ TEST(VolumeMismatch, BadConfigNamesTheKey) {
   fs::remove_all(dir);
 }
 
-int run(const std::string& arguments) {
-  const int status = std::system((std::string(RITSTAR_BINARY) + " " + arguments + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& arguments) { return test_support::run_ritstar(arguments).exit_code; }
 
 TEST(VolumeMismatch, CommandLineQuickModeAndReport) {
   const fs::path dir = fs::temp_directory_path() / ("ritstar_vm_cli_" + std::to_string(::getpid()));

@@ -19,45 +19,18 @@
 
 #include "core/model/error.hpp"
 #include "experiments/scenes/environment.hpp"
+#include "tests/support/binary_runner.hpp"
 
 namespace ritstar {
 namespace {
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using test_support::Outcome;
+using test_support::slurp;
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ritstar_cli_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Outcome run(const std::string& arguments) {
-    const std::string out = (dir_ / "stdout.txt").string();
-    const std::string err = (dir_ / "stderr.txt").string();
-    const std::string command = std::string(RITSTAR_BINARY) + " " + arguments + " > " + out + " 2> " + err + " < /dev/null";
-    const int status = std::system(command.c_str());
-    Outcome o;
-    o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    o.out = slurp(out);
-    o.err = slurp(err);
-    return o;
-  }
-
-  static std::string slurp(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  Outcome run(const std::string& arguments) { return test_support::run_ritstar(arguments); }
 
   std::string write_scene(const std::string& name, const std::string& text) {
     const std::string path = (dir_ / name).string();
@@ -83,7 +56,8 @@ class Cli : public ::testing::Test {
     EXPECT_EQ(o.out.find("results written"), std::string::npos);
   }
 
-  fs::path dir_;
+  const test_support::ScratchDir scratch_{"ritstar_cli"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(Cli, EverySubcommandHasHelp) {
@@ -220,13 +194,8 @@ TEST_F(Cli, KilledCampaignResumesWithoutDuplicatesOrHalfRows) {
   const std::string flags = "bench --envs diagonal_3d,random_world_2d --planners rit --trials 4 --threads 1 --max-batches 40 --no-progress";
   const fs::path out = dir_ / "campaign";
   // Start the campaign and kill it (SIGKILL: no chance to clean up) once some trials are done.
-  const pid_t pid = fork();
+  const pid_t pid = test_support::start_ritstar(flags + " --out " + out.string());
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string command = std::string(RITSTAR_BINARY) + " " + flags + " --out " + out.string() + " > /dev/null 2>&1";
-    execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
   std::size_t finished = 0;
   for (int wait = 0; wait < 6000 && finished < 2; ++wait) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -570,6 +539,22 @@ TEST_F(Cli, CostMetricSceneReportsUnderTheScenesMetric) {
   // A misspelt variant key is refused, naming it.
   expect_rejected("bench --config " + write_scene("bad.yaml", "envs: [varying_3d]\nvariants:\n  - {planner: rit, cost_metrc: scene}\n"),
                   "cost_metrc");
+}
+
+// A scene with a bad URDF fails on the command line with exit code 2 and a message naming it.
+TEST(BadUrdfCli, ExitCodeTwo) {
+  const test_support::ScratchDir scratch("ritstar_robots");
+  const fs::path& dir = scratch.path();
+  std::ofstream(dir / "bad.urdf") << "<robot name='r'><link name='a'/><link name='b'/><joint name='j' type='revolute'>"
+                                     "<parent link='ghost'/><child link='b'/><axis xyz='0 0 1'/>"
+                                     "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>";
+  std::ofstream(dir / "scene.yaml") << "robot:\n  urdf: bad.urdf\nstart: [0]\ngoal: [0.5]\n";
+  const Outcome o =
+      test_support::run_ritstar("plan --scene " + (dir / "scene.yaml").string() + " --out " + (dir / "out").string());
+  ASSERT_NE(o.exit_code, -1);  // exited, not killed
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("bad.urdf"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("ghost"), std::string::npos) << o.err;
 }
 
 }  // namespace

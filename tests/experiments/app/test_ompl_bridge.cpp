@@ -14,6 +14,7 @@
 #include "core/model/error.hpp"
 #include "experiments/app/ompl_bridge.hpp"
 #include "experiments/app/planners.hpp"
+#include "tests/support/binary_runner.hpp"
 
 #ifdef RITSTAR_HAVE_OMPL
 #include <algorithm>
@@ -21,7 +22,7 @@
 #include <memory>
 
 #include "core/evaluation/path_cost.hpp"
-#include "tests/box_problems.hpp"
+#include "tests/support/box_problems.hpp"
 #endif
 
 namespace ritstar {
@@ -190,11 +191,9 @@ TEST(OmplUnavailable, NamesGiveAnInputErrorSayingWhatToInstall) {
 }
 
 TEST(OmplUnavailable, BenchExitsWithCodeTwo) {
-  const std::string command = std::string(RITSTAR_BINARY) +
-                              " bench --envs random_world_2d --planners ompl_bit --trials 1 > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const test_support::Outcome o = test_support::run_ritstar("bench --envs random_world_2d --planners ompl_bit --trials 1");
+  ASSERT_NE(o.exit_code, -1);  // exited, not killed
+  EXPECT_EQ(o.exit_code, 2);
 }
 
 #endif

@@ -1,18 +1,17 @@
 // One abstract suite that every registered planner must pass (the habit of Drake's
 // collision-checker suites): free space, a few-box 2-D scene against a visibility-graph optimum,
-// monotone best cost, exact collision-freedom, a-posteriori costs and bit-identical results.
+// monotone best cost, exact collision-freedom, a-posteriori costs and bit-identical results. The
+// planners come from the registry of experiments/app/planners.hpp, with their published defaults.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <sstream>
 
 #include "core/evaluation/path_cost.hpp"
 #include "experiments/app/planners.hpp"
-#include "experiments/app/runner.hpp"
-#include "tests/box_problems.hpp"
+#include "tests/support/box_problems.hpp"
 
 namespace ritstar {
 namespace {
@@ -242,7 +241,7 @@ TEST_P(EveryPlanner, SameResultsAtOneAndTwoThreadsInsideARun) {
 }
 
 // Every planner of ours. OMPL's planners (the ompl_* validation references) have their own
-// tests in test_ompl_bridge.cpp: they run at OMPL's speed, minutes for this suite.
+// tests in tests/experiments/app/test_ompl_bridge.cpp: they run at OMPL's speed, minutes for this suite.
 std::vector<std::string> planner_names() {
   std::vector<std::string> names;
   for (const auto& spec : planner_specs())
@@ -252,54 +251,6 @@ std::vector<std::string> planner_names() {
 
 INSTANTIATE_TEST_SUITE_P(Planners, EveryPlanner, ::testing::ValuesIn(planner_names()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
-
-// The bench runner: the same seeds give bit-identical trials.csv rows (timing columns aside)
-// in two runs and at 1 and 2 threads.
-std::vector<std::string> untimed_rows(const BenchOutcome& outcome) {
-  std::vector<std::string> rows;
-  const auto& columns = trial_columns();
-  for (const auto& row : outcome.rows) {
-    std::string text;
-    for (std::size_t i = 0; i < row.size(); ++i)
-      if (!is_timing_column(columns[i])) text += row[i] + ",";
-    rows.push_back(text);
-  }
-  return rows;
-}
-
-TEST(BenchRunner, BitIdenticalAcrossRunsAndThreadCounts) {
-  RunOptions options;
-  options.envs = {"random_world_2d", "varying_3d"};
-  options.planners = {planner_specs().front().name};
-  options.trials = 3;
-  options.seed = 11;
-  options.max_batches = 20;
-  std::ostringstream log;
-  options.threads = 1;
-  const auto one = untimed_rows(run_bench(options, log));
-  const auto again = untimed_rows(run_bench(options, log));
-  options.threads = 2;
-  const auto two = untimed_rows(run_bench(options, log));
-  ASSERT_EQ(one.size(), 6u);
-  EXPECT_EQ(one, again);
-  EXPECT_EQ(one, two);
-  // Different trials really differ (the seeds are used).
-  EXPECT_NE(one[0], one[1]);
-}
-
-TEST(BenchRunner, SummaryHasThePaperColumnsAndCostsFall) {
-  RunOptions options;
-  options.envs = {"diagonal_3d"};
-  options.planners = {"rit"};
-  options.trials = 2;
-  options.max_batches = 30;
-  std::ostringstream log;
-  const auto rows = summarise_rows(run_bench(options, log).rows);
-  ASSERT_EQ(rows.size(), 1u);
-  EXPECT_EQ(rows[0].successes, 2);
-  EXPECT_LT(rows[0].c_final_median, rows[0].c_init_median);
-  EXPECT_NE(log.str().find("t_init median"), std::string::npos);
-}
 
 }  // namespace
 }  // namespace ritstar

@@ -1,14 +1,15 @@
-// AIT* and EIT* specifics (the shared suite in test_planner.cpp covers convergence, validity and
-// determinism): the shared RGG and edge queue, the first search before any sample, the reverse
-// searches' collision checking (none in AIT*, sparse in EIT*), repair and pruning switches, and
-// the settings' published defaults and validation.
+// AIT* and EIT* (core/planners/informed_trees/ait_star.hpp, eit_star.hpp) specifics, each case on
+// both where both apply (the shared suite in test_planner.cpp covers convergence, validity and
+// determinism; test_bidirectional_graph.cpp their shared RGG and edge queue;
+// experiments/app/test_planners.cpp their published defaults): the first search before any sample,
+// the reverse searches' collision checking (none in AIT*, sparse in EIT*), repair and pruning
+// switches, and the radius model.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include "core/planners/informed_trees/bidirectional_graph.hpp"
 #include "core/model/error.hpp"
 #include "core/planners/informed_trees/informed_trees.hpp"
 #include "experiments/scenes/environment.hpp"
@@ -58,58 +59,6 @@ PlanResult plan(const std::string& planner, const PlannerSettings& s, const Prob
 std::uint64_t reverse_search_checks(const Counters& c) {
   const std::uint64_t evaluated = c.edges_considered - c.rejected_l1 - c.rejected_l2 - c.rejected_l3;
   return c.collision_checks - c.samples - c.samples_rejected - evaluated;
-}
-
-TEST(EdgeQueue, OrdersByKeyThenEdgeAndUpdatesInPlace) {
-  EdgeQueue<std::array<double, 2>> q;
-  q.reserve_states(5);
-  EXPECT_TRUE(q.insert_or_update(0, 1, {2.0, 0.0}));
-  EXPECT_TRUE(q.insert_or_update(3, 1, {1.0, 5.0}));
-  EXPECT_TRUE(q.insert_or_update(2, 4, {1.0, 5.0}));
-  EXPECT_EQ(q.size(), 3u);
-  EXPECT_EQ(q.top().u, 2u);  // equal keys: the smaller source first
-  EXPECT_FALSE(q.insert_or_update(0, 1, {0.5, 0.0}));  // an update, not a second entry
-  EXPECT_EQ(q.size(), 3u);
-  EXPECT_EQ(q.top().u, 0u);
-  EXPECT_EQ(q.count_into(1), 2u);
-  ASSERT_NE(q.find(3, 1), nullptr);
-  EXPECT_EQ((*q.find(3, 1))[1], 5.0);
-  EXPECT_EQ(q.find(1, 3), nullptr);  // directed
-  q.erase(3, 1);
-  EXPECT_EQ(q.sources_into(1), std::vector<std::uint32_t>{0});
-  const auto first = q.pop();
-  EXPECT_EQ(first.u, 0u);
-  EXPECT_EQ(first.v, 1u);
-  EXPECT_EQ(q.count_into(1), 0u);
-  EXPECT_EQ(q.pop().v, 4u);
-  EXPECT_TRUE(q.empty());
-}
-
-TEST(BidirectionalGraph, RggIsSymmetricWithOmplsNeighbourCount) {
-  auto env = wall_scene();
-  PlannerSettings s;
-  s.batch_size = 200;
-  RggSettings rgg;  // k-nearest, f = 1
-  BidirectionalGraph graph(env->problem, s, rgg, 7, {});
-  // Before any sample the graph is {start, goal}, connected (OMPL's first search).
-  EXPECT_EQ(graph.neighbours(BidirectionalGraph::kStart), std::vector<std::uint32_t>{BidirectionalGraph::kGoal});
-  graph.add_batch();
-  ASSERT_EQ(graph.counters().samples, 200u);
-  ASSERT_EQ(graph.size(), 202u);
-  // k = ceil(f (e + e/d) log n) with n = 200 samples; the query returns the state itself too.
-  const auto k = static_cast<std::size_t>(std::ceil((std::exp(1.0) + std::exp(1.0) / 2) * std::log(200.0)));
-  for (std::uint32_t i = 0; i < graph.size(); ++i) {
-    const auto& list = graph.neighbours(i);
-    EXPECT_GE(list.size(), k - 1) << i;
-    for (const std::uint32_t j : list) {
-      EXPECT_NE(j, i);
-      const auto& back = graph.neighbours(j);
-      EXPECT_TRUE(std::binary_search(back.begin(), back.end(), i)) << i << " " << j;
-    }
-  }
-  // The heuristic is scaled by sqrt(lambda_min) = 1 here: plain Euclidean distance.
-  EXPECT_NEAR(graph.c_hat(BidirectionalGraph::kStart, BidirectionalGraph::kGoal), 0.8, 1e-12);
-  EXPECT_EQ(graph.full_checks(BidirectionalGraph::kStart, BidirectionalGraph::kGoal), 16u);  // 0.8 / 0.05
 }
 
 TEST(AitEit, TheFirstSearchRunsBeforeAnySample) {
@@ -194,47 +143,6 @@ TEST(AitEit, RadiusModelAlsoConverges) {
     EXPECT_LE(r.final_cost, optimum * 1.05) << planner;
     EXPECT_GE(r.final_cost, optimum * (1.0 - 1e-9)) << planner;
   }
-}
-
-TEST(AitEit, PublishedDefaultsAndValidation) {
-  const PlannerSpec& ait = find_planner("ait");
-  const PlannerSpec& eit = find_planner("eit");
-  EXPECT_EQ(ait.family, PlannerFamily::kAit);
-  EXPECT_EQ(eit.family, PlannerFamily::kEit);
-  // OMPL AITstar / EITstar defaults; B = 100 (Sec. V-A).
-  EXPECT_EQ(ait.defaults.batch_size, 100);
-  EXPECT_TRUE(ait.defaults.ait.use_k_nearest);
-  EXPECT_EQ(ait.defaults.ait.rewire_factor, 1.0);
-  EXPECT_TRUE(ait.defaults.ait.use_graph_pruning);
-  EXPECT_TRUE(ait.defaults.ait.repair_reverse_search);
-  EXPECT_TRUE(eit.defaults.eit.use_k_nearest);
-  EXPECT_EQ(eit.defaults.eit.rewire_factor, 1.001);
-  EXPECT_EQ(eit.defaults.eit.initial_sparse_checks, 1);
-  EXPECT_FALSE(ait.defaults.carm.enabled);
-  EXPECT_FALSE(eit.defaults.carm.enabled);
-  // The settings are reachable by key for their family only.
-  PlannerSettings s = ait.defaults;
-  apply_setting(s, "ait.rewire_factor", "1.5");
-  EXPECT_EQ(s.ait.rewire_factor, 1.5);
-  bool listed = false;
-  for (const auto& d : setting_descriptions(PlannerFamily::kEit)) {
-    listed = listed || d.key == "eit.initial_sparse_checks";
-    EXPECT_NE(d.key.rfind("ait.", 0), 0u) << d.key;
-  }
-  EXPECT_TRUE(listed);
-
-  PlannerSettings bad = ait.defaults;
-  bad.ait.rewire_factor = 0.0;
-  EXPECT_THROW(make_ait_star(bad, "ait"), InputError);
-  bad = ait.defaults;
-  bad.carm.enabled = true;
-  EXPECT_THROW(make_ait_star(bad, "ait"), InputError);
-  PlannerSettings bad_eit = eit.defaults;
-  bad_eit.eit.initial_sparse_checks = 0;
-  EXPECT_THROW(make_eit_star(bad_eit, "eit"), InputError);
-  bad_eit = eit.defaults;
-  bad_eit.batch_size = 0;
-  EXPECT_THROW(make_eit_star(bad_eit, "eit"), InputError);
 }
 
 }  // namespace

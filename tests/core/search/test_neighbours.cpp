@@ -1,7 +1,8 @@
 // NeighbourIndex's backends (core/search/neighbours.hpp): the kd-tree, the SIMD scan and the automatic
 // choice must return the same identifiers in the same order for radius and k-nearest queries,
 // in d = 2, 3, 6, 14, on random points, on lattices full of ties and duplicates, and under
-// incremental insertion (test_informed_rrt.cpp covers the default backend against brute force).
+// incremental insertion; and the default backend against brute force under incremental insertion
+// and rebuilds (what Informed RRT* needs).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -223,6 +224,85 @@ TEST(NeighbourIndexAutomatic, FollowsTheSizeWhileGrowing) {
   EXPECT_EQ(automatic.active_backend(), NeighbourBackend::kBruteForce);
   EXPECT_EQ(automatic.backend(), NeighbourBackend::kBruteForce);
   EXPECT_THROW(automatic.build(points.data(), nullptr, 0, 0), std::invalid_argument);
+}
+
+// ---- NeighbourIndex: incremental insertion and k-nearest search --------------------------------
+
+// Ids (= insertion order) sorted by squared distance, then id: what every query must return.
+std::vector<std::uint32_t> brute_force(const std::vector<double>& points, std::size_t count, int d, const double* q) {
+  std::vector<std::pair<double, std::uint32_t>> all;
+  for (std::size_t i = 0; i < count; ++i) {
+    double sum = 0.0;
+    for (int a = 0; a < d; ++a) sum += (q[a] - points[i * d + a]) * (q[a] - points[i * d + a]);
+    all.emplace_back(sum, static_cast<std::uint32_t>(i));
+  }
+  std::sort(all.begin(), all.end());
+  std::vector<std::uint32_t> ids;
+  for (const auto& [dist, id] : all) ids.push_back(id);
+  return ids;
+}
+
+TEST(NeighbourIndexIncremental, KnnAndRadiusMatchBruteForceAcrossRebuilds) {
+  constexpr int d = 3;
+  constexpr std::size_t total = 1500;
+  const auto points = random_points(7, total, d);
+  const auto queries = random_points(8, 20, d);
+  NeighbourIndex index;
+  // A static start (200 points) then one insertion at a time, crossing many buffer merges.
+  std::vector<std::uint32_t> ids(200);
+  for (std::uint32_t i = 0; i < 200; ++i) ids[i] = i;
+  index.build(points.data(), ids.data(), 200, d);
+  std::vector<std::uint32_t> out;
+  for (std::size_t n = 200; n <= total; ++n) {
+    if (n > 200) index.insert(points.data() + (n - 1) * d, static_cast<std::uint32_t>(n - 1));
+    ASSERT_EQ(index.size(), n);
+    if (n % 53 != 0 && n != total) continue;
+    for (int q = 0; q < 20; ++q) {
+      const double* query = queries.data() + q * d;
+      const auto expected = brute_force(points, n, d, query);
+      for (const std::size_t k : {std::size_t{1}, std::size_t{7}, std::size_t{60}}) {
+        index.knn_search(query, k, out);
+        ASSERT_EQ(out, std::vector<std::uint32_t>(expected.begin(), expected.begin() + k)) << "n " << n << " k " << k;
+      }
+      const double radius = 0.2;
+      index.radius_search(query, radius, out);
+      std::vector<std::uint32_t> within;
+      for (const std::uint32_t id : expected) {
+        double sum = 0.0;
+        for (int a = 0; a < d; ++a) sum += (query[a] - points[id * d + a]) * (query[a] - points[id * d + a]);
+        if (sum < radius * radius) within.push_back(id);
+      }
+      ASSERT_EQ(out, within) << "n " << n;
+    }
+  }
+}
+
+TEST(NeighbourIndexIncremental, EmptyStartSmallKAndRebuild) {
+  constexpr int d = 2;
+  NeighbourIndex index;
+  const double p[2] = {0.5, 0.5};
+  EXPECT_THROW(index.insert(p, 0), std::logic_error);  // no dimension yet
+  index.build(nullptr, nullptr, 0, d);
+  std::vector<std::uint32_t> out{99};
+  index.knn_search(p, 3, out);
+  EXPECT_TRUE(out.empty());
+  const auto points = random_points(9, 10, d);
+  for (std::uint32_t i = 0; i < 10; ++i) index.insert(points.data() + i * d, 100 + i);
+  index.knn_search(p, 50, out);  // k > size: every point, nearest first
+  EXPECT_EQ(out.size(), 10u);
+  EXPECT_EQ(out, [&] {
+    auto ids = brute_force(points, 10, d, p);
+    for (auto& id : ids) id += 100;
+    return ids;
+  }());
+  index.knn_search(p, 0, out);
+  EXPECT_TRUE(out.empty());
+  // build() replaces everything, inserted points included.
+  const std::uint32_t one = 5;
+  index.build(p, &one, 1, d);
+  EXPECT_EQ(index.size(), 1u);
+  index.knn_search(points.data(), 4, out);
+  EXPECT_EQ(out, std::vector<std::uint32_t>{5});
 }
 
 }  // namespace

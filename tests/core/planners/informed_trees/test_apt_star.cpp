@@ -1,6 +1,7 @@
 // APT* (Zhang et al., RA-L 2025): its two modules on their own -- the adaptive batch size, the
 // charge schedule, the prolate neighbourhood and the Coulomb force -- the neighbour selection of
-// the extension on EIT*'s graph among obstacles, and the planner against its base (EIT*).
+// the extension on EIT*'s graph among obstacles, and the planner against its base (EIT*) (its
+// registration: experiments/app/test_planners.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,13 +11,11 @@
 #include <memory>
 #include <vector>
 
+#include "core/model/error.hpp"
 #include "core/planners/informed_trees/apt_star.hpp"
 #include "core/planners/informed_trees/bidirectional_graph.hpp"
-#include "core/model/error.hpp"
 #include "experiments/app/planners.hpp"
-#include "geometry/embree_scene.hpp"
-#include "core/model/metric_fields.hpp"
-#include "geometry/point_robot.hpp"
+#include "tests/support/box_problems.hpp"
 
 namespace ritstar {
 namespace {
@@ -81,27 +80,11 @@ TEST(AptGeometry, CoulombForceIsInverseSquareAttractiveOrRepulsive) {
 }
 
 // A 2-D unit square, identity metric, point robot among axis-aligned boxes.
-struct Scene {
-  std::unique_ptr<MetricField> metric;
-  std::unique_ptr<PointRobotChecker> checker;
-  Problem problem;
-};
-
-std::unique_ptr<Scene> square(double sx, double sy, double gx, double gy, const std::vector<std::array<double, 4>>& boxes) {
-  auto s = std::make_unique<Scene>();
-  s->metric = std::make_unique<ConstantMetric>(MatrixX::Identity(2, 2));
-  auto embree = std::make_unique<EmbreeScene>();
-  for (const auto& b : boxes) embree->add_mesh(make_box({b[0], b[1], -1.0}, {b[2], b[3], 1.0}));
-  embree->commit();
-  s->problem.name = "apt test";
-  s->problem.bounds = Bounds{VectorX::Zero(2), VectorX::Ones(2)};
-  s->problem.start = (VectorX(2) << sx, sy).finished();
-  s->problem.goal = (VectorX(2) << gx, gy).finished();
-  s->checker = std::make_unique<PointRobotChecker>(2, s->problem.bounds, std::move(embree));
-  s->problem.metric = s->metric.get();
-  s->problem.validity = s->checker.get();
-  validate_problem(s->problem, "apt test");
-  return s;
+std::unique_ptr<test_support::BoxProblem> square(double sx, double sy, double gx, double gy,
+                                                 const std::vector<test_support::Rect>& boxes) {
+  return test_support::make_box_problem(VectorX::Zero(2), VectorX::Ones(2), (VectorX(2) << sx, sy).finished(),
+                                        (VectorX(2) << gx, gy).finished(), MatrixX::Identity(2, 2), boxes, 0.0,
+                                        "apt test");
 }
 
 TEST(AptExtension, BatchSizeFollowsTheInformedVolume) {
@@ -172,40 +155,6 @@ PlanResult run(const std::string& name, const Problem& problem, std::uint64_t se
   settings.max_batches = batches;
   if (tweak) tweak(settings);
   return make_planner(spec, settings)->solve(problem, seed);
-}
-
-TEST(AptStar, IsRegisteredWithItsPublishedDefaults) {
-  const PlannerSpec& spec = find_planner("apt");
-  EXPECT_EQ(spec.family, PlannerFamily::kApt);
-  EXPECT_EQ(make_planner(spec, spec.defaults)->name(), "apt");
-  // EIT*'s defaults, with the r-disc RGG the elliptical neighbours deform (eta = 1.001).
-  EXPECT_DOUBLE_EQ(spec.defaults.eit.rewire_factor, 1.001);
-  EXPECT_FALSE(spec.defaults.eit.use_k_nearest);
-  EXPECT_EQ(spec.defaults.eit.initial_sparse_checks, 1);
-  EXPECT_DOUBLE_EQ(spec.defaults.radius_factor, 1.0);
-  EXPECT_EQ(spec.defaults.batch_size, 100);
-  EXPECT_EQ(spec.defaults.apt.min_batch_size, 1);
-  EXPECT_DOUBLE_EQ(spec.defaults.apt.max_charge, 1.9);
-  EXPECT_DOUBLE_EQ(spec.defaults.apt.min_charge, 0.1);
-  EXPECT_FALSE(spec.defaults.carm.enabled);
-  // `ritstar list` shows APT*'s own settings and the EIT* ones it inherits.
-  bool apt_listed = false, eit_listed = false;
-  for (const auto& d : setting_descriptions(PlannerFamily::kApt)) {
-    apt_listed = apt_listed || d.key == "apt.max_charge";
-    eit_listed = eit_listed || d.key == "eit.initial_sparse_checks";
-    EXPECT_NE(d.key, "eit.use_k_nearest");
-  }
-  EXPECT_TRUE(apt_listed);
-  EXPECT_TRUE(eit_listed);
-  PlannerSettings bad = spec.defaults;
-  bad.apt.min_batch_size = 0;
-  EXPECT_THROW(make_planner(spec, bad), InputError);
-  bad = spec.defaults;
-  bad.apt.min_charge = 2.0;
-  EXPECT_THROW(make_planner(spec, bad), InputError);
-  bad = spec.defaults;
-  bad.eit.initial_sparse_checks = 0;
-  EXPECT_THROW(make_planner(spec, bad), InputError);
 }
 
 TEST(AptStar, WithBothModulesOffItIsItsBaseBitIdentically) {

@@ -1,0 +1,183 @@
+// The two manipulator environments of Sec. V-A (experiments/scenes/robot_environment.hpp): start,
+// goal, checker and kappa, the continuous check against fine sampling, and the metric cache and
+// cascade on their inertia metric.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/evaluation/edge_evaluator.hpp"
+#include "core/evaluation/metric_cache.hpp"
+#include "core/model/rng.hpp"
+#include "experiments/scenes/environment.hpp"
+#include "geometry/inertia_metric.hpp"
+#include "geometry/manipulator_checker.hpp"
+#include "geometry/robot_kinematics.hpp"
+#include "kernels/quadrature.hpp"
+#include "tests/support/robot_scenes.hpp"
+
+namespace ritstar {
+namespace {
+
+using namespace test_support;
+
+// A view of a metric that hides its sparse support, so the cache stores the full res^d grid.
+class FullSupport final : public MetricField {
+ public:
+  explicit FullSupport(const MetricField& m) : MetricField(m.dim()), m_(m) {}
+  void evaluate(const double* x, double* out) const noexcept override { m_.evaluate(x, out); }
+  bool is_diagonal() const noexcept override { return m_.is_diagonal(); }
+  EigenBounds eigen_bounds(const double* lo, const double* hi) const override { return m_.eigen_bounds(lo, hi); }
+  std::string describe() const override { return m_.describe(); }
+
+ private:
+  const MetricField& m_;
+};
+
+TEST(InertiaMetricTest, FactoredCacheEqualsTheFullGridAndTheCascadeStaysSound) {
+  auto env = load_builtin_environment("ur10_drill_6d");
+  const Problem& p = env->problem;
+  MetricCache factored, full;
+  factored.build(*p.metric, nullptr, p.bounds, 3);
+  const FullSupport hidden(*p.metric);
+  full.build(hidden, nullptr, p.bounds, 3);
+  EXPECT_TRUE(factored.factored());
+  EXPECT_FALSE(full.factored());
+  EXPECT_LT(factored.stored_values(), full.stored_values() / 10);
+  RandomStream rng(11, StreamId::kTesting);
+  Counters counters;
+  EdgeEvaluator evaluator(*p.metric, *p.validity, MotionCheckSettings{}, 10);
+  evaluator.set_cache(&factored);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<double> u(6), v(6), delta(6);
+    for (int i = 0; i < 6; ++i) {
+      u[static_cast<std::size_t>(i)] = rng.uniform(p.bounds.lower[i], p.bounds.upper[i]);
+      v[static_cast<std::size_t>(i)] = std::clamp(u[static_cast<std::size_t>(i)] + rng.uniform(-1.0, 1.0), p.bounds.lower[i], p.bounds.upper[i]);
+      delta[static_cast<std::size_t>(i)] = v[static_cast<std::size_t>(i)] - u[static_cast<std::size_t>(i)];
+    }
+    const double a = factored.quadratic_form(u.data(), delta.data()), b = full.quadratic_form(u.data(), delta.data());
+    EXPECT_NEAR(a, b, 1e-9 * (1.0 + b));
+    // Sec. IV-C's guarantee: an edge whose exact cost is below the threshold is never rejected by
+    // L1 or L2.
+    const double cost = evaluator.exact_cost(u.data(), v.data(), counters);
+    const EdgeEvaluation e = evaluator.evaluate(u.data(), v.data(), cost * (1 + 1e-9), true, nullptr, counters);
+    EXPECT_NE(e.outcome, EdgeOutcome::kRejectedL1);
+    EXPECT_NE(e.outcome, EdgeOutcome::kRejectedL2);
+  }
+}
+// ---------------------------------------------------------------- the environments
+
+class ManipulatorEnvironment : public ::testing::TestWithParam<EnvCase> {};
+
+TEST_P(ManipulatorEnvironment, StartGoalFreeStraightMotionBlockedKappaNearPaper) {
+  const EnvCase c = GetParam();
+  auto env = load_builtin_environment(c.name);
+  const Problem& p = env->problem;
+  ASSERT_EQ(p.dim(), c.dim);
+  ASSERT_TRUE(env->robot);
+  for (int i = 0; i < c.dim; ++i) {
+    EXPECT_EQ(p.bounds.lower[i], env->robot->lower(i));
+    EXPECT_EQ(p.bounds.upper[i], env->robot->upper(i));
+  }
+  EXPECT_TRUE(p.validity->is_state_valid(p.start.data()));
+  EXPECT_TRUE(p.validity->is_state_valid(p.goal.data()));
+  // The straight start-goal motion collides, both at a fine discrete resolution and exactly.
+  MotionCheckSettings fine;
+  fine.mode = CollisionMode::kDiscrete;
+  fine.max_step = 0.005;
+  EXPECT_FALSE(p.validity->check_motion(p.start.data(), p.goal.data(), fine, nullptr).valid);
+  MotionCheckSettings exact;
+  EXPECT_FALSE(p.validity->check_motion(p.start.data(), p.goal.data(), exact, nullptr).valid);
+  // Table III's collision settings and res = 3 come with the scene.
+  const KeyValues& s = env->planner_settings;
+  EXPECT_NE(std::find(s.begin(), s.end(), std::make_pair(std::string("collision.mode"), std::string("discrete"))), s.end());
+  EXPECT_NE(std::find(s.begin(), s.end(), std::make_pair(std::string("collision.max_step"), std::string("0.1"))), s.end());
+  EXPECT_NE(std::find(s.begin(), s.end(), std::make_pair(std::string("cache_resolution"), std::string("3"))), s.end());
+  // The documented armature brings kappa near the paper's (Table III).
+  const double kappa = measured_condition_number(*p.metric, p.bounds, 10000);
+  EXPECT_NEAR(kappa, c.paper_kappa, 0.25 * c.paper_kappa);
+  // The diagonal cache is factored: far below the res^d x d doubles of a full grid.
+  MetricCache cache;
+  cache.build(*p.metric, nullptr, p.bounds, 3);
+  EXPECT_TRUE(cache.factored());
+  EXPECT_LT(cache.stored_values(), 100000u);
+}
+
+TEST_P(ManipulatorEnvironment, ContinuousCheckIsSoundAgainstFineSampling) {
+  auto env = load_builtin_environment(GetParam().name);
+  const Problem& p = env->problem;
+  const int d = p.dim();
+  RandomStream rng(13, StreamId::kTesting);
+  MotionCheckSettings exact, fine;
+  fine.mode = CollisionMode::kDiscrete;
+  fine.max_step = 0.002;
+  int valid_edges = 0;
+  for (int trial = 0; trial < 400 && valid_edges < 25; ++trial) {
+    std::vector<double> a(static_cast<std::size_t>(d)), b(static_cast<std::size_t>(d));
+    for (int i = 0; i < d; ++i) {
+      a[static_cast<std::size_t>(i)] = p.start[i] + rng.uniform(-0.6, 0.6);
+      b[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(i)] + rng.uniform(-0.4, 0.4);
+    }
+    if (!p.validity->is_state_valid(a.data()) || !p.validity->is_state_valid(b.data())) continue;
+    if (!p.validity->check_motion(a.data(), b.data(), exact, nullptr).valid) continue;
+    ++valid_edges;
+    EXPECT_TRUE(p.validity->check_motion(a.data(), b.data(), fine, nullptr).valid);
+  }
+  EXPECT_GT(valid_edges, 5);
+}
+
+// The cascade on diag(M(q)) at the scene's res = 3: with either deflation the L1 and L2 bounds
+// stay below the exact L3 cost of random edges (no edge an exact evaluation accepts is rejected,
+// Sec. IV-C), and the directional one is never looser than the paper's eigenvalue ratio.
+TEST_P(ManipulatorEnvironment, CascadeDeflationsStayBelowTheExactCost) {
+  auto env = load_builtin_environment(GetParam().name);
+  const Problem& p = env->problem;
+  const int d = p.dim();
+  MetricCache directional, eigenvalues;
+  directional.build(*p.metric, nullptr, p.bounds, 3, CascadeDeflation::kDirectional);
+  eigenvalues.build(*p.metric, nullptr, p.bounds, 3, CascadeDeflation::kEigenvalues);
+  ASSERT_TRUE(directional.directional());
+  ASSERT_FALSE(eigenvalues.directional());
+  EdgeEvaluator evaluator(*p.metric, *p.validity, MotionCheckSettings{}, 10);  // exact_cost checks nothing
+  RandomStream rng(14, StreamId::kTesting);
+  Counters counters;
+  double sum_directional = 0.0, sum_eigenvalues = 0.0;
+  const int edges = 60;
+  for (int e = 0; e < edges; ++e) {
+    VectorX u(d), v(d);
+    const double reach = e % 2 == 0 ? 0.3 : 1.5;  // short and long edges
+    for (int i = 0; i < d; ++i) {
+      u[i] = rng.uniform(p.bounds.lower[i], p.bounds.upper[i]);
+      v[i] = std::clamp(u[i] + rng.uniform(-reach, reach), p.bounds.lower[i], p.bounds.upper[i]);
+    }
+    const double exact = evaluator.exact_cost(u.data(), v.data(), counters);
+    const VectorX delta = v - u, mid = 0.5 * (u + v);
+    for (const MetricCache* cache : {&directional, &eigenvalues}) {
+      const double eta = cache->deflation(u.data(), v.data());
+      const double l1 = kernels::midpoint_estimate(cache->quadratic_form(mid.data(), delta.data()));
+      const double l2 = kernels::simpson_estimate(cache->quadratic_form(u.data(), delta.data()),
+                                                  cache->quadratic_form(mid.data(), delta.data()),
+                                                  cache->quadratic_form(v.data(), delta.data()));
+      EXPECT_LE(l1 / eta, exact * (1 + 1e-12)) << "edge " << e;
+      EXPECT_LE(l2 / eta, exact * (1 + 1e-12)) << "edge " << e;
+    }
+    const double a = directional.deflation(u.data(), v.data());
+    const double b = eigenvalues.deflation(u.data(), v.data());
+    EXPECT_LE(a, b * (1 + 1e-12)) << "edge " << e;
+    sum_directional += a;
+    sum_eigenvalues += b;
+  }
+  EXPECT_LT(sum_directional, sum_eigenvalues);
+  std::cout << GetParam().name << ": mean eta directional " << sum_directional / edges << ", eigenvalues "
+            << sum_eigenvalues / edges << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, ManipulatorEnvironment, ::testing::ValuesIn(kManipulatorScenes),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace ritstar

@@ -1,0 +1,93 @@
+// The inertia metric diag(M(q)) (geometry/inertia_metric.hpp): its support, bounds and Lipschitz
+// constants.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model/rng.hpp"
+#include "geometry/inertia_metric.hpp"
+#include "geometry/robot_kinematics.hpp"
+#include "geometry/urdf_model.hpp"
+#include "tests/support/robot_models.hpp"
+
+namespace ritstar {
+namespace {
+
+using namespace test_support;
+
+// ---------------------------------------------------------------- the inertia metric
+
+TEST(InertiaMetricTest, SupportBoundsAndLipschitzHold) {
+  const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
+  KinematicOptions o = tiago_options();
+  o.armature.assign(14, 0.1);
+  const KinematicTree tree(tiago, o);
+  const InertiaMetric metric(tree, InertiaMetricKind::kDiagonal, "tiago");
+  RandomStream rng(9, StreamId::kTesting);
+  std::vector<double> g0(14), g1(14);
+  for (int trial = 0; trial < 40; ++trial) {
+    // A random box and points in it: every diagonal entry lies within the eigenvalue bounds.
+    std::vector<double> lo(14), hi(14), q(14);
+    for (int i = 0; i < 14; ++i) {
+      const double a = rng.uniform(tree.lower(i), tree.upper(i)), b = rng.uniform(tree.lower(i), tree.upper(i));
+      lo[static_cast<std::size_t>(i)] = std::min(a, b);
+      hi[static_cast<std::size_t>(i)] = std::max(a, b);
+    }
+    const EigenBounds bounds = metric.eigen_bounds(lo.data(), hi.data());
+    for (int k = 0; k < 20; ++k) {
+      for (int i = 0; i < 14; ++i) q[static_cast<std::size_t>(i)] = rng.uniform(lo[static_cast<std::size_t>(i)], hi[static_cast<std::size_t>(i)]);
+      tree.mass_diagonal(q.data(), g0.data());
+      for (double g : g0) {
+        EXPECT_GE(g, bounds.lower);
+        EXPECT_LE(g, bounds.upper);
+      }
+    }
+    // G_ii ignores every coordinate outside its support, and moves within L_ij per unit q_j.
+    for (int i = 0; i < 14; ++i) {
+      int support[14];
+      const int count = metric.diagonal_support(i, support);
+      for (int j = 0; j < 14; ++j) {
+        auto q2 = q;
+        q2[static_cast<std::size_t>(j)] += 1e-5;
+        tree.mass_diagonal(q2.data(), g1.data());
+        tree.mass_diagonal(q.data(), g0.data());
+        const bool in_support = std::find(support, support + count, j) != support + count;
+        const double slope = std::abs(g1[static_cast<std::size_t>(i)] - g0[static_cast<std::size_t>(i)]) / 1e-5;
+        if (!in_support) {
+          EXPECT_LT(slope, 1e-8) << i << " " << j;
+        }
+        EXPECT_LE(slope, tree.diagonal_lipschitz(i, j) + 1e-6) << i << " " << j;
+      }
+    }
+  }
+}
+
+TEST(InertiaMetricTest, FullKindBoundsHold) {
+  const RobotModel ur = load_urdf_file(robot_file("ur10e_robotiq85.urdf"));
+  KinematicOptions o;
+  o.armature.assign(6, 1.4);
+  const KinematicTree tree(ur, o);
+  const InertiaMetric metric(tree, InertiaMetricKind::kFull, "ur10e");
+  EXPECT_FALSE(metric.is_diagonal());
+  std::vector<double> lo(6), hi(6);
+  for (int i = 0; i < 6; ++i) {
+    lo[static_cast<std::size_t>(i)] = tree.lower(i);
+    hi[static_cast<std::size_t>(i)] = tree.upper(i);
+  }
+  const EigenBounds b = metric.eigen_bounds(lo.data(), hi.data());
+  RandomStream rng(10, StreamId::kTesting);
+  for (int trial = 0; trial < 200; ++trial) {
+    const auto q = random_configuration(tree, rng);
+    const Eigen::SelfAdjointEigenSolver<MatrixX> eig(our_mass(tree, q.data()));
+    EXPECT_GE(eig.eigenvalues().minCoeff(), b.lower);
+    EXPECT_LE(eig.eigenvalues().maxCoeff(), b.upper);
+  }
+}
+
+}  // namespace
+}  // namespace ritstar

@@ -1,0 +1,242 @@
+// Forward kinematics and the CRBA mass matrix (geometry/robot_kinematics.hpp), the latter against
+// orocos KDL (a test-only dependency) on chains built from the same URDF models.
+#include <gtest/gtest.h>
+
+#include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model/rng.hpp"
+#include "geometry/robot_kinematics.hpp"
+#include "geometry/urdf_model.hpp"
+#include "tests/support/robot_models.hpp"
+
+namespace ritstar {
+namespace {
+
+using namespace test_support;
+
+// ---------------------------------------------------------------- forward kinematics
+
+// The UR10e's DH parameters (d1 = 0.1807, a2 = -0.6127, a3 = -0.57155, d4 = 0.17415, d5 = 0.11985,
+// d6 = 0.11655) put tool0 at (a2 + a3, -(d4 + d6), d1 - d5) in the DH base frame at q = 0, and
+// base_link is that frame turned by pi about z.
+TEST(Kinematics, Ur10eToolAtHandComputedPoses) {
+  const RobotModel ur = load_urdf_file(robot_file("ur10e_robotiq85.urdf"));
+  KinematicOptions o;
+  o.base.translation() = Eigen::Vector3d(0.1, -0.2, 0.75);
+  const KinematicTree tree(ur, o);
+  const int tool = ur.link_index("tool0");
+  std::vector<double> q(6, 0.0);
+  const Eigen::Vector3d p0 = tree.link_pose(q.data(), tool).translation();
+  EXPECT_NEAR(p0.x(), 0.1 + 1.18425, 1e-9);
+  EXPECT_NEAR(p0.y(), -0.2 + 0.2907, 1e-9);
+  EXPECT_NEAR(p0.z(), 0.75 + 0.06085, 1e-9);
+  // Panning by pi/2 turns that point about the base's z axis.
+  q[0] = M_PI / 2;
+  const Eigen::Vector3d p1 = tree.link_pose(q.data(), tool).translation();
+  EXPECT_NEAR(p1.x(), 0.1 - 0.2907, 1e-9);
+  EXPECT_NEAR(p1.y(), -0.2 + 1.18425, 1e-9);
+  EXPECT_NEAR(p1.z(), 0.75 + 0.06085, 1e-9);
+  // Shoulder lift -pi/2 turns the stretched arm up about the shoulder axis: the arm's length
+  // -(a2 + a3) is added to d1, and the wrist's d5 offset, pointing down at q = 0, turns to -x of
+  // the DH frame (+x of base_link).
+  q = {0, -M_PI / 2, 0, 0, 0, 0};
+  const Eigen::Vector3d p2 = tree.link_pose(q.data(), tool).translation();
+  EXPECT_NEAR(p2.x(), 0.1 + 0.11985, 1e-9);
+  EXPECT_NEAR(p2.y(), -0.2 + 0.2907, 1e-9);
+  EXPECT_NEAR(p2.z(), 0.75 + 0.1807 + 1.18425, 1e-9);
+}
+
+TEST(Kinematics, TiagoShoulderFromBaseAndFixedTorso) {
+  const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
+  const KinematicTree tree(tiago, tiago_options());
+  RandomStream rng(3, StreamId::kTesting);
+  const auto q = random_configuration(tree, rng);
+  // base (0.9, 0, 0) turned by pi; torso_lift_link at (-0.0245, 0, 0.0762 + 0.215 + 0.5545 + 0.175)
+  // in the robot frame; arm_left_1_joint at (0.08976, 0.15918, -0.092008) from it.
+  const Eigen::Vector3d p = tree.link_pose(q.data(), tiago.link_index("arm_left_1_link")).translation();
+  EXPECT_NEAR(p.x(), 0.9 - (-0.0245 + 0.08976), 1e-9);
+  EXPECT_NEAR(p.y(), -0.15918, 1e-9);
+  EXPECT_NEAR(p.z(), 0.0762 + 0.215 + 0.5545 + 0.175 - 0.092008, 1e-9);
+  // Wrist flange 0.017 m along arm_left_7's z axis.
+  const Eigen::Isometry3d seven = tree.link_pose(q.data(), tiago.link_index("arm_left_7_link"));
+  const Eigen::Isometry3d tool = tree.link_pose(q.data(), tiago.link_index("arm_left_tool_link"));
+  EXPECT_LT((tool.translation() - (seven * Eigen::Vector3d(0, 0, 0.017))).norm(), 1e-12);
+}
+
+TEST(Kinematics, SphereCentresBatchedEqualSingleAndLinkFrames) {
+  const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
+  const KinematicTree tree(tiago, tiago_options());
+  RandomStream rng(4, StreamId::kTesting);
+  const int n = 5, d = tree.dof();
+  const std::size_t s_count = static_cast<std::size_t>(tree.sphere_count());
+  std::vector<double> qs;
+  for (int k = 0; k < n; ++k) {
+    const auto q = random_configuration(tree, rng);
+    qs.insert(qs.end(), q.begin(), q.end());
+  }
+  std::vector<double> batch(3 * s_count * n), single(3 * s_count);
+  tree.sphere_centres(qs.data(), n, batch.data());
+  for (int k = 0; k < n; ++k) {
+    tree.sphere_centres(qs.data() + k * d, 1, single.data());
+    for (std::size_t s = 0; s < s_count; ++s)
+      for (int a = 0; a < 3; ++a)
+        EXPECT_EQ(batch[(a * s_count + s) * n + static_cast<std::size_t>(k)], single[a * s_count + s]);
+  }
+  // Each arm link's capsule is covered: the sphere chain's end centres are the capsule's ends.
+  std::vector<double> q(qs.begin(), qs.begin() + d);
+  tree.sphere_centres(q.data(), 1, single.data());
+  const int link = tiago.link_index("arm_left_3_link");
+  const Eigen::Isometry3d pose = tree.link_pose(q.data(), link);
+  const Eigen::Vector3d a = pose * Eigen::Vector3d(0, 0, 0.0190), b = pose * Eigen::Vector3d(0.0204, 0.0054, 0.1624);
+  double best_a = 1e9, best_b = 1e9;
+  for (std::size_t s = 0; s < s_count; ++s) {
+    if (tree.sphere_body(static_cast<int>(s)) != tree.body_of_link(link)) continue;
+    const Eigen::Vector3d c(single[s], single[s_count + s], single[2 * s_count + s]);
+    best_a = std::min(best_a, (c - a).norm());
+    best_b = std::min(best_b, (c - b).norm());
+  }
+  EXPECT_LT(best_a, 1e-6);
+  EXPECT_LT(best_b, 1e-6);
+}
+
+TEST(Kinematics, SphereReachBoundsTheSphereSpeed) {
+  const RobotModel ur = load_urdf_file(robot_file("ur10e_robotiq85.urdf"));
+  const KinematicTree tree(ur, {});
+  RandomStream rng(5, StreamId::kTesting);
+  const std::size_t s_count = static_cast<std::size_t>(tree.sphere_count());
+  std::vector<double> c0(3 * s_count), c1(3 * s_count);
+  for (int trial = 0; trial < 50; ++trial) {
+    auto q = random_configuration(tree, rng);
+    tree.sphere_centres(q.data(), 1, c0.data());
+    for (int j = 0; j < tree.dof(); ++j) {
+      const double h = 1e-6;
+      q[static_cast<std::size_t>(j)] += h;
+      tree.sphere_centres(q.data(), 1, c1.data());
+      q[static_cast<std::size_t>(j)] -= h;
+      for (std::size_t s = 0; s < s_count; ++s) {
+        const double speed = std::sqrt(std::pow(c1[s] - c0[s], 2) + std::pow(c1[s_count + s] - c0[s_count + s], 2) +
+                                       std::pow(c1[2 * s_count + s] - c0[2 * s_count + s], 2)) / h;
+        EXPECT_LE(speed, tree.sphere_reach(static_cast<int>(s), j) * (1 + 1e-6) + 1e-6);
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------- dynamics
+
+// A KDL chain from root_link to tip_link of our model: each URDF joint becomes a segment whose
+// joint sits at the joint origin with the axis in the parent frame, tip frame = the joint origin,
+// and the child link's inertia in the child frame (the construction of ROS's kdl_parser). Joints
+// the tree holds fixed become fixed segments at their value.
+KDL::Chain kdl_chain(const RobotModel& model, const std::string& root, const std::string& tip,
+                     const std::vector<std::pair<std::string, double>>& held = {}) {
+  std::vector<int> joints;
+  for (int link = model.link_index(tip); link != model.link_index(root);) {
+    const int j = model.links[static_cast<std::size_t>(link)].parent_joint;
+    joints.insert(joints.begin(), j);
+    link = model.joints[static_cast<std::size_t>(j)].parent_link;
+  }
+  KDL::Chain chain;
+  for (int j : joints) {
+    const RobotJoint& joint = model.joints[static_cast<std::size_t>(j)];
+    Eigen::Isometry3d origin = joint.origin;
+    bool fixed = joint.type == RobotJointType::kFixed;
+    for (const auto& [name, value] : held) {
+      if (name != joint.name) continue;
+      fixed = true;
+      if (joint.type == RobotJointType::kPrismatic) origin.translation() += origin.linear() * joint.axis * value;
+      else origin.linear() = origin.linear() * Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
+    }
+    KDL::Frame f;
+    for (int r = 0; r < 3; ++r) {
+      f.p(r) = origin.translation()[r];
+      for (int c = 0; c < 3; ++c) f.M(r, c) = origin.linear()(r, c);
+    }
+    const Eigen::Vector3d axis = joint.origin.linear() * joint.axis;
+    KDL::Joint kj(joint.name + "_fixed", KDL::Joint::Fixed);
+    if (!fixed)
+      kj = KDL::Joint(joint.name, f.p, KDL::Vector(axis.x(), axis.y(), axis.z()),
+                      joint.type == RobotJointType::kPrismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis);
+    const RobotLink& child = model.links[static_cast<std::size_t>(joint.child_link)];
+    KDL::RigidBodyInertia inertia = KDL::RigidBodyInertia::Zero();
+    if (child.has_inertial) {
+      const Eigen::Matrix3d& i = child.inertial.inertia;
+      inertia = KDL::RigidBodyInertia(child.inertial.mass, KDL::Vector(child.inertial.com.x(), child.inertial.com.y(), child.inertial.com.z()),
+                                      KDL::RotationalInertia(i(0, 0), i(1, 1), i(2, 2), i(0, 1), i(0, 2), i(1, 2)));
+    }
+    chain.addSegment(KDL::Segment(child.name, kj, f, inertia));
+  }
+  return chain;
+}
+
+MatrixX kdl_mass(const KDL::Chain& chain, const std::vector<double>& q) {
+  KDL::ChainDynParam dyn(chain, KDL::Vector(0, 0, -9.81));
+  KDL::JntArray jq(chain.getNrOfJoints());
+  for (unsigned i = 0; i < chain.getNrOfJoints(); ++i) jq(i) = q[i];
+  KDL::JntSpaceInertiaMatrix h(chain.getNrOfJoints());
+  dyn.JntToMass(jq, h);
+  return h.data;
+}
+
+TEST(Dynamics, Ur10eMassMatrixEqualsKdl) {
+  const RobotModel ur = load_urdf_file(robot_file("ur10e_robotiq85.urdf"));
+  const KinematicTree tree(ur, {});
+  const KDL::Chain chain = kdl_chain(ur, "base_link", "robotiq_85_base_link");
+  ASSERT_EQ(chain.getNrOfJoints(), 6u);
+  RandomStream rng(6, StreamId::kTesting);
+  for (int trial = 0; trial < 50; ++trial) {
+    const auto q = random_configuration(tree, rng);
+    const MatrixX ours = our_mass(tree, q.data());
+    const MatrixX kdl = kdl_mass(chain, q);
+    EXPECT_LT((ours - kdl).cwiseAbs().maxCoeff(), 1e-10) << "trial " << trial;
+    EXPECT_LT((ours - ours.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_EQ(Eigen::LLT<MatrixX>(ours).info(), Eigen::Success);
+  }
+}
+
+TEST(Dynamics, TiagoMassMatrixIsBlockDiagonalAndEqualsKdlPerArm) {
+  const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
+  const KinematicTree tree(tiago, tiago_options());
+  const KDL::Chain left = kdl_chain(tiago, "torso_lift_link", "gripper_left_grasping_link");
+  const KDL::Chain right = kdl_chain(tiago, "torso_lift_link", "gripper_right_grasping_link");
+  ASSERT_EQ(left.getNrOfJoints(), 7u);
+  RandomStream rng(7, StreamId::kTesting);
+  for (int trial = 0; trial < 30; ++trial) {
+    const auto q = random_configuration(tree, rng);
+    const MatrixX ours = our_mass(tree, q.data());
+    EXPECT_EQ(ours.block(0, 7, 7, 7).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(ours.block(7, 0, 7, 7).cwiseAbs().maxCoeff(), 0.0);
+    const MatrixX kl = kdl_mass(left, std::vector<double>(q.begin(), q.begin() + 7));
+    const MatrixX kr = kdl_mass(right, std::vector<double>(q.begin() + 7, q.end()));
+    EXPECT_LT((ours.block(0, 0, 7, 7) - kl).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_LT((ours.block(7, 7, 7, 7) - kr).cwiseAbs().maxCoeff(), 1e-10);
+    EXPECT_EQ(Eigen::LLT<MatrixX>(ours).info(), Eigen::Success);
+  }
+}
+
+TEST(Dynamics, ArmatureAddsToTheDiagonalAndDiagonalRecursionAgrees) {
+  const RobotModel ur = load_urdf_file(robot_file("ur10e_robotiq85.urdf"));
+  KinematicOptions o;
+  o.armature = {1.0, 2.0, 3.0, 0.5, 0.25, 0.125};
+  const KinematicTree plain(ur, {}), armed(ur, o);
+  RandomStream rng(8, StreamId::kTesting);
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto q = random_configuration(plain, rng);
+    const MatrixX diff = our_mass(armed, q.data()) - our_mass(plain, q.data());
+    EXPECT_LT((diff - VectorX::Map(o.armature.data(), 6).asDiagonal().toDenseMatrix()).cwiseAbs().maxCoeff(), 1e-12);
+    std::vector<double> diagonal(6);
+    armed.mass_diagonal(q.data(), diagonal.data());
+    const MatrixX m = our_mass(armed, q.data());
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(diagonal[static_cast<std::size_t>(i)], m(i, i), 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace ritstar

@@ -1,0 +1,45 @@
+// Every SIMD kernel against its scalar reference, on sizes that are not multiples of any vector
+// width (1, 3, 7, 9, 17, 31, 33, 1001), as Highway's own tests do, so the masked remainder paths are
+// exercised on whatever target this CPU dispatches to: squared distances
+// (kernels/simd_distances.hpp).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "kernels/simd_dispatch.hpp"
+#include "kernels/simd_distances.hpp"
+#include "tests/support/simd_targets.hpp"
+
+namespace ritstar {
+namespace {
+
+using namespace test_support;
+
+TEST(SimdDistances, MatchesScalarReferenceOnAwkwardSizes) {
+  for_each_target([&] {
+    for (const int d : {1, 2, 3, 6, 14}) {
+      for (const std::size_t n : kAwkwardSizes) {
+        const std::size_t stride = n + 3;  // a stride larger than n, as a growing index has
+        const auto points = uniform_values(stride * static_cast<std::size_t>(d), 11 + n, -2.0, 2.0);
+        const auto query = uniform_values(static_cast<std::size_t>(d), 5 + n, -2.0, 2.0);
+        // One guard value past n checks that nothing beyond the batch is written.
+        std::vector<double> simd_out(n + 1, -7.0), scalar_out(n + 1, -7.0);
+        kernels::simd::squared_distances(points.data(), stride, n, d, query.data(), simd_out.data());
+        kernels::scalar::squared_distances(points.data(), stride, n, d, query.data(), scalar_out.data());
+        for (std::size_t i = 0; i < n; ++i) {
+          ASSERT_NEAR(simd_out[i], scalar_out[i], 1e-12 * (1.0 + scalar_out[i])) << "d=" << d << " n=" << n;
+        }
+        EXPECT_EQ(simd_out[n], -7.0) << "wrote past the batch, d=" << d << " n=" << n;
+      }
+    }
+  });
+}
+
+}  // namespace
+}  // namespace ritstar
