@@ -51,6 +51,7 @@ ritstar_add_test(core/evaluation/test_carm.cpp LINK ritstar_evaluation)
 ritstar_add_test(core/evaluation/test_edge_evaluator.cpp LINK ritstar_evaluation)
 ritstar_add_test(core/search/test_sampler.cpp LINK ritstar_search)
 ritstar_add_test(core/search/test_neighbours.cpp LINK ritstar_search)
+ritstar_add_test(core/search/test_path_refinement.cpp LINK ritstar_search ritstar_geometry)
 # The bidirectional graph on a hand-built box problem (tests/support/box_problems.hpp: a point
 # robot in an Embree scene, hence geometry).
 ritstar_add_test(core/planners/informed_trees/test_bidirectional_graph.cpp LINK ritstar_planners ritstar_geometry)

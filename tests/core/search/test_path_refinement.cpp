@@ -11,7 +11,7 @@
 #include "core/model/error.hpp"
 #include "core/search/path_refinement.hpp"
 #include "core/search/planning_support.hpp"
-#include "tests/box_problems.hpp"
+#include "tests/support/box_problems.hpp"
 
 namespace ritstar {
 namespace {
