@@ -22,6 +22,13 @@ EdgeEvaluator::EdgeEvaluator(const MetricField& base, const ValidityChecker& val
     : base_(base), validity_(validity), motion_(motion), rule_(kernels::gauss_legendre_rule(quadrature_nodes)),
       dim_(base.dim()) {}
 
+EdgeEvaluator::EdgeEvaluator(const EffectiveMetric& metric, const ValidityChecker& validity,
+                             const MotionCheckSettings& motion, int quadrature_nodes)
+    : EdgeEvaluator(metric.base(), validity, motion, quadrature_nodes) {
+  carm_ = metric.carm();
+  cache_ = &metric.cache();
+}
+
 double EdgeEvaluator::exact_cost(const double* u, const double* v, Counters& counters) const noexcept {
   return l3_cost(u, v, std::numeric_limits<double>::infinity(), counters).cost;
 }

@@ -6,8 +6,9 @@
 #include <vector>
 
 #include "core/evaluation/carm.hpp"
-#include "core/model/metric.hpp"
+#include "core/evaluation/effective_metric.hpp"
 #include "core/evaluation/metric_cache.hpp"
+#include "core/model/metric.hpp"
 #include "core/model/result.hpp"
 #include "core/model/validity.hpp"
 #include "kernels/gauss_legendre.hpp"
@@ -53,8 +54,13 @@ class EdgeEvaluator {
  public:
   EdgeEvaluator(const MetricField& base, const ValidityChecker& validity, const MotionCheckSettings& motion,
                 int quadrature_nodes);
+  // The evaluator of a planner's run: G, the CARM scale and the cache all come from `metric`
+  // (borrowed), which keeps them consistent as CARM refines the metric.
+  EdgeEvaluator(const EffectiveMetric& metric, const ValidityChecker& validity, const MotionCheckSettings& motion,
+                int quadrature_nodes);
 
-  // The current refinement (null: none) and cache; both are borrowed.
+  // For an evaluator on its own (tests, the OMPL bridge): the refinement (null: none) and the
+  // cache, both borrowed.
   void set_carm(const CollisionAdaptiveMetric* carm) noexcept { carm_ = carm; }
   void set_cache(const MetricCache* cache) noexcept { cache_ = cache; }
 
