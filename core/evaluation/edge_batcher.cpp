@@ -4,8 +4,7 @@
 
 namespace ritstar {
 
-EdgeBatcher::EdgeBatcher(const EdgeEvaluator& evaluator, ParallelWorkers& workers, int edge_batch,
-                         bool use_cascade)
+EdgeBatcher::EdgeBatcher(const EdgeEvaluator& evaluator, ParallelWorkers& workers, int edge_batch, bool use_cascade)
     : evaluator_(evaluator),
       workers_(workers),
       threads_(static_cast<std::size_t>(std::max(1, workers.threads()))),

@@ -21,8 +21,7 @@ class EffectiveMetric {
  public:
   // `carm` (copied) configures the refinement; null: s = 1 for the whole run. The cache has
   // `cache_resolution` nodes per axis over the problem's bounds.
-  EffectiveMetric(const Problem& problem, int cache_resolution, CascadeDeflation deflation,
-                  const CarmSettings* carm);
+  EffectiveMetric(const Problem& problem, int cache_resolution, CascadeDeflation deflation, const CarmSettings* carm);
 
   // The cache of the current metric: at the start of a run, G alone (CARM has not updated yet).
   void build_cache();

@@ -1,7 +1,9 @@
-# The planners: the Planner interface and settings, RIT*/BIT*, Informed RRT*, and the
-# asymmetric bidirectional informed trees (AIT*, EIT*, APT*) in informed_trees/.
+# The planners: the Planner interface and settings, the per-run kit every search derives from
+# (RunContext), RIT*/BIT*, Informed RRT*, and the asymmetric bidirectional informed trees
+# (AIT*, EIT*, APT*) in informed_trees/.
 add_library(ritstar_planners STATIC
   planner.cpp
+  run_context.cpp
   batch_informed_trees.cpp
   informed_rrt_star.cpp
   informed_trees/bidirectional_graph.cpp

@@ -5,19 +5,13 @@
 #include <cstdint>
 #include <limits>
 #include <queue>
-#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
-#include "core/evaluation/edge_evaluator.hpp"
+#include "core/evaluation/edge_batcher.hpp"
 #include "core/model/error.hpp"
-#include "core/evaluation/metric_cache.hpp"
-#include "core/search/neighbours.hpp"
 #include "core/model/parallel.hpp"
-#include "core/search/planning_support.hpp"
-#include "core/search/tree.hpp"
-#include "core/model/rng.hpp"
-#include "core/search/sampler.hpp"
+#include "core/planners/run_context.hpp"
 #include "core/search/snapshot_recorder.hpp"
 
 namespace ritstar {
@@ -77,21 +71,14 @@ struct EdgeOrder {
 };
 
 // The workspace of one run (the "Data" of a Model/Data split).
-class Search {
+class Search : private RunContext {
  public:
   Search(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
          const ImprovementCallback& on_improvement)
-      : problem_(problem),
-        s_(settings),
-        d_(problem.dim()),
-        rng_(seed, StreamId::kPlannerSampling),
-        sampler_(problem.bounds, problem.start, problem.goal),
+      : RunContext(problem, settings, seed, on_improvement, RunMetric::kCollisionAdaptive),
         fallback_sampler_(problem.bounds, problem.start, problem.goal),
-        evaluator_(*problem.metric, *problem.validity, settings.motion, settings.quadrature_nodes),
-        carm_(problem.dim(), settings.carm),
-        tree_(problem.dim()),
-        solutions_(problem, settings.report, on_improvement),
-        workers_(settings.threads) {}
+        workers_(settings.threads),
+        batcher_(evaluator_, workers_, settings.edge_batch, settings.cascade) {}
 
   PlanResult run();
 
@@ -111,12 +98,6 @@ class Search {
     // cost-to-go) and v's cost-to-come.
     return std::min(c_best_ - tree_.cost_to_come(u) - h_hat_[v], tree_.cost_to_come(v) - tree_.cost_to_come(u));
   }
-  void discard_speculation();
-  // Work prepared ahead that was never decided still took time.
-  void count_unused_time(const PreparedEdge& prepared) noexcept {
-    counters_.time_metric_s += prepared.metric_seconds;
-    counters_.time_collision_s += prepared.collision_seconds;
-  }
   // A queue entry whose source still has the cost it was queued with.
   bool is_live(const EdgeEntry& e) const noexcept {
     return e.generation == generation_[e.source] && is(e.source, Status::kVertex);
@@ -129,8 +110,7 @@ class Search {
   }
   void connect(std::uint32_t parent, std::uint32_t child, double edge_cost);
   void carm_update();
-  void check_improvement();
-  bool time_up();
+  CollisionAdaptiveMetric& carm() noexcept { return *metric_.carm(); }
 
   static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) noexcept {
     const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
@@ -139,22 +119,9 @@ class Search {
   const double* x(std::uint32_t i) const noexcept { return tree_.state(i); }
   bool is(std::uint32_t i, Status s) const noexcept { return tree_.status(i) == s; }
 
-  const Problem& problem_;
-  const PlannerSettings& s_;
-  const int d_;
-  RandomStream rng_;
-  InformedSampler sampler_;
   InformedSampler fallback_sampler_;  // sqrt(lambda_min) I: used when sampler_'s set is empty
-  EdgeEvaluator evaluator_;
-  CollisionAdaptiveMetric carm_;
-  MetricCache cache_;
-  NeighbourIndex index_;      // every live state
+  // index_ (the kit's) holds every live state.
   NeighbourIndex new_index_;  // this batch's samples only: all an old vertex can still connect to
-  StateTree tree_;
-  SolutionTracker solutions_;
-  Counters counters_;
-  RunClock clock_;
-  bool stopped_ = false;
 
   HeuristicGeometry geometry_;
   MatrixX neighbour_whitening_;
@@ -175,40 +142,28 @@ class Search {
   std::priority_queue<VertexEntry, std::vector<VertexEntry>, VertexOrder> vertex_queue_;
   std::priority_queue<EdgeEntry, std::vector<EdgeEntry>, EdgeOrder> edge_queue_;
   std::vector<std::uint32_t> neighbours_;
-  std::vector<double> hit_;
 
-  // Edges prepared ahead of their turn, edge_batch at a time (EdgeEvaluator::prepare_costs,
-  // then prepare_collisions): the queue is still processed one edge at a time and decide()
-  // reproduces evaluate() exactly, so results are the same at any thread count and batch size.
-  // Keyed by directed (source, target).
+  // Edges prepared ahead of their turn, edge_batch at a time (EdgeBatcher): the queue is still
+  // processed one edge at a time, so results are the same at any thread count and batch size.
   ParallelWorkers workers_;
-  struct Speculated {
-    std::uint32_t generation;
-    PreparedEdge prepared;
-  };
-  std::unordered_map<std::uint64_t, Speculated> speculated_;
-  std::vector<EdgeEntry> lookahead_, popped_;
-  std::vector<double> lookahead_thresholds_;
-  std::vector<PreparedEdge> prepared_;
+  EdgeBatcher batcher_;
+  std::vector<BatchedEdge> lookahead_;
+  std::vector<EdgeEntry> popped_;
   std::vector<double> recost_;
   std::vector<Counters> recost_counters_;
-  std::vector<const double*> batch_from_, batch_to_, check_from_, check_to_;
-  std::vector<PreparedEdge*> check_edges_;
 
-  double c_best_ = kInf;         // internal best cost (current metric)
   double c_pruned_ = kInf;       // c_best at the last prune
   bool metric_changed_ = false;  // CARM changed the metric since the last prune
   double radius_ = kInf;
   std::uint32_t batch_ = 0;
   std::uint64_t pops_ = 0;
-  double final_internal_cost_ = kInf;
 };
 
 void Search::configure_geometry() {
   // Sec. IV-A/B: the whitening of the informed set and of the neighbour search, from the mean
   // of the current metric on the start-goal segment; Euclidean variants use sqrt(lambda_min) I.
   const MatrixX euclidean = std::sqrt(geometry_.lambda_min) * MatrixX::Identity(d_, d_);
-  const MatrixX riemannian = mean_metric_whitening(problem_, &carm_, s_.mean_metric_points);
+  const MatrixX riemannian = mean_metric_whitening(problem_, metric_.carm(), s_.mean_metric_points);
   sampler_.set_whitening(s_.riemannian_sampling ? riemannian : euclidean);
   fallback_sampler_.set_whitening(euclidean);
   neighbour_whitening_ = s_.riemannian_neighbours ? riemannian : euclidean;
@@ -221,11 +176,8 @@ void Search::configure_geometry() {
 }
 
 double Search::heuristic(std::uint32_t a, std::uint32_t b) const noexcept {
-  const double* za = heur_.data() + static_cast<std::size_t>(a) * d_;
-  const double* zb = heur_.data() + static_cast<std::size_t>(b) * d_;
-  double sum = 0.0;
-  for (int i = 0; i < d_; ++i) sum += (za[i] - zb[i]) * (za[i] - zb[i]);
-  return std::sqrt(sum);
+  return euclidean_distance(heur_.data() + static_cast<std::size_t>(a) * d_,
+                            heur_.data() + static_cast<std::size_t>(b) * d_, d_);
 }
 
 std::uint32_t Search::add_state(const double* point, Status status) {
@@ -284,32 +236,14 @@ double Search::current_radius() const {
 
 void Search::sample_batch() {
   // Algorithm 1, line 3: B valid samples from the informed set (uniform before a solution).
-  // Bounded effort: a space that is almost all obstacle yields a short batch, never a hang.
-  std::vector<double> point(static_cast<std::size_t>(d_));
-  int accepted = 0;
-  const int batch_size = s_.batch_size;
-  const long max_draws = 100L * batch_size;
-  for (long draw = 0; draw < max_draws && accepted < batch_size; ++draw) {
-    // Sec. IV-A's whitened set approximates I_R; under a varying metric it can even exclude the
-    // current solution (by Jensen's inequality c_min = sqrt(D^T G_bar D) can exceed the cost of
-    // the straight start-goal edge), and then it is empty. We then sample the sqrt(lambda_min)
-    // Euclidean informed set, which contains I_R (eq. 15), rather than stall.
-    const InformedSampler& sampler = c_best_ < sampler_.minimum_cost() ? fallback_sampler_ : sampler_;
-    if (!sampler.sample(rng_, c_best_, point.data(), 1000)) continue;
-    bool valid;
-    {
-      ScopedTimer timer(counters_.time_collision_s);
-      valid = problem_.validity->is_state_valid(point.data());
-    }
-    ++counters_.collision_checks;
-    if (!valid) {
-      ++counters_.samples_rejected;
-      continue;
-    }
-    add_state(point.data(), Status::kSample);
-    ++accepted;
-    ++counters_.samples;
-  }
+  // Sec. IV-A's whitened set approximates I_R; under a varying metric it can even exclude the
+  // current solution (by Jensen's inequality c_min = sqrt(D^T G_bar D) can exceed the cost of
+  // the straight start-goal edge), and then it is empty. We then sample the sqrt(lambda_min)
+  // Euclidean informed set, which contains I_R (eq. 15), rather than stall.
+  draw_valid_samples(
+      s_.batch_size,
+      [&]() -> const InformedSampler& { return c_best_ < sampler_.minimum_cost() ? fallback_sampler_ : sampler_; },
+      [](const double*) {}, [&](const double* point) { add_state(point, Status::kSample); });
 }
 
 void Search::prune() {
@@ -381,47 +315,17 @@ void Search::connect(std::uint32_t parent, std::uint32_t child, double edge_cost
   vertex_queue_.push(VertexEntry{tree_.cost_to_come(child) + h_hat_[child], child, generation_[child]});
 }
 
-void Search::check_improvement() {
-  const double g_goal = tree_.cost_to_come(goal_id_);
-  if (!(g_goal < c_best_)) return;
-  c_best_ = g_goal;
-  final_internal_cost_ = c_best_;
-  solutions_.offer(tree_.path_to(goal_id_), clock_.elapsed(), counters_);
-}
-
-bool Search::time_up() {
-  if (!stopped_ && clock_.elapsed() >= s_.time_limit_s) stopped_ = true;
-  return stopped_;
-}
-
-void Search::discard_speculation() {
-  for (const auto& [key, spec] : speculated_) count_unused_time(spec.prepared);
-  speculated_.clear();
-}
-
 EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
   const std::uint32_t u = edge.source;
   const std::uint32_t v = edge.target;
-  const std::uint64_t directed = (static_cast<std::uint64_t>(u) << 32) | v;
-  const auto found = speculated_.find(directed);
-  if (found != speculated_.end()) {
-    const Speculated spec = found->second;
-    speculated_.erase(found);
-    // Within a live entry c_best and g(v) only fall, but g(u) can fall with an ancestor's
-    // rewiring, so the threshold is checked rather than assumed.
-    if (spec.generation == edge.generation && threshold <= spec.prepared.threshold)
-      return evaluator_.decide(spec.prepared, threshold, hit_.data(), counters_);
-    count_unused_time(spec.prepared);
-  }
+  EdgeEvaluation prepared_ahead;
+  if (batcher_.take(u, v, edge.generation, threshold, hit_.data(), counters_, prepared_ahead)) return prepared_ahead;
   // Prepare this edge together with the next ones the queue would process, as far as they pass
   // the same cheap tests now; the entries go back into the queue unchanged (EdgeOrder is a total
   // order, so the processing order is unaffected).
-  const std::size_t threads = static_cast<std::size_t>(std::max(1, workers_.threads()));
-  const std::size_t lookahead =
-      s_.edge_batch > 0 ? static_cast<std::size_t>(s_.edge_batch) : (threads == 1 ? 1 : 8 * threads);
+  const std::size_t lookahead = batcher_.batch_size();
   if (lookahead <= 1) return evaluator_.evaluate(x(u), x(v), threshold, s_.cascade, hit_.data(), counters_);
-  lookahead_.assign(1, edge);
-  lookahead_thresholds_.assign(1, threshold);
+  lookahead_.assign(1, BatchedEdge{u, v, edge.generation, x(u), x(v), threshold});
   popped_.clear();
   while (lookahead_.size() < lookahead && !edge_queue_.empty()) {
     const EdgeEntry next = edge_queue_.top();
@@ -430,55 +334,15 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
     if (!(next.key < c_best_)) break;  // the batch ends there
     const std::uint32_t a = next.source, b = next.target;
     if (!is_live(next) || !worth_evaluating(next)) continue;
-    if (speculated_.count((static_cast<std::uint64_t>(a) << 32) | b)) continue;
-    lookahead_.push_back(next);
-    lookahead_thresholds_.push_back(edge_threshold(a, b));
+    if (batcher_.holds(a, b)) continue;
+    lookahead_.push_back(BatchedEdge{a, b, next.generation, x(a), x(b), edge_threshold(a, b)});
   }
   for (const EdgeEntry& e : popped_) edge_queue_.push(e);
-  // The batch goes through the cascade kernels (EdgeEvaluator::prepare_costs) in one contiguous
-  // share per worker; an edge's values do not depend on its share or its position in it.
-  const std::size_t count = lookahead_.size();
-  prepared_.resize(count);
-  batch_from_.resize(count);
-  batch_to_.resize(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    batch_from_[i] = x(lookahead_[i].source);
-    batch_to_[i] = x(lookahead_[i].target);
-  }
-  const std::size_t share = (count + threads - 1) / threads;
-  workers_.for_each_index((count + share - 1) / share, [&](std::size_t part) {
-    const std::size_t begin = part * share;
-    evaluator_.prepare_costs(batch_from_.data() + begin, batch_to_.data() + begin,
-                             lookahead_thresholds_.data() + begin, static_cast<int>(std::min(share, count - begin)),
-                             s_.cascade, prepared_.data() + begin);
-  });
-  // The edges that passed L3 are collision-checked in groups of 16 (one Embree packet each for
-  // a point robot), the groups split over the workers.
-  check_from_.clear();
-  check_to_.clear();
-  check_edges_.clear();
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!prepared_[i].needs_collision) continue;
-    check_from_.push_back(batch_from_[i]);
-    check_to_.push_back(batch_to_[i]);
-    check_edges_.push_back(&prepared_[i]);
-  }
-  constexpr std::size_t kPacket = 16;
-  workers_.for_each_index((check_edges_.size() + kPacket - 1) / kPacket, [&](std::size_t group) {
-    const std::size_t begin = group * kPacket;
-    const int count = static_cast<int>(std::min(kPacket, check_edges_.size() - begin));
-    evaluator_.prepare_collisions(check_from_.data() + begin, check_to_.data() + begin, check_edges_.data() + begin,
-                                  count);
-  });
-  for (std::size_t i = 1; i < count; ++i) {
-    const EdgeEntry& e = lookahead_[i];
-    speculated_[(static_cast<std::uint64_t>(e.source) << 32) | e.target] = Speculated{e.generation, prepared_[i]};
-  }
-  return evaluator_.decide(prepared_[0], threshold, hit_.data(), counters_);
+  return batcher_.evaluate(lookahead_, hit_.data(), counters_);
 }
 
 void Search::process_batch() {
-  discard_speculation();
+  batcher_.discard(counters_);
   vertex_queue_ = {};
   edge_queue_ = {};
   for (std::uint32_t v = 0; v < tree_.size(); ++v) {
@@ -521,14 +385,14 @@ void Search::process_batch() {
     if (eval.outcome == EdgeOutcome::kInCollision) {
       invalid_edges_.insert(edge_key(u, v));
       if (s_.carm.enabled && eval.has_hit) {  // Algorithm 1, line 15
-        carm_.record_collision(hit_.data());
+        carm().record_collision(hit_.data());
         ++counters_.collision_points;
       }
       continue;
     }
     if (eval.outcome != EdgeOutcome::kAccepted) continue;
     connect(u, v, eval.cost);
-    check_improvement();  // Algorithm 1, line 14
+    offer_if_improved(goal_id_);  // Algorithm 1, line 14
   }
 }
 
@@ -537,9 +401,8 @@ void Search::carm_update() {
   // the whitening) and the tree follow: every tree edge is re-costed exactly under G_CARM so that
   // c_best, pruning and new edges refer to one metric, and the next batch prunes.
   ScopedTimer timer(counters_.time_carm_s);
-  carm_.update(cache_.grid(), &workers_);
+  metric_.update_carm(&workers_);
   ++counters_.carm_updates;
-  cache_.build(*problem_.metric, &carm_, problem_.bounds, s_.cache_resolution, s_.cascade_deflation);
   configure_geometry();
   // The edge costs are independent: computed by child index over the workers, each with its own
   // timing counters, added in index order.
@@ -554,19 +417,12 @@ void Search::carm_update() {
   for (const Counters& c : recost_counters_) counters_.time_metric_s += c.time_metric_s;
   tree_.recost(start_id_, [&](std::uint32_t, std::uint32_t child) { return recost_[child]; });
   c_best_ = is(goal_id_, Status::kVertex) ? tree_.cost_to_come(goal_id_) : kInf;
-  final_internal_cost_ = c_best_;
   metric_changed_ = true;
 }
 
 PlanResult Search::run() {
-  hit_.assign(static_cast<std::size_t>(d_), 0.0);
   geometry_ = make_heuristic_geometry(problem_, s_.riemannian_heuristic);
-  {
-    ScopedTimer timer(counters_.time_metric_s);
-    cache_.build(*problem_.metric, nullptr, problem_.bounds, s_.cache_resolution, s_.cascade_deflation);
-  }
-  evaluator_.set_cache(&cache_);
-  evaluator_.set_carm(&carm_);
+  build_metric_cache();
   configure_geometry();
 
   // Algorithm 1, line 1: the tree holds the start; the goal waits among the samples (BIT*),
@@ -586,18 +442,15 @@ PlanResult Search::run() {
     radius_ = current_radius();  // line 6, eq. (8)
     process_batch();             // lines 7-15
     if (stopped_) break;
-    if (s_.carm.enabled && batch_ % static_cast<std::uint32_t>(s_.carm.update_every) == 0 && carm_.recorded() > 0 &&
-        !carm_.frozen()) {
+    if (s_.carm.enabled && batch_ % static_cast<std::uint32_t>(s_.carm.update_every) == 0 && carm().recorded() > 0 &&
+        !carm().frozen()) {
       carm_update();  // line 16
     }
     // Opt-in plot snapshots (off by default); they only read the search.
-    if (s_.snapshots != nullptr) s_.snapshots->record(batch_, c_best_, tree_, carm_, sampler_.whitening(), problem_.bounds);
+    if (s_.snapshots != nullptr) s_.snapshots->record(batch_, c_best_, tree_, carm(), sampler_.whitening(), problem_.bounds);
   }
-  discard_speculation();
-  for (std::uint32_t i = 0; i < tree_.size(); ++i) counters_.vertices += is(i, Status::kVertex);
-  PlanResult result = solutions_.finish(counters_, clock_.elapsed());
-  result.final_internal_cost = final_internal_cost_;
-  return result;
+  batcher_.discard(counters_);
+  return finish();
 }
 
 }  // namespace

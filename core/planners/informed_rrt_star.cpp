@@ -7,14 +7,8 @@
 #include <numbers>
 #include <vector>
 
-#include "core/evaluation/edge_evaluator.hpp"
 #include "core/model/error.hpp"
-#include "core/evaluation/metric_cache.hpp"
-#include "core/search/neighbours.hpp"
-#include "core/search/planning_support.hpp"
-#include "core/model/rng.hpp"
-#include "core/search/sampler.hpp"
-#include "core/search/tree.hpp"
+#include "core/planners/run_context.hpp"
 
 namespace ritstar {
 
@@ -40,7 +34,7 @@ using Status = StateStatus;
 enum class EdgeKnowledge : std::uint8_t { kUnchecked, kValid, kInvalid };
 
 // The workspace of one run (the "Data" of a Model/Data split).
-class RrtSearch {
+class RrtSearch : private RunContext {
   // Validated before any member is built from it.
   static const Problem& checked(const Problem& problem) {
     validate_problem(problem, "problem");
@@ -50,15 +44,7 @@ class RrtSearch {
  public:
   RrtSearch(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
             const ImprovementCallback& on_improvement)
-      : problem_(checked(problem)),
-        s_(settings),
-        r_(settings.rrt),
-        d_(problem.dim()),
-        rng_(seed, StreamId::kPlannerSampling),
-        sampler_(problem.bounds, problem.start, problem.goal),
-        evaluator_(*problem.metric, *problem.validity, settings.motion, settings.quadrature_nodes),
-        tree_(problem.dim()),
-        solutions_(problem, settings.report, on_improvement) {}
+      : RunContext(checked(problem), settings, seed, on_improvement, RunMetric::kBase), r_(settings.rrt) {}
 
   PlanResult run();
 
@@ -76,11 +62,7 @@ class RrtSearch {
   bool is_ancestor(std::uint32_t a, std::uint32_t v) const noexcept;
 
   const double* x(std::uint32_t i) const noexcept { return tree_.state(i); }
-  double euclidean(const double* a, const double* b) const noexcept {
-    double sum = 0.0;
-    for (int i = 0; i < d_; ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
-    return std::sqrt(sum);
-  }
+  double euclidean(const double* a, const double* b) const noexcept { return euclidean_distance(a, b, d_); }
   // The admissible heuristic of Remark 1 for a Euclidean planner: sqrt(lambda_min) ||a - b||.
   double c_hat(const double* a, const double* b) const noexcept { return sqrt_lambda_ * euclidean(a, b); }
   // OMPL's solutionHeuristic: the admissible (or the tree's) cost-to-come plus h_hat.
@@ -88,19 +70,8 @@ class RrtSearch {
     return (r_.admissible_cost_to_come ? g_hat_[v] : tree_.cost_to_come(v)) + h_hat_[v];
   }
 
-  const Problem& problem_;
-  const PlannerSettings& s_;
   const InformedRrtSettings& r_;
-  const int d_;
-  RandomStream rng_;
-  InformedSampler sampler_;
-  EdgeEvaluator evaluator_;
-  MetricCache cache_;
-  NeighbourIndex index_;  // every vertex of the tree, in the space's own coordinates
-  StateTree tree_;
-  SolutionTracker solutions_;
-  Counters counters_;
-  RunClock clock_;
+  // index_ (the kit's) holds every vertex of the tree, in the space's own coordinates.
 
   double sqrt_lambda_ = 1.0;
   double range_ = 0.0;
@@ -110,12 +81,11 @@ class RrtSearch {
   std::size_t live_ = 0;         // vertices in the tree
   std::uint32_t start_id_ = 0;
   std::uint32_t goal_id_ = kNone;
-  double c_best_ = kInf;    // internal best cost (GL-n under G)
-  double c_pruned_ = kInf;  // c_best at the last prune
+  double c_pruned_ = kInf;  // c_best at the last prune (c_best_ is GL-n under G)
 
   std::vector<double> g_hat_;  // c_hat(x_start, v)
   std::vector<double> h_hat_;  // c_hat(v, x_goal)
-  std::vector<double> sample_, new_state_, hit_;
+  std::vector<double> sample_, new_state_;
   // The current iteration's neighbourhood of the new state and what is known of its edges.
   std::vector<std::uint32_t> neighbours_;
   std::vector<EdgeKnowledge> knowledge_;
@@ -330,11 +300,7 @@ void RrtSearch::prune() {
 
 void RrtSearch::check_solution() {
   if (goal_id_ == kNone) return;
-  const double g_goal = tree_.cost_to_come(goal_id_);
-  if (!(g_goal < c_best_)) return;
-  c_best_ = g_goal;
-  solutions_.offer(tree_.path_to(goal_id_), clock_.elapsed(), counters_);
-  if (r_.tree_pruning) prune();
+  if (offer_if_improved(goal_id_) && r_.tree_pruning) prune();
 }
 
 void RrtSearch::iterate() {
@@ -357,13 +323,7 @@ void RrtSearch::iterate() {
   if (!(dist > 0.0)) return;  // the sample is a vertex already
   const bool truncated = dist > range_;
   for (int i = 0; i < d_; ++i) xn[i] = truncated ? x(nearest)[i] + (range_ / dist) * (xs[i] - x(nearest)[i]) : xs[i];
-  bool valid;
-  {
-    ScopedTimer timer(counters_.time_collision_s);
-    valid = problem_.validity->is_state_valid(xn);
-  }
-  ++counters_.collision_checks;
-  if (!valid) {
+  if (!check_state(xn)) {
     ++counters_.samples_rejected;
     return;
   }
@@ -390,17 +350,12 @@ void RrtSearch::iterate() {
 PlanResult RrtSearch::run() {
   sample_.assign(static_cast<std::size_t>(d_), 0.0);
   new_state_.assign(static_cast<std::size_t>(d_), 0.0);
-  hit_.assign(static_cast<std::size_t>(d_), 0.0);
   // Sec. V-A: baselines keep Euclidean geometry, scaled by sqrt(lambda_min) (Remark 1) so the
   // informed set and the heuristics stay admissible when G has eigenvalues below 1.
   const HeuristicGeometry geometry = make_heuristic_geometry(problem_, /*riemannian=*/false);
   sqrt_lambda_ = std::sqrt(geometry.lambda_min);
   sampler_.set_whitening(geometry.matrix);
-  {
-    ScopedTimer timer(counters_.time_metric_s);
-    cache_.build(*problem_.metric, nullptr, problem_.bounds, s_.cache_resolution, s_.cascade_deflation);
-  }
-  evaluator_.set_cache(&cache_);
+  build_metric_cache();
   const VectorX extent = problem_.bounds.upper - problem_.bounds.lower;
   range_ = r_.range > 0.0 ? r_.range : 0.2 * extent.norm();
   pruned_measure_ = problem_.bounds.volume();
@@ -413,16 +368,13 @@ PlanResult RrtSearch::run() {
   const auto batch = static_cast<std::uint64_t>(s_.batch_size);
   const std::uint64_t max_iterations = static_cast<std::uint64_t>(s_.max_batches) * batch;
   std::uint64_t iterations = 0;
-  while (iterations < max_iterations && clock_.elapsed() < s_.time_limit_s) {
+  while (iterations < max_iterations && !time_up()) {
     counters_.batches = iterations / batch + 1;  // the batch this iteration belongs to
     ++iterations;
     iterate();
   }
   counters_.batches = (iterations + batch - 1) / batch;
-  counters_.vertices = live_;
-  PlanResult result = solutions_.finish(counters_, clock_.elapsed());
-  result.final_internal_cost = c_best_;
-  return result;
+  return finish();  // the tree's vertices: live_
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // evaluator: the heuristic geometry of Remark 1, the mean-metric whitening of Sec. IV-A, the run
 // clock, and the anytime solution record whose costs are recomputed under the base metric.
 #include <chrono>
+#include <cmath>
 
 #include "core/evaluation/carm.hpp"
 #include "core/evaluation/path_cost.hpp"
@@ -21,6 +22,18 @@ struct HeuristicGeometry {
   MatrixX matrix;
 };
 HeuristicGeometry make_heuristic_geometry(const Problem& problem, bool riemannian);
+
+// |a - b|^2 of two d-vectors, summed in coordinate order (the order of nanoflann's
+// L2_Simple_Adaptor, so ties break as the neighbour index's do), and |a - b|: with rows of H x
+// (HeuristicGeometry) the latter is c_hat.
+inline double squared_distance(const double* a, const double* b, int d) noexcept {
+  double sum = 0.0;
+  for (int i = 0; i < d; ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+  return sum;
+}
+inline double euclidean_distance(const double* a, const double* b, int d) noexcept {
+  return std::sqrt(squared_distance(a, b, d));
+}
 
 // W = L^T with L = chol(G_bar), G_bar the mean of the current metric (base times the CARM scale
 // when carm is active) at n_seg evenly spaced points of the start-goal segment, endpoints

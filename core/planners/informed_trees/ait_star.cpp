@@ -20,8 +20,8 @@ using ReverseKey = std::array<double, 2>;
 
 class AitSearch final : public AsymmetricSearch {
  public:
-  explicit AitSearch(const SearchRun& run)
-      : AsymmetricSearch(run, RggSettings::from(run.settings.ait, RggFlavour::kAit)), a_(run.settings.ait) {}
+  static constexpr RggFlavour kFlavour = RggFlavour::kAit;
+  using AsymmetricSearch::AsymmetricSearch;
 
  private:
   // A new batch restarts LPA* (the graph changed) and the forward queue from the start.
@@ -42,7 +42,6 @@ class AitSearch final : public AsymmetricSearch {
   ForwardKey forward_key(std::uint32_t u, std::uint32_t v) const noexcept;
   void insert_outgoing(std::uint32_t u);
 
-  const AitSettings& a_;
   // LPA* over the RGG with edge costs c_hat, rooted at the goal, restarted with every batch (the
   // graph changed) and repaired within a batch.
   std::vector<double> rg_, rhs_;
@@ -198,7 +197,7 @@ void AitSearch::forward_iteration() {
     recompute(u);
     if (old_parent >= 0) recompute(static_cast<std::uint32_t>(old_parent));
     insert_outgoing(v);
-  } else if (result.outcome == ForwardOutcome::kInvalid && a_.repair_reverse_search) {
+  } else if (result.outcome == ForwardOutcome::kInvalid && graph_.settings().ait.repair_reverse_search) {
     // The reverse search assumed this edge had cost c_hat; it is gone now. LPA* repairs the
     // heuristic incrementally: both endpoints recompute rhs, and the change propagates through
     // the reverse queue (ICRA 2020 Sec. IV-C; OMPL repairs when the edge is in the reverse tree,

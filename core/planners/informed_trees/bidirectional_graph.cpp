@@ -16,27 +16,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 BidirectionalGraph::BidirectionalGraph(const Problem& problem, const PlannerSettings& settings,
                                        const RggSettings& rgg, std::uint64_t seed,
                                        const ImprovementCallback& on_improvement, RggExtension* extension)
-    : problem_(problem),
-      s_(settings),
-      rgg_(rgg),
-      extension_(extension),
-      d_(problem.dim()),
-      rng_(seed, StreamId::kPlannerSampling),
-      sampler_(problem.bounds, problem.start, problem.goal),
-      evaluator_(*problem.metric, *problem.validity, settings.motion, settings.quadrature_nodes),
-      tree_(problem.dim()),
-      solutions_(problem, settings.report, on_improvement),
-      c_best_(kInf) {
-  hit_.assign(static_cast<std::size_t>(d_), 0.0);
+    : RunContext(problem, settings, seed, on_improvement, RunMetric::kBase), rgg_(rgg), extension_(extension) {
   // Sec. V-A: the baselines keep their Euclidean informed sets, neighbour metric and heuristic,
   // scaled by sqrt(lambda_min) so that they stay admissible; the cascade and GL-n cost are shared.
   geometry_ = make_heuristic_geometry(problem, /*riemannian=*/false);
   sampler_.set_whitening(geometry_.matrix);
-  {
-    ScopedTimer timer(counters_.time_metric_s);
-    cache_.build(*problem.metric, nullptr, problem.bounds, settings.cache_resolution, settings.cascade_deflation);
-  }
-  evaluator_.set_cache(&cache_);
+  build_metric_cache();
   add_state(problem.start.data(), StateStatus::kVertex);
   add_state(problem.goal.data(), StateStatus::kSample);
   tree_.set_root(kStart);
@@ -49,11 +34,7 @@ BidirectionalGraph::BidirectionalGraph(const Problem& problem, const PlannerSett
 }
 
 double BidirectionalGraph::c_hat(std::uint32_t a, std::uint32_t b) const noexcept {
-  const double* za = z_.data() + static_cast<std::size_t>(a) * d_;
-  const double* zb = z_.data() + static_cast<std::size_t>(b) * d_;
-  double sum = 0.0;
-  for (int i = 0; i < d_; ++i) sum += (za[i] - zb[i]) * (za[i] - zb[i]);
-  return std::sqrt(sum);
+  return euclidean_distance(coordinates(a), coordinates(b), d_);
 }
 
 std::uint64_t BidirectionalGraph::full_checks(std::uint32_t a, std::uint32_t b) const noexcept {
@@ -84,30 +65,15 @@ std::uint32_t BidirectionalGraph::add_state(const double* x, StateStatus status)
 void BidirectionalGraph::sample_batch() {
   // B valid samples from the informed set (uniform in the bounds before a solution); OMPL's
   // addSamples draws until B are valid. Bounded effort: an almost-full space gives a short batch.
-  std::vector<double> point(static_cast<std::size_t>(d_));
-  int accepted = 0;
   const int batch = extension_ ? extension_->batch_size(sampler_, c_best_) : s_.batch_size;
-  const long max_draws = 100L * batch;
-  for (long draw = 0; draw < max_draws && accepted < batch; ++draw) {
-    if (!sampler_.sample(rng_, c_best_, point.data(), 1000)) continue;
-    bool ok;
-    {
-      ScopedTimer timer(counters_.time_collision_s);
-      ok = problem_.validity->is_state_valid(point.data());
-    }
-    ++counters_.collision_checks;
-    if (!ok) {
-      ++counters_.samples_rejected;
-      if (extension_) {
-        const VectorX z = geometry_.matrix * Eigen::Map<const VectorX>(point.data(), d_);
-        extension_->on_invalid_sample(z.data());
-      }
-      continue;
-    }
-    add_state(point.data(), StateStatus::kSample);
-    ++accepted;
-    ++counters_.samples;
-  }
+  const auto on_invalid = [&](const double* point) {
+    if (!extension_) return;
+    const VectorX z = geometry_.matrix * Eigen::Map<const VectorX>(point, d_);
+    extension_->on_invalid_sample(z.data());
+  };
+  draw_valid_samples(
+      batch, [&]() -> const InformedSampler& { return sampler_; }, on_invalid,
+      [&](const double* point) { add_state(point, StateStatus::kSample); });
 }
 
 void BidirectionalGraph::prune() {
@@ -125,18 +91,6 @@ void BidirectionalGraph::prune() {
     }
     tree_.set_status(i, StateStatus::kDead);
   }
-}
-
-double BidirectionalGraph::squared_distance(std::uint32_t a, std::uint32_t b) const noexcept {
-  // Summed in the order of nanoflann's L2_Simple_Adaptor, so ties break as the index's do.
-  const double* za = z_.data() + static_cast<std::size_t>(a) * d_;
-  const double* zb = z_.data() + static_cast<std::size_t>(b) * d_;
-  double sum = 0.0;
-  for (int i = 0; i < d_; ++i) {
-    const double diff = za[i] - zb[i];
-    sum += diff * diff;
-  }
-  return sum;
 }
 
 void BidirectionalGraph::rebuild_neighbours(bool complete) {
@@ -199,7 +153,7 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
   const auto with_distances = [&](std::uint32_t i, const std::vector<std::uint32_t>& list,
                                   std::vector<std::pair<double, std::uint32_t>>& out) {
     out.clear();
-    for (const std::uint32_t j : list) out.emplace_back(squared_distance(i, j), j);
+    for (const std::uint32_t j : list) out.emplace_back(squared_distance(coordinates(i), coordinates(j), d_), j);
   };
   for (const std::uint32_t i : ids) {
     const double* query = z_.data() + static_cast<std::size_t>(i) * d_;
@@ -284,23 +238,7 @@ ForwardEdge BidirectionalGraph::evaluate(std::uint32_t u, std::uint32_t v, doubl
 
 void BidirectionalGraph::connect(std::uint32_t u, std::uint32_t v, double cost) {
   if (tree_.connect(u, v, cost)) ++counters_.rewirings;
-  const double g_goal = tree_.cost_to_come(kGoal);
-  if (in_tree(kGoal) && g_goal < c_best_) {
-    c_best_ = g_goal;
-    solutions_.offer(tree_.path_to(kGoal), clock_.elapsed(), counters_);
-  }
-}
-
-bool BidirectionalGraph::time_up() {
-  if (!stopped_ && clock_.elapsed() >= s_.time_limit_s) stopped_ = true;
-  return stopped_;
-}
-
-PlanResult BidirectionalGraph::finish() {
-  for (std::uint32_t i = 0; i < size(); ++i) counters_.vertices += in_tree(i);
-  PlanResult result = solutions_.finish(counters_, clock_.elapsed());
-  result.final_internal_cost = c_best_;
-  return result;
+  offer_if_improved(kGoal);  // the goal's cost-to-come is infinite until it joins the tree
 }
 
 PlanResult AsymmetricSearch::run() {

@@ -22,16 +22,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/evaluation/edge_evaluator.hpp"
 #include "core/model/flat_hash.hpp"
-#include "core/evaluation/metric_cache.hpp"
-#include "core/search/neighbours.hpp"
 #include "core/planners/planner.hpp"
 #include "core/planners/planner_settings.hpp"
-#include "core/search/planning_support.hpp"
-#include "core/model/rng.hpp"
-#include "core/search/sampler.hpp"
-#include "core/search/tree.hpp"
+#include "core/planners/run_context.hpp"
 
 namespace ritstar {
 
@@ -90,7 +84,7 @@ struct ForwardEdge {
   double cost = 0.0;  // the exact edge cost when valid
 };
 
-class BidirectionalGraph {
+class BidirectionalGraph : private RunContext {
  public:
   static constexpr std::uint32_t kStart = 0;
   static constexpr std::uint32_t kGoal = 1;
@@ -168,31 +162,17 @@ class BidirectionalGraph {
   const PlannerSettings& settings() const noexcept { return s_; }
   Counters& counters() noexcept { return counters_; }
   const Counters& counters() const noexcept { return counters_; }
-  bool time_up();
-  PlanResult finish();
+  using RunContext::finish;
+  using RunContext::time_up;
 
  private:
   std::uint32_t add_state(const double* x, StateStatus status);
   void sample_batch();
   void prune();
   void rebuild_neighbours(bool complete);
-  double squared_distance(std::uint32_t a, std::uint32_t b) const noexcept;
 
-  const Problem& problem_;
-  const PlannerSettings& s_;
   RggSettings rgg_;
   RggExtension* extension_;
-  const int d_;
-  RandomStream rng_;
-  InformedSampler sampler_;
-  EdgeEvaluator evaluator_;
-  MetricCache cache_;
-  NeighbourIndex index_;
-  StateTree tree_;
-  SolutionTracker solutions_;
-  Counters counters_;
-  RunClock clock_;
-  bool stopped_ = false;
   HeuristicGeometry geometry_;
 
   std::vector<double> z_;  // H x per state: c_hat and the neighbour search use these coordinates
@@ -207,8 +187,6 @@ class BidirectionalGraph {
   double radius_ = 0.0;  // the batch's r-disc radius (infinite for k-nearest or a complete graph)
   FlatU64Map<std::uint8_t> invalid_;  // a set: the value is unused
   FlatU64Map<double> valid_cost_;
-  std::vector<double> hit_;
-  double c_best_;
 };
 
 template <class Wanted, class F>
@@ -390,6 +368,7 @@ struct SearchRun {
   std::uint64_t seed;
   const ImprovementCallback& on_improvement;
   RggExtension* extension;  // null: the graph unchanged
+  RggFlavour flavour;       // whose graph: the search's kFlavour
 };
 
 // The shape AIT* and EIT* share: a search owns the batch's graph and implements five steps that
@@ -403,14 +382,19 @@ class AsymmetricSearch {
   static constexpr std::uint32_t kStart = BidirectionalGraph::kStart;
   static constexpr std::uint32_t kGoal = BidirectionalGraph::kGoal;
 
+  // The graph of run.flavour (AIT*'s or EIT*'s) with that planner's settings. A search class
+  // inherits this constructor and names its flavour as kFlavour.
+  explicit AsymmetricSearch(const SearchRun& run)
+      : graph_(run.problem, run.settings,
+               run.flavour == RggFlavour::kAit ? RggSettings::from(run.settings.ait, run.flavour)
+                                               : RggSettings::from(run.settings.eit, run.flavour),
+               run.seed, run.on_improvement, run.extension) {}
   virtual ~AsymmetricSearch() = default;
   AsymmetricSearch(const AsymmetricSearch&) = delete;
   AsymmetricSearch& operator=(const AsymmetricSearch&) = delete;
   PlanResult run();
 
  protected:
-  AsymmetricSearch(const SearchRun& run, const RggSettings& rgg)
-      : graph_(run.problem, run.settings, rgg, run.seed, run.on_improvement, run.extension) {}
   // A new batch's graph (or the first, {start, goal}) is ready.
   virtual void begin_batch() = 0;
   virtual bool continue_reverse() const = 0;
@@ -433,7 +417,7 @@ class AsymmetricPlanner final : public Planner {
   PlanResult solve(const Problem& problem, std::uint64_t seed,
                    const ImprovementCallback& on_improvement = {}) override {
     const std::unique_ptr<RggExtension> extension = extension_ ? extension_(problem, settings_) : nullptr;
-    Search search(SearchRun{problem, settings_, seed, on_improvement, extension.get()});
+    Search search(SearchRun{problem, settings_, seed, on_improvement, extension.get(), Search::kFlavour});
     return search.run();
   }
 

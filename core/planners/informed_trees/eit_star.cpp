@@ -23,8 +23,8 @@ using ReverseKey = std::array<double, 3>;
 
 class EitSearch final : public AsymmetricSearch {
  public:
-  explicit EitSearch(const SearchRun& run)
-      : AsymmetricSearch(run, RggSettings::from(run.settings.eit, RggFlavour::kEit)), e_(run.settings.eit) {}
+  static constexpr RggFlavour kFlavour = RggFlavour::kEit;
+  using AsymmetricSearch::AsymmetricSearch;
 
  private:
   // A new batch resets the sparse-check level, restarts the reverse search and starts the
@@ -65,8 +65,6 @@ class EitSearch final : public AsymmetricSearch {
     if (!infinite_factor_) return fqueue_.empty() ? kInf : fqueue_.top().key[0];
     return lower_bounds_.empty() ? kInf : lower_bounds_.top().key;
   }
-
-  const EitSettings& e_;
 
   // The reverse search: an edge-queue search from the goal whose edges cost c_hat and are only
   // sparsely checked; restarted (new tag) with every batch and whenever the forward search finds
@@ -352,7 +350,7 @@ void EitSearch::begin_batch() {
   rqueue_.reserve_states(n);
   fqueue_.reserve_states(n);
   lower_bounds_.reserve_states(n);
-  level_ = static_cast<std::uint64_t>(e_.initial_sparse_checks);
+  level_ = static_cast<std::uint64_t>(graph_.settings().eit.initial_sparse_checks);
   restart_reverse();
   fq_clear();
   graph_.for_each_successor(kStart, [&](std::uint32_t y) { fq_put(kStart, y); });

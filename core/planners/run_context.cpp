@@ -1,0 +1,54 @@
+#include "core/planners/run_context.hpp"
+
+namespace ritstar {
+
+RunContext::RunContext(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
+                       const ImprovementCallback& on_improvement, RunMetric metric)
+    : problem_(problem),
+      s_(settings),
+      d_(problem.dim()),
+      rng_(seed, StreamId::kPlannerSampling),
+      sampler_(problem.bounds, problem.start, problem.goal),
+      metric_(problem, settings.cache_resolution, settings.cascade_deflation,
+              metric == RunMetric::kCollisionAdaptive ? &settings.carm : nullptr),
+      evaluator_(metric_, *problem.validity, settings.motion, settings.quadrature_nodes),
+      tree_(problem.dim()),
+      solutions_(problem, settings.report, on_improvement),
+      hit_(static_cast<std::size_t>(problem.dim()), 0.0) {}
+
+void RunContext::build_metric_cache() {
+  ScopedTimer timer(counters_.time_metric_s);
+  metric_.build_cache();
+}
+
+bool RunContext::check_state(const double* x) {
+  bool valid;
+  {
+    ScopedTimer timer(counters_.time_collision_s);
+    valid = problem_.validity->is_state_valid(x);
+  }
+  ++counters_.collision_checks;
+  return valid;
+}
+
+bool RunContext::time_up() {
+  if (!stopped_ && clock_.elapsed() >= s_.time_limit_s) stopped_ = true;
+  return stopped_;
+}
+
+bool RunContext::offer_if_improved(std::uint32_t goal) {
+  const double g_goal = tree_.cost_to_come(goal);
+  if (!(g_goal < c_best_)) return false;
+  c_best_ = g_goal;
+  solutions_.offer(tree_.path_to(goal), clock_.elapsed(), counters_);
+  return true;
+}
+
+PlanResult RunContext::finish() {
+  for (std::uint32_t i = 0; i < tree_.size(); ++i) counters_.vertices += tree_.status(i) == StateStatus::kVertex;
+  PlanResult result = solutions_.finish(counters_, clock_.elapsed());
+  result.final_internal_cost = c_best_;
+  return result;
+}
+
+}  // namespace ritstar

@@ -1,0 +1,88 @@
+#pragma once
+// The per-run kit every planner of the engine assembles the same way (the "Data" of a Model/Data
+// split): the problem and settings it reads, its seeded sampling stream, the informed sampler,
+// the effective metric s G with its cache (core/evaluation/effective_metric.hpp) and the shared
+// edge evaluator, a neighbour index, the state tree, the anytime solution record, the counters,
+// the run clock and the stop flag -- and the steps all of them take with it: the time budget, the
+// offer of an improved tree path to the solution record, and the finish of the run. A planner's
+// search class derives from it and adds only what is its own (its queues, heuristics, geometry).
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "core/evaluation/edge_evaluator.hpp"
+#include "core/evaluation/effective_metric.hpp"
+#include "core/model/problem.hpp"
+#include "core/model/result.hpp"
+#include "core/model/rng.hpp"
+#include "core/planners/planner_settings.hpp"
+#include "core/search/neighbours.hpp"
+#include "core/search/planning_support.hpp"
+#include "core/search/sampler.hpp"
+#include "core/search/tree.hpp"
+
+namespace ritstar {
+
+// Whether a run refines its metric with CARM (RIT*) or keeps G (the baselines, Sec. V-A).
+enum class RunMetric { kBase, kCollisionAdaptive };
+
+class RunContext {
+ protected:
+  RunContext(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
+             const ImprovementCallback& on_improvement, RunMetric metric);
+
+  // The metric cache of G (Sec. IV-C, V-A) at the start of the run, counted as metric time.
+  void build_metric_cache();
+  // Whether x is a valid state (the exact checker), counted and timed as a collision check.
+  bool check_state(const double* x);
+  // Draws up to `count` valid samples: each draw from sampler_for() at c_best; a valid one goes to
+  // on_valid(x) and counts as a sample, an invalid one to on_invalid(x). Bounded effort: at most
+  // 100 draws per sample, so a space that is almost all obstacle yields a short batch, never a hang.
+  template <class SamplerFor, class OnInvalid, class OnValid>
+  void draw_valid_samples(int count, SamplerFor&& sampler_for, OnInvalid&& on_invalid, OnValid&& on_valid);
+  // The time budget: true from the first call at or past time_limit on.
+  bool time_up();
+  // When the goal's cost-to-come (infinite while it is not in the tree) beats c_best: the new
+  // c_best, and the tree's path to it offered to the solution record; returns true then.
+  bool offer_if_improved(std::uint32_t goal);
+  // The end of the run: the tree's vertices counted, the solution re-checked and stamped with the
+  // wall time, c_best reported as the final internal cost.
+  PlanResult finish();
+
+  const Problem& problem_;
+  const PlannerSettings& s_;
+  const int d_;
+  RandomStream rng_;
+  InformedSampler sampler_;
+  EffectiveMetric metric_;
+  EdgeEvaluator evaluator_;
+  NeighbourIndex index_;
+  StateTree tree_;
+  SolutionTracker solutions_;
+  Counters counters_;
+  RunClock clock_;
+  bool stopped_ = false;
+  std::vector<double> hit_;  // the first collision point of the last edge found in collision
+  double c_best_ = std::numeric_limits<double>::infinity();  // internal best cost (current metric)
+};
+
+template <class SamplerFor, class OnInvalid, class OnValid>
+void RunContext::draw_valid_samples(int count, SamplerFor&& sampler_for, OnInvalid&& on_invalid, OnValid&& on_valid) {
+  std::vector<double> point(static_cast<std::size_t>(d_));
+  int accepted = 0;
+  const long max_draws = 100L * count;
+  for (long draw = 0; draw < max_draws && accepted < count; ++draw) {
+    const InformedSampler& sampler = sampler_for();
+    if (!sampler.sample(rng_, c_best_, point.data(), 1000)) continue;
+    if (!check_state(point.data())) {
+      ++counters_.samples_rejected;
+      on_invalid(point.data());
+      continue;
+    }
+    on_valid(point.data());
+    ++accepted;
+    ++counters_.samples;
+  }
+}
+
+}  // namespace ritstar
