@@ -1,6 +1,7 @@
 #include "experiments/app/campaign.hpp"
 
 #include "core/model/error.hpp"
+#include "experiments/scenes/key_value.hpp"
 #include "experiments/scenes/yaml_document.hpp"
 
 namespace ritstar {
@@ -102,21 +103,12 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick) {
 
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  Shard shard;
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    std::size_t used = 0;
-    shard.index = std::stoi(text.substr(0, slash), &used);
-    if (used != slash) throw std::invalid_argument("trailing");
-    const std::string count = text.substr(slash + 1);
-    shard.count = std::stoi(count, &used);
-    if (used != count.size()) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw InputError("--shard " + text, "expected i/N, e.g. 2/8");
-  }
-  if (shard.count < 1 || shard.index < 1 || shard.index > shard.count)
+  const std::optional<long> index = slash == std::string::npos ? std::nullopt : read_integer(text.substr(0, slash));
+  const std::optional<long> count = slash == std::string::npos ? std::nullopt : read_integer(text.substr(slash + 1));
+  if (!index || !count) throw InputError("--shard " + text, "expected i/N, e.g. 2/8");
+  if (*count < 1 || *index < 1 || *index > *count || *count > 1000000000L)
     throw InputError("--shard " + text, "needs 1 <= i <= N");
-  return shard;
+  return Shard{static_cast<int>(*index), static_cast<int>(*count)};
 }
 
 }  // namespace ritstar

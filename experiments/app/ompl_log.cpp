@@ -4,53 +4,17 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <ostream>
 #include <sstream>
 
 #include "core/model/error.hpp"
 #include "experiments/app/results_io.hpp"
+#include "experiments/scenes/text_file.hpp"
 
 namespace ritstar {
 namespace fs = std::filesystem;
 namespace {
-
-struct Csv {
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;
-  std::size_t at(const std::string& name, const std::string& file) const {
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      if (columns[i] == name) return i;
-    throw InputError(file, "has no column '" + name + "'");
-  }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> f;
-  std::stringstream s(line);
-  std::string x;
-  while (std::getline(s, x, ',')) f.push_back(x);
-  return f;
-}
-
-Csv read(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "cannot open file (is this a `ritstar bench` results directory?)");
-  Csv csv;
-  std::string line;
-  if (std::getline(in, line)) csv.columns = split(line);
-  while (std::getline(in, line))
-    if (!line.empty()) csv.rows.push_back(split(line));
-  return csv;
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // One run property: its OMPL name and type, and the trials.csv column it comes from.
 struct RunProperty {
@@ -68,13 +32,11 @@ constexpr const char* kStatusEnum =
 
 std::vector<std::string> write_ompl_logs(const std::string& dir_text, std::ostream& log) {
   const fs::path dir(dir_text);
-  const Csv trials = read(dir / "trials.csv");
-  const Csv progress = read(dir / "progress.csv");
-  const std::string tfile = (dir / "trials.csv").string();
-  const std::string pfile = (dir / "progress.csv").string();
-  const std::size_t c_env = trials.at("env", tfile), c_planner = trials.at("planner", tfile),
-                    c_trial = trials.at("trial", tfile), c_seed = trials.at("seed", tfile),
-                    c_success = trials.at("success", tfile), c_wall = trials.at("wall_s", tfile);
+  const CsvTable trials = read_csv_file((dir / "trials.csv").string());
+  const CsvTable progress = read_csv_file((dir / "progress.csv").string());
+  const std::size_t c_env = trials.require("env"), c_planner = trials.require("planner"),
+                    c_trial = trials.require("trial"), c_seed = trials.require("seed"),
+                    c_success = trials.require("success"), c_wall = trials.require("wall_s");
   const std::vector<RunProperty> properties = {
       {"time", "REAL", "wall_s"},
       {"riemannian cost", "REAL", "c_final"},
@@ -87,10 +49,10 @@ std::vector<std::string> write_ompl_logs(const std::string& dir_text, std::ostre
       {"seed", "INTEGER", "seed"},
   };
   std::vector<std::size_t> property_columns;
-  for (const auto& p : properties) property_columns.push_back(trials.at(p.column, tfile));
-  const std::size_t p_env = progress.at("env", pfile), p_planner = progress.at("planner", pfile),
-                    p_trial = progress.at("trial", pfile), p_t = progress.at("t_s", pfile),
-                    p_cost = progress.at("best_cost", pfile), p_it = progress.at("iterations", pfile);
+  for (const auto& p : properties) property_columns.push_back(trials.require(p.column));
+  const std::size_t p_env = progress.require("env"), p_planner = progress.require("planner"),
+                    p_trial = progress.require("trial"), p_t = progress.require("t_s"),
+                    p_cost = progress.require("best_cost"), p_it = progress.require("iterations");
 
   // Group rows by environment, then planner, in first-seen order.
   std::vector<std::string> envs;
@@ -105,11 +67,12 @@ std::vector<std::string> write_ompl_logs(const std::string& dir_text, std::ostre
 
   char host[256] = "unknown";
   gethostname(host, sizeof host - 1);
-  const std::string metadata = fs::exists(dir / "metadata.yaml") ? slurp(dir / "metadata.yaml") : std::string();
+  const std::string metadata =
+      fs::exists(dir / "metadata.yaml") ? read_text_file((dir / "metadata.yaml").string()) : std::string();
   double total = 0.0, time_limit = 0.0;
   for (const auto& r : trials.rows) {
-    total += std::stod(r[c_wall]);
-    time_limit = std::max(time_limit, std::stod(r[c_wall]));
+    total += field_number(r[c_wall]);
+    time_limit = std::max(time_limit, field_number(r[c_wall]));
   }
   std::vector<std::string> written;
   fs::create_directories(dir / "ompl");

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <ostream>
@@ -27,47 +26,13 @@ namespace ritstar {
 namespace fs = std::filesystem;
 namespace {
 
-struct Table {
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;
-  int column(const std::string& name) const {
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      if (columns[i] == name) return static_cast<int>(i);
-    return -1;
-  }
-};
-
-Table read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), "cannot open file (is this a `ritstar bench` results directory?)");
-  Table t;
-  std::string line;
-  auto split = [](const std::string& l) {
-    std::vector<std::string> f;
-    std::stringstream s(l);
-    std::string x;
-    while (std::getline(s, x, ',')) f.push_back(x);
-    return f;
-  };
-  if (std::getline(in, line)) t.columns = split(line);
-  while (std::getline(in, line))
-    if (!line.empty()) t.rows.push_back(split(line));
-  return t;
-}
-
-double number(const std::string& text) {
-  if (text == "inf") return INFINITY;
-  if (text == "nan" || text.empty()) return NAN;
-  return std::strtod(text.c_str(), nullptr);
-}
-
 // One group of trials: an (environment, planner label) pair, in first-seen order.
 struct Group {
   std::string env, planner;
   std::vector<const std::vector<std::string>*> rows;
 };
 
-std::vector<Group> group_rows(const Table& t) {
+std::vector<Group> group_rows(const CsvTable& t) {
   std::vector<Group> groups;
   std::map<std::pair<std::string, std::string>, std::size_t> index;
   for (const auto& row : t.rows) {
@@ -82,13 +47,13 @@ std::vector<Group> group_rows(const Table& t) {
   return groups;
 }
 
-std::vector<double> values(const Group& g, const Table& t, const std::string& column, bool successful_only = true) {
+std::vector<double> values(const Group& g, const CsvTable& t, const std::string& column, bool successful_only = true) {
   const int c = t.column(column);
   const int success = t.column("success");
   std::vector<double> out;
   for (const auto* row : g.rows) {
     if (successful_only && (*row)[static_cast<std::size_t>(success)] != "1") continue;
-    out.push_back(number((*row)[static_cast<std::size_t>(c)]));
+    out.push_back(field_number((*row)[static_cast<std::size_t>(c)]));
   }
   return out;
 }
@@ -271,7 +236,7 @@ std::string general(double v) {
 // Sec. IV-A's volume mismatch: one row per (beta, cost factor) of volume_mismatch.csv, every
 // estimate with its Monte Carlo standard error, the paper's median mismatch beside ours. Nothing
 // is bold: no column has a "best" value.
-Layout volume_mismatch_layout(const Table& t, const PaperValues& paper, const std::string& env) {
+Layout volume_mismatch_layout(const CsvTable& t, const PaperValues& paper, const std::string& env) {
   Layout l;
   l.title = "Whitening volume mismatch (Sec. IV-A): Monte Carlo volumes (± standard error)";
   l.row_heading = "metric";
@@ -279,17 +244,12 @@ Layout volume_mismatch_layout(const Table& t, const PaperValues& paper, const st
                     "mismatch %", "I_R missed by L^-T E %", "L^-T E outside I_R %", "sampler draws outside I_R %",
                     "vol(I_R): 2K - K segments"};
   l.higher_is_better.assign(l.column_names.size(), false);
-  const auto col = [&t](const std::string& name) {
-    const int c = t.column(name);
-    if (c < 0) throw InputError("volume_mismatch.csv", "has no column " + name);
-    return static_cast<std::size_t>(c);
-  };
   for (const auto& row : t.rows) {
-    const auto v = [&](const std::string& name) { return number(row.at(col(name))); };
+    const auto v = [&](const std::string& name) { return field_number(row.at(t.require(name))); };
     const auto pm = [&](const std::string& value, const std::string& se, double scale) {
       return Cell{NAN, general(scale * v(value)) + " ± " + general(scale * v(se)), ""};
     };
-    l.row_names.push_back("beta = " + row.at(col("beta")) + ", c = " + row.at(col("cost_factor")) + " d_R");
+    l.row_names.push_back("beta = " + row.at(t.require("beta")) + ", c = " + row.at(t.require("cost_factor")) + " d_R");
     std::vector<Cell> cells = {Cell{NAN, general(v("c")), ""},
                                pm("vol_whitened", "se_vol_whitened", 1.0),
                                Cell{NAN, general(v("vol_whitened_formula")), ""},
@@ -300,7 +260,7 @@ Layout volume_mismatch_layout(const Table& t, const PaperValues& paper, const st
                                pm("outside_fraction", "se_outside_fraction", 100.0),
                                pm("sampler_outside_fraction", "se_sampler_outside_fraction", 100.0),
                                pm("refinement_change", "se_refinement_change", 1.0)};
-    const auto it = paper.find(env + "/beta=" + row.at(col("beta")) + "/mismatch_median_pct");
+    const auto it = paper.find(env + "/beta=" + row.at(t.require("beta")) + "/mismatch_median_pct");
     if (it != paper.end()) cells[5].paper = fixed(it->second, 1);
     l.cells.push_back(std::move(cells));
   }
@@ -321,7 +281,7 @@ void write_robot_frames(const fs::path& dir) {
   if (!env->robot) return;
   constexpr int kFrames = 5;
   write_file_atomically((dir / "report" / "frames_spheres.csv").string(),
-                        sphere_frames_csv(*env, (dir / "path.csv").string(), kFrames));
+                        sphere_frames_csv(*env, read_path_csv((dir / "path.csv").string()), kFrames));
   std::string boxes = "lx,ly,lz,ux,uy,uz\n";
   for (const auto& box : env->boxes) {
     if (box.lower.size() != 3) continue;
@@ -337,7 +297,7 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
   const fs::path dir(options.dir);
   if (fs::exists(dir / "volume_mismatch.csv") && fs::exists(dir / "campaign.yaml")) {
     const YamlNode campaign = YamlNode::load_file((dir / "campaign.yaml").string());
-    const Table t = read_csv(dir / "volume_mismatch.csv");
+    const CsvTable t = read_csv_file((dir / "volume_mismatch.csv").string());
     if (t.rows.empty()) throw InputError(options.dir + "/volume_mismatch.csv", "has no rows");
     const Layout l = volume_mismatch_layout(t, read_paper(dir / "campaign.yaml"), campaign["environment"].as_string());
     const std::string note =
@@ -353,7 +313,7 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
     return markdown;
   }
   if (!fs::exists(dir / "trials.csv")) throw InputError(options.dir, "holds no trials.csv (run `ritstar bench --out DIR` first)");
-  const Table trials = read_csv(dir / "trials.csv");
+  const CsvTable trials = read_csv_file((dir / "trials.csv").string());
   if (trials.rows.empty()) throw InputError(options.dir + "/trials.csv", "has no trials");
   const std::vector<Group> groups = group_rows(trials);
   const PaperValues paper = read_paper(dir / "campaign.yaml");
@@ -400,27 +360,19 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
     layouts.push_back(build_layout("Sweep: median final cost under the base metric", groups,
                                    {{"c_fin med", "c_final_median", false, median_of("c_final", 4)}, success}, paper));
   } else if (kind == "profile") {
-    const auto share = [&trials](const std::string& column) {
-      return [&trials, column](const Group& g) {
+    // The sum of `column` over every trial of the group as a share of the sum of `total`.
+    const auto percent_of = [&trials](const std::string& column, const std::string& total) {
+      return [&trials, column, total](const Group& g) {
         const auto part = values(g, trials, column, false);
-        const auto wall = values(g, trials, "wall_s", false);
-        double a = 0, b = 0;
-        for (double x : part) a += x;
-        for (double x : wall) b += x;
-        const double s = b > 0 ? 100.0 * a / b : NAN;
-        return Cell{NAN, fixed(s, 1) + "%", ""};
-      };
-    };
-    const auto rate = [&trials](const std::string& column) {
-      return [&trials, column](const Group& g) {
-        const auto part = values(g, trials, column, false);
-        const auto all = values(g, trials, "edges_considered", false);
+        const auto all = values(g, trials, total, false);
         double a = 0, b = 0;
         for (double x : part) a += x;
         for (double x : all) b += x;
         return Cell{NAN, fixed(b > 0 ? 100.0 * a / b : NAN, 1) + "%", ""};
       };
     };
+    const auto share = [&percent_of](const std::string& column) { return percent_of(column, "wall_s"); };
+    const auto rate = [&percent_of](const std::string& column) { return percent_of(column, "edges_considered"); };
     layouts.push_back(build_layout("Runtime profile: share of wall time", groups,
                                    {{"collision", "", false, share("time_collision_s")},
                                     {"neighbours", "", false, share("time_neighbours_s")},

@@ -11,6 +11,8 @@
 #include <system_error>
 
 #include "core/model/error.hpp"
+#include "experiments/scenes/key_value.hpp"
+#include "experiments/scenes/text_file.hpp"
 
 #include "git_revision.hpp"  // generated at build time (experiments/app/git_revision.cmake)
 #ifndef RITSTAR_GIT_REVISION
@@ -39,6 +41,8 @@ double median(std::vector<double> values) {
   const std::size_t n = values.size();
   return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
+
+double field_number(const std::string& text) { return read_number(text).value_or(std::nan("")); }
 
 const std::vector<std::string>& trial_columns() {
   static const std::vector<std::string> columns = {
@@ -84,29 +88,79 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   if (ec) throw InputError(path, "cannot rename into place: " + ec.message());
 }
 
+std::string csv_line(const std::vector<std::string>& fields) {
+  std::string line;
+  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
+  return line + "\n";
+}
+
 std::string trials_csv(const std::vector<TrialRecord>& records) {
+  std::string out = csv_line(trial_columns());
+  for (const auto& r : records) out += csv_line(trial_row(r));
+  return out;
+}
+
+std::string progress_header() { return "env,planner,trial,t_s,best_cost,iterations,collision_checks\n"; }
+
+std::string progress_rows(const TrialRecord& r) {
   std::ostringstream out;
-  const auto& columns = trial_columns();
-  for (std::size_t i = 0; i < columns.size(); ++i) out << (i ? "," : "") << columns[i];
-  out << "\n";
-  for (const auto& r : records) {
-    const auto row = trial_row(r);
-    for (std::size_t i = 0; i < row.size(); ++i) out << (i ? "," : "") << row[i];
-    out << "\n";
+  for (const auto& p : r.result.progress) {
+    out << r.env << "," << r.planner << "," << r.trial << "," << format_number(p.time_s) << ","
+        << format_number(p.best_cost) << "," << p.iterations << "," << p.collision_checks << "\n";
   }
   return out.str();
 }
 
 std::string progress_csv(const std::vector<TrialRecord>& records) {
-  std::ostringstream out;
-  out << "env,planner,trial,t_s,best_cost,iterations,collision_checks\n";
-  for (const auto& r : records) {
-    for (const auto& p : r.result.progress) {
-      out << r.env << "," << r.planner << "," << r.trial << "," << format_number(p.time_s) << ","
-          << format_number(p.best_cost) << "," << p.iterations << "," << p.collision_checks << "\n";
-    }
+  std::string out = progress_header();
+  for (const auto& r : records) out += progress_rows(r);
+  return out;
+}
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::size_t CsvTable::require(const std::string& name) const {
+  const int c = column(name);
+  if (c < 0) throw InputError(source, "has no column '" + name + "'");
+  return static_cast<std::size_t>(c);
+}
+
+CsvTable read_csv_file(const std::string& path, const std::string& when_missing) {
+  std::string text;
+  try {
+    text = read_text_file(path);
+  } catch (const InputError&) {
+    throw InputError(path, when_missing);
   }
-  return out.str();
+  CsvTable table;
+  table.source = path;
+  std::istringstream in(text);
+  std::string line;
+  if (std::getline(in, line)) table.columns = split_fields(line);
+  while (std::getline(in, line))
+    if (!line.empty()) table.rows.push_back(split_fields(line));
+  return table;
+}
+
+JointPath read_path_csv(const std::string& path) {
+  const CsvTable table = read_csv_file(path, "cannot read the path file");
+  JointPath joint_path{path, {}};
+  for (const auto& row : table.rows) {
+    std::vector<double> q;
+    for (const std::string& field : row) {
+      const std::optional<double> value = read_number(field);
+      if (!value)
+        throw InputError(path + " (row " + std::to_string(joint_path.rows.size() + 1) + ")",
+                         "not a number: '" + field + "'");
+      q.push_back(*value);
+    }
+    joint_path.rows.push_back(std::move(q));
+  }
+  return joint_path;
 }
 
 std::vector<SummaryRow> summarise(const std::vector<TrialRecord>& records) {
@@ -135,9 +189,9 @@ std::vector<SummaryRow> summarise_rows(const std::vector<std::vector<std::string
     ++s.trials;
     if (row[4] == "1") {
       ++s.successes;
-      t_init[it->second].push_back(std::stod(row[5]));
-      c_init[it->second].push_back(std::stod(row[6]));
-      c_final[it->second].push_back(std::stod(row[7]));
+      t_init[it->second].push_back(field_number(row[5]));
+      c_init[it->second].push_back(field_number(row[6]));
+      c_final[it->second].push_back(field_number(row[7]));
     }
   }
   for (std::size_t i = 0; i < out.size(); ++i) {

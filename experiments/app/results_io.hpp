@@ -1,11 +1,14 @@
 #pragma once
-// Result files: trials.csv, progress.csv, summary.md, metadata.yaml, path.csv, trace.csv. Every
-// file is written to a temporary name and renamed into place, so a reader never sees half a file.
+// Result files: trials.csv, progress.csv, summary.md, metadata.yaml, path.csv, trace.csv, and the
+// CSV files beside them. The one writer and the one reader of them: every file is written to a
+// temporary name and renamed into place, so a reader never sees half a file, and every CSV file
+// is read back by read_csv_file (fields are never quoted: none holds a comma).
 #include <string>
 #include <vector>
 
 #include "core/model/result.hpp"
 #include "experiments/scenes/environment.hpp"
+#include "experiments/scenes/robot_environment.hpp"
 
 namespace ritstar {
 
@@ -28,8 +31,30 @@ bool is_timing_column(const std::string& column);
 std::vector<std::string> trial_row(const TrialRecord& record);
 
 void write_file_atomically(const std::string& path, const std::string& content);
+// One CSV line: the fields joined by commas, and a newline.
+std::string csv_line(const std::vector<std::string>& fields);
 std::string trials_csv(const std::vector<TrialRecord>& records);
+// The header line of progress.csv, then its rows (one per improvement of each trial).
+std::string progress_header();
+std::string progress_rows(const TrialRecord& record);
 std::string progress_csv(const std::vector<TrialRecord>& records);
+
+// A CSV file read back: the header's column names and the rows' fields (empty lines skipped).
+struct CsvTable {
+  std::string source;  // the file, for messages
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  // The index of a column, or -1.
+  int column(const std::string& name) const;
+  // The index of a column; throws InputError(source, "has no column 'name'").
+  std::size_t require(const std::string& name) const;
+};
+// Throws InputError(path, when_missing) when the file cannot be read.
+CsvTable read_csv_file(const std::string& path,
+                       const std::string& when_missing = "cannot open file (is this a `ritstar bench` results directory?)");
+// The path.csv of `ritstar plan` (a header q0..q{d-1}, one configuration per row); throws
+// InputError naming the file and the row for a field that is not a number.
+JointPath read_path_csv(const std::string& path);
 
 struct SummaryRow {
   std::string env, planner;
@@ -46,6 +71,9 @@ std::string path_csv(const Path& path);
 std::string trace_csv(const PlanResult& result);
 
 double median(std::vector<double> values);
+// A number field of a result file read back: the key_value rule, and NaN for an empty or
+// malformed field (a missing value).
+double field_number(const std::string& text);
 std::string format_number(double value);  // shortest round-trip text; "nan", "inf"
 
 // Build and machine facts for metadata files.

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/model/error.hpp"
 #include "experiments/scenes/environment.hpp"
+#include "experiments/scenes/key_value.hpp"
 #include "experiments/app/planners.hpp"
 #include "experiments/app/campaign.hpp"
 #include "experiments/app/ompl_log.hpp"
@@ -137,35 +137,12 @@ constexpr const char* kGenerateHelp =
     "Prints the scene file of the 2-D random world with K rectangles drawn from seed N (defaults:\n"
     "the shipped experiments/environments/random_world_2d.yaml: seed 6 and 30 rectangles).\n";
 
+// A comma-separated list of names; empty items are skipped.
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
+  for (const std::string& item : split_fields(text))
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-long parse_long(const std::string& flag, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const long v = std::stol(text, &used);
-    if (used != text.size()) throw std::invalid_argument("trailing");
-    return v;
-  } catch (const std::exception&) {
-    throw InputError(flag, "expected an integer, got '" + text + "'");
-  }
-}
-
-double parse_number(const std::string& flag, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used != text.size()) throw std::invalid_argument("trailing");
-    return v;
-  } catch (const std::exception&) {
-    throw InputError(flag, "expected a number, got '" + text + "'");
-  }
 }
 
 // Reads "--flag value" pairs; flags without a value are listed in `switches`.
@@ -201,13 +178,13 @@ class Arguments {
 
 bool common_option(RunOptions& o, const std::string& flag, const std::string& value) {
   if (flag == "--seed") {
-    const long seed = parse_long(flag, value);
+    const long seed = parse_integer(flag, value);
     if (seed < 0) throw InputError(flag, "must be non-negative");
     o.seed = static_cast<std::uint64_t>(seed);
   } else if (flag == "--time-limit") {
-    o.time_limit_s = parse_number(flag, value);
+    o.time_limit_s = parse_finite_number(flag, value);
   } else if (flag == "--max-batches") {
-    const long t = parse_long(flag, value);
+    const long t = parse_integer(flag, value);
     if (t < 1 || t > 1000000000L) throw InputError(flag, "must be between 1 and 1e9");
     o.max_batches = static_cast<int>(t);
   } else if (flag == "--set") {
@@ -261,7 +238,7 @@ int command_fk(Arguments& args) {
   if (env_spec.empty()) throw InputError("--env", "name a robot environment (--env NAME) or scene file (--scene FILE)");
   if (path.empty()) throw InputError("--path", "name the path.csv written by `ritstar plan`");
   auto env = load_environment(env_spec, {});
-  std::cout << link_positions_csv(*env, path, links);
+  std::cout << link_positions_csv(*env, read_path_csv(path), links);
   return 0;
 }
 
@@ -280,7 +257,7 @@ int command_plan(Arguments& args) {
     } else if (flag == "--planner") {
       planner = value;
     } else if (flag == "--snapshots") {
-      const long every = parse_long(flag, value);
+      const long every = parse_integer(flag, value);
       if (every < 1 || every > 1000000000L) throw InputError(flag, "must be between 1 and 1e9 (a snapshot every N batches)");
       o.snapshots_every = static_cast<int>(every);
     } else {
@@ -309,11 +286,11 @@ int command_bench(Arguments& args) {
         } else if (flag == "--planners") {
           o.planners = split_list(value);
         } else if (flag == "--trials") {
-          const long n = parse_long(flag, value);
+          const long n = parse_integer(flag, value);
           if (n < 1 || n > 1000000) throw InputError(flag, "must be between 1 and 1000000");
           o.trials = static_cast<int>(n);
         } else if (flag == "--threads") {
-          const long k = parse_long(flag, value);
+          const long k = parse_integer(flag, value);
           if (k < 1 || k > 1024) throw InputError(flag, "must be between 1 and 1024");
           o.threads = static_cast<int>(k);
         } else if (flag == "--no-progress") {
@@ -376,8 +353,8 @@ int command_merge(int argc, char** argv) {
 int command_generate(Arguments& args) {
   long seed = 6, count = 30;
   args.parse("generate-random-world", [&](const std::string& flag, const std::string& value) {
-    if (flag == "--seed") seed = parse_long(flag, value);
-    else if (flag == "--count") count = parse_long(flag, value);
+    if (flag == "--seed") seed = parse_integer(flag, value);
+    else if (flag == "--count") count = parse_integer(flag, value);
     else return false;
     return true;
   });

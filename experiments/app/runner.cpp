@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
-#include <fstream>
 #include <map>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +18,8 @@
 #include "core/search/planning_support.hpp"
 #include "core/search/snapshot_recorder.hpp"
 #include "experiments/app/planners.hpp"
+#include "experiments/scenes/key_value.hpp"
+#include "experiments/scenes/text_file.hpp"
 
 namespace ritstar {
 namespace fs = std::filesystem;
@@ -82,12 +83,6 @@ int planner_threads(const PlannerSettings& settings, PlannerFamily family) {
   return settings.threads > 0 ? settings.threads : hardware_threads();
 }
 
-std::string csv_row(const std::vector<std::string>& fields) {
-  std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
-  return line + "\n";
-}
-
 // The scene for plots: the bounds, the start and the goal, and the boxes (lower corner, upper
 // corner; a point is written as both).
 std::string scene_csv(const Environment& env) {
@@ -96,12 +91,12 @@ std::string scene_csv(const Environment& env) {
   std::vector<std::string> header = {"kind"};
   for (const char* corner : {"l", "u"})
     for (int i = 0; i < d; ++i) header.push_back(corner + std::to_string(i));
-  std::string out = csv_row(header);
+  std::string out = csv_line(header);
   const auto row = [&](const std::string& kind, const double* lower, const double* upper) {
     std::vector<std::string> fields = {kind};
     for (int i = 0; i < d; ++i) fields.push_back(format_number(lower[i]));
     for (int i = 0; i < d; ++i) fields.push_back(format_number(upper[i]));
-    out += csv_row(fields);
+    out += csv_line(fields);
   };
   row("bounds", p.bounds.lower.data(), p.bounds.upper.data());
   row("start", p.start.data(), p.start.data());
@@ -117,22 +112,22 @@ void write_snapshots(const fs::path& dir, const SnapshotRecorder& recorder, cons
   const int d = env.problem.dim();
   std::vector<std::string> header = {"batch", "c_best", "carm_updates", "field_res"};
   for (int i = 0; i < d; ++i)
-    for (int j = 0; j < d; ++j) header.push_back("w" + std::to_string(i) + std::to_string(j));
-  std::string index = csv_row(header);
+    for (int j = 0; j < d; ++j) header.emplace_back("w").append(std::to_string(i)).append(std::to_string(j));
+  std::string index = csv_line(header);
   for (const SearchSnapshot& s : recorder.snapshots()) {
     std::vector<std::string> fields = {std::to_string(s.batch), format_number(s.c_best), std::to_string(s.carm_updates),
                                        std::to_string(s.field_res)};
     for (int i = 0; i < d; ++i)
       for (int j = 0; j < d; ++j) fields.push_back(format_number(s.whitening(i, j)));
-    index += csv_row(fields);
+    index += csv_line(fields);
     std::vector<std::string> tree_header = {"id", "status", "parent"};
-    for (int i = 0; i < d; ++i) tree_header.push_back("q" + std::to_string(i));
-    std::string tree = csv_row(tree_header);
+    for (int i = 0; i < d; ++i) tree_header.emplace_back("q").append(std::to_string(i));
+    std::string tree = csv_line(tree_header);
     for (std::size_t v = 0; v < s.parent.size(); ++v) {
       const char* status = s.status[v] == StateStatus::kVertex ? "vertex" : s.status[v] == StateStatus::kSample ? "sample" : "dead";
       std::vector<std::string> row = {std::to_string(v), status, std::to_string(s.parent[v])};
       for (int i = 0; i < d; ++i) row.push_back(format_number(s.states[v * static_cast<std::size_t>(d) + static_cast<std::size_t>(i)]));
-      tree += csv_row(row);
+      tree += csv_line(row);
     }
     write_file_atomically((sub / ("tree_" + std::to_string(s.batch) + ".csv")).string(), tree);
     if (s.field_res > 0) {
@@ -243,37 +238,14 @@ ResolvedCampaign resolve(const CampaignSpec& spec) {
   return r;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string strip_shard(const std::string& campaign) {
   const auto pos = campaign.find("shard: ");
   if (pos != 0) return campaign;
   return campaign.substr(campaign.find('\n') + 1);
 }
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string f;
-  while (std::getline(in, f, ',')) fields.push_back(f);
-  return fields;
-}
-
 // The trial file: its first line is the trials.csv row, the rest its progress.csv rows.
-std::string trial_file_text(const TrialRecord& record) {
-  std::string text;
-  const auto row = trial_row(record);
-  for (std::size_t i = 0; i < row.size(); ++i) text += (i ? "," : "") + row[i];
-  text += "\n";
-  const std::string progress = progress_csv({record});
-  text += progress.substr(progress.find('\n') + 1);  // without the header
-  return text;
-}
+std::string trial_file_text(const TrialRecord& record) { return csv_line(trial_row(record)) + progress_rows(record); }
 
 std::string machine_metadata(int threads) {
   std::ostringstream out;
@@ -288,20 +260,16 @@ std::string machine_metadata(int threads) {
 BenchOutcome aggregate(const fs::path& dir, const std::vector<std::string>& job_names, const std::string& campaign_text,
                        int threads, std::ostream& log) {
   BenchOutcome outcome;
-  std::string trials, progress;
-  const auto& columns = trial_columns();
-  for (std::size_t i = 0; i < columns.size(); ++i) trials += (i ? "," : "") + columns[i];
-  trials += "\n";
-  progress = "env,planner,trial,t_s,best_cost,iterations,collision_checks\n";
+  std::string trials = csv_line(trial_columns()), progress = progress_header();
   for (const std::string& name : job_names) {
     const fs::path file = dir / "trials" / name;
     if (!fs::exists(file)) continue;
-    const std::string text = read_text(file);
+    const std::string text = read_text_file(file.string());
     const auto newline = text.find('\n');
     const std::string row = text.substr(0, newline);
     trials += row + "\n";
     progress += text.substr(newline + 1);
-    outcome.rows.push_back(split_csv_line(row));
+    outcome.rows.push_back(split_fields(row));
   }
   const std::string summary = summary_markdown(summarise_rows(outcome.rows));
   write_file_atomically((dir / "trials.csv").string(), trials);
@@ -369,7 +337,7 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
       throw InputError("--out " + options.out_dir, "exists and is not a directory");
     if (fs::exists(dir / "campaign.yaml")) {
-      if (read_text(dir / "campaign.yaml") != campaign_text)
+      if (read_text_file((dir / "campaign.yaml").string()) != campaign_text)
         throw InputError("--out " + options.out_dir,
                          "holds results of a different campaign (settings, seeds, trials or shard differ); "
                          "use another directory");
@@ -440,7 +408,7 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
   for (const auto& shard_dir : shard_dirs) {
     const fs::path campaign_file = fs::path(shard_dir) / "campaign.yaml";
     if (!fs::exists(campaign_file)) throw InputError(shard_dir, "has no campaign.yaml (not a results directory)");
-    const std::string text = strip_shard(read_text(campaign_file));
+    const std::string text = strip_shard(read_text_file(campaign_file.string()));
     if (identity.empty()) {
       identity = text;
       std::stringstream in(text.substr(text.find("jobs:\n") + 6));

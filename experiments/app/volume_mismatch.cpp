@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <ostream>
 #include <sstream>
@@ -15,6 +14,8 @@
 #include "core/search/sampler.hpp"
 #include "experiments/app/results_io.hpp"
 #include "experiments/app/runner.hpp"
+#include "experiments/scenes/key_value.hpp"
+#include "experiments/scenes/text_file.hpp"
 #include "experiments/scenes/yaml_document.hpp"
 
 namespace ritstar {
@@ -287,10 +288,7 @@ std::vector<VolumeMismatchRow> run_volume_mismatch(const VolumeMismatchConfig& c
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
       throw InputError("--out " + out_dir, "exists and is not a directory");
     if (fs::exists(dir / "campaign.yaml")) {
-      std::ifstream in(dir / "campaign.yaml");
-      std::stringstream text;
-      text << in.rdbuf();
-      if (text.str() != identity)
+      if (read_text_file((dir / "campaign.yaml").string()) != identity)
         throw InputError("--out " + out_dir, "holds results of a different campaign; use another directory");
     }
   }
@@ -427,15 +425,8 @@ std::vector<VolumeMismatchRow> run_volume_mismatch(const VolumeMismatchConfig& c
 
   if (!out_dir.empty()) {
     fs::create_directories(dir);
-    std::string csv;
-    const auto& columns = volume_mismatch_columns();
-    for (std::size_t i = 0; i < columns.size(); ++i) csv += (i ? "," : "") + columns[i];
-    csv += "\n";
-    for (const auto& r : rows) {
-      const auto fields = volume_mismatch_fields(r);
-      for (std::size_t i = 0; i < fields.size(); ++i) csv += (i ? "," : "") + fields[i];
-      csv += "\n";
-    }
+    std::string csv = csv_line(volume_mismatch_columns());
+    for (const auto& r : rows) csv += csv_line(volume_mismatch_fields(r));
     write_file_atomically((dir / "volume_mismatch.csv").string(), csv);
     write_file_atomically((dir / "campaign.yaml").string(), identity);
     write_file_atomically((dir / "metadata.yaml").string(), "program: \"" + program_version() + "\"\nbuild: \"" +

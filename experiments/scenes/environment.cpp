@@ -43,21 +43,7 @@ namespace {
 VectorX to_vector(const std::vector<double>& v) { return Eigen::Map<const VectorX>(v.data(), static_cast<int>(v.size())); }
 
 std::vector<double> coordinates(const YamlNode& node, int dim) {
-  const std::vector<double> v = node.as_doubles();
-  if (static_cast<int>(v.size()) != dim)
-    throw InputError(node.where(), "expected " + std::to_string(dim) + " coordinates, got " + std::to_string(v.size()));
-  return v;
-}
-
-// A number given on the command line for a metric override.
-double override_number(const std::string& key, const std::string& text) { return parse_setting_number(key, text); }
-
-std::vector<double> override_list(const std::string& key, const std::string& text) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) out.push_back(override_number(key, item));
-  return out;
+  return node.as_doubles(static_cast<std::size_t>(dim), "coordinates");
 }
 
 MatrixX base_matrix(const YamlNode& metric, int dim, const KeyValues& overrides) {
@@ -65,7 +51,7 @@ MatrixX base_matrix(const YamlNode& metric, int dim, const KeyValues& overrides)
   bool have_diagonal = false;
   for (const auto& [k, v] : overrides) {
     if (k == "metric.diagonal") {
-      diagonal = override_list(k, v);
+      diagonal = parse_number_list("--set " + k, v);
       have_diagonal = true;
     }
   }
@@ -111,8 +97,8 @@ std::unique_ptr<MetricField> make_metric(const YamlNode& scene, int dim, const K
       std::vector<double> centre(static_cast<std::size_t>(dim), 0.0);
       if (metric.has("center")) centre = coordinates(metric["center"], dim);
       for (const auto& [k, v] : overrides) {
-        if (k == "metric.beta") beta = override_number(k, v);
-        if (k == "metric.center") centre = override_list(k, v);
+        if (k == "metric.beta") beta = parse_setting_number(k, v);
+        if (k == "metric.center") centre = parse_number_list("--set " + k, v);
       }
       if (static_cast<int>(centre.size()) != dim) throw InputError("metric.center", "needs one coordinate per dimension");
       return std::make_unique<RadialConformalMetric>(base_matrix(metric, dim, overrides), to_vector(centre), beta);

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "core/model/error.hpp"
+#include "experiments/scenes/key_value.hpp"
 #include "geometry/inertia_metric.hpp"
 #include "core/model/metric_fields.hpp"
 #include "geometry/manipulator_checker.hpp"
@@ -19,44 +19,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<double> numbers(const YamlNode& node, std::size_t count) {
-  const std::vector<double> v = node.as_doubles();
-  if (v.size() != count)
-    throw InputError(node.where(), "expected " + std::to_string(count) + " numbers, got " + std::to_string(v.size()));
-  return v;
-}
-
 Eigen::Isometry3d read_pose(const YamlNode& node) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   if (node.has("xyz")) {
-    const auto p = numbers(node["xyz"], 3);
+    const auto p = node["xyz"].as_doubles(3, "numbers");
     t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
   }
   if (node.has("rpy")) {
     // URDF's convention: fixed-axis roll-pitch-yaw, R = Rz(y) Ry(p) Rx(r).
-    const auto r = numbers(node["rpy"], 3);
+    const auto r = node["rpy"].as_doubles(3, "numbers");
     t.linear() = (Eigen::AngleAxisd(r[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(r[1], Eigen::Vector3d::UnitY()) *
                   Eigen::AngleAxisd(r[0], Eigen::Vector3d::UnitX()))
                      .toRotationMatrix();
   }
   return t;
-}
-
-std::vector<double> override_values(const std::string& key, const std::string& text) {
-  std::vector<double> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      std::size_t used = 0;
-      const double v = std::stod(item, &used);
-      if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument("bad");
-      out.push_back(v);
-    } catch (const std::exception&) {
-      throw InputError("--set " + key, "expected finite numbers separated by commas, got '" + text + "'");
-    }
-  }
-  return out;
 }
 
 }  // namespace
@@ -86,7 +62,7 @@ void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyV
   std::string kind = robot.has("metric") ? robot["metric"].as_string() : "diag";
   for (const auto& [k, v] : metric_overrides) {
     if (k == "metric.type") kind = v;
-    else if (k == "metric.armature") armature = override_values(k, v);
+    else if (k == "metric.armature") armature = parse_number_list("--set " + k, v);
     else throw InputError("--set " + k, "unknown setting for a robot scene (known: metric.type=diag|full|identity, metric.armature)");
   }
   // identity: G = I, no inertia prior (the CARM-without-prior study of Sec. V-E).
@@ -140,8 +116,8 @@ void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyV
     problem.bounds.lower[i] = tree->lower(i);
     problem.bounds.upper[i] = tree->upper(i);
   }
-  const auto start = numbers(scene["start"], static_cast<std::size_t>(d));
-  const auto goal = numbers(scene["goal"], static_cast<std::size_t>(d));
+  const auto start = scene["start"].as_doubles(static_cast<std::size_t>(d), "numbers");
+  const auto goal = scene["goal"].as_doubles(static_cast<std::size_t>(d), "numbers");
   problem.start = Eigen::Map<const VectorX>(start.data(), d);
   problem.goal = Eigen::Map<const VectorX>(goal.data(), d);
 
@@ -166,36 +142,18 @@ void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyV
 
 namespace {
 
-// The rows of a path.csv written by `ritstar plan` (a header, then one configuration per row).
-std::vector<std::vector<double>> read_joint_path(const std::string& path_csv_file, int dof) {
-  std::ifstream in(path_csv_file);
-  if (!in) throw InputError(path_csv_file, "cannot read the path file");
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  std::getline(in, line);  // header q0..q{d-1}
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::string where = path_csv_file + " (row " + std::to_string(rows.size() + 1) + ")";
-    std::vector<double> q;
-    std::stringstream fields(line);
-    std::string item;
-    while (std::getline(fields, item, ',')) {
-      try {
-        q.push_back(std::stod(item));
-      } catch (const std::exception&) {
-        throw InputError(where, "not a number: '" + item + "'");
-      }
-    }
-    if (static_cast<int>(q.size()) != dof)
-      throw InputError(where, "expected " + std::to_string(dof) + " joint values, got " + std::to_string(q.size()));
-    rows.push_back(std::move(q));
-  }
-  return rows;
+// The path's configurations, each checked to hold one value per joint.
+const std::vector<std::vector<double>>& joint_rows(const JointPath& path, int dof) {
+  for (std::size_t row = 0; row < path.rows.size(); ++row)
+    if (static_cast<int>(path.rows[row].size()) != dof)
+      throw InputError(path.source + " (row " + std::to_string(row + 1) + ")",
+                       "expected " + std::to_string(dof) + " joint values, got " + std::to_string(path.rows[row].size()));
+  return path.rows;
 }
 
 }  // namespace
 
-std::string link_positions_csv(const Environment& env, const std::string& path_csv_file, std::vector<std::string> links) {
+std::string link_positions_csv(const Environment& env, const JointPath& joint_path, std::vector<std::string> links) {
   if (!env.robot) throw InputError(env.file, "not a robot scene (no `robot:` section)");
   const RobotModel& model = *env.robot_model;
   const KinematicTree& tree = *env.robot;
@@ -214,7 +172,7 @@ std::string link_positions_csv(const Environment& env, const std::string& path_c
   }
   std::ostringstream out;
   out << std::setprecision(9) << "waypoint,link,x,y,z\n";
-  const std::vector<std::vector<double>> path = read_joint_path(path_csv_file, tree.dof());
+  const std::vector<std::vector<double>>& path = joint_rows(joint_path, tree.dof());
   for (std::size_t row = 0; row < path.size(); ++row) {
     for (std::size_t k = 0; k < ids.size(); ++k) {
       const Eigen::Vector3d p = tree.link_pose(path[row].data(), ids[k]).translation();
@@ -224,13 +182,13 @@ std::string link_positions_csv(const Environment& env, const std::string& path_c
   return out.str();
 }
 
-std::string sphere_frames_csv(const Environment& env, const std::string& path_csv_file, int frames) {
+std::string sphere_frames_csv(const Environment& env, const JointPath& joint_path, int frames) {
   if (!env.robot) throw InputError(env.file, "not a robot scene (no `robot:` section)");
   if (frames < 2) throw InputError("frames", "must be at least 2 (the start and the goal)");
   const KinematicTree& tree = *env.robot;
   const int dof = tree.dof();
-  const std::vector<std::vector<double>> path = read_joint_path(path_csv_file, dof);
-  if (path.empty()) throw InputError(path_csv_file, "holds no configuration");
+  const std::vector<std::vector<double>>& path = joint_rows(joint_path, dof);
+  if (path.empty()) throw InputError(joint_path.source, "holds no configuration");
   // Evenly spaced in joint-space arc length along the piecewise-linear path, ends included.
   std::vector<double> arc(path.size(), 0.0);
   for (std::size_t k = 1; k < path.size(); ++k) {

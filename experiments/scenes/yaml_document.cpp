@@ -2,10 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
-#include <fstream>
-
 #include "core/model/error.hpp"
+#include "experiments/scenes/key_value.hpp"
+#include "experiments/scenes/text_file.hpp"
 
 namespace ritstar {
 
@@ -33,10 +32,7 @@ YamlNode YamlNode::parse(const std::string& text, const std::string& source_name
 }
 
 YamlNode YamlNode::load_file(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path, "cannot open file");
-  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  return parse(text, path);
+  return parse(read_text_file(path), path);
 }
 
 std::string YamlNode::where() const {
@@ -85,43 +81,24 @@ std::string YamlNode::as_string() const {
   return impl_->node.Scalar();
 }
 
-double YamlNode::as_double() const {
-  const std::string text = as_string();
-  double value = 0.0;
-  try {
-    std::size_t used = 0;
-    value = std::stod(text, &used);
-    if (used != text.size()) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw InputError(where(), "expected a number, got '" + text + "'");
-  }
-  if (!std::isfinite(value)) throw InputError(where(), "expected a finite number, got '" + text + "'");
-  return value;
-}
+// The scalars follow the one rule of experiments/scenes/key_value, with the node's place as context.
+double YamlNode::as_double() const { return parse_finite_number(where(), as_string()); }
 
-long YamlNode::as_integer() const {
-  const std::string text = as_string();
-  try {
-    std::size_t used = 0;
-    const long value = std::stol(text, &used);
-    if (used != text.size()) throw std::invalid_argument("trailing");
-    return value;
-  } catch (const std::exception&) {
-    throw InputError(where(), "expected an integer, got '" + text + "'");
-  }
-}
+long YamlNode::as_integer() const { return parse_integer(where(), as_string()); }
 
-bool YamlNode::as_bool() const {
-  const std::string text = as_string();
-  if (text == "true" || text == "yes" || text == "on") return true;
-  if (text == "false" || text == "no" || text == "off") return false;
-  throw InputError(where(), "expected true or false, got '" + text + "'");
-}
+bool YamlNode::as_bool() const { return parse_bool(where(), as_string()); }
 
 std::vector<double> YamlNode::as_doubles() const {
   if (!impl_->node.IsSequence()) throw InputError(where(), "expected a list of numbers");
   std::vector<double> out;
   for (std::size_t i = 0; i < impl_->node.size(); ++i) out.push_back(at(i).as_double());
+  return out;
+}
+
+std::vector<double> YamlNode::as_doubles(std::size_t count, const std::string& what) const {
+  std::vector<double> out = as_doubles();
+  if (out.size() != count)
+    throw InputError(where(), "expected " + std::to_string(count) + " " + what + ", got " + std::to_string(out.size()));
   return out;
 }
 

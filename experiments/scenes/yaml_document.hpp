@@ -29,10 +29,13 @@ class YamlNode {
   std::vector<std::string> keys() const;
 
   std::string as_string() const;
+  // The rules of experiments/scenes/key_value.hpp, with where() in the message.
   double as_double() const;      // finite numbers only
   long as_integer() const;
-  bool as_bool() const;
+  bool as_bool() const;          // true/1/yes/on, false/0/no/off
   std::vector<double> as_doubles() const;  // a sequence of finite numbers
+  // A sequence of exactly `count` finite numbers; the message calls them `what` ("coordinates").
+  std::vector<double> as_doubles(std::size_t count, const std::string& what) const;
 
   // "file: key.path (line N)" for messages.
   std::string where() const;
