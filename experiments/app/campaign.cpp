@@ -46,17 +46,31 @@ void read_budget(const YamlNode& node, CampaignSpec& spec) {
 
 }  // namespace
 
-CampaignSpec load_campaign_config(const std::string& path, bool quick) {
+void load_config_file(const std::string& path, bool quick, const ConfigHeader& header,
+                      const std::function<void(const YamlNode&)>& read_budget_block,
+                      const std::function<bool(const std::string&, const YamlNode&)>& read_key,
+                      const std::string& known_keys) {
   const YamlNode root = YamlNode::load_file(path);
+  for (const std::string& key : root.keys()) {
+    const YamlNode node = root[key];
+    if (key == "name") header.name = node.as_string();
+    else if (key == "description") header.description = node.as_string();
+    else if (key == "report") header.report = node.as_string();
+    else if (key == "protocol") read_budget_block(node);
+    else if (key == "quick") {
+      if (quick) read_budget_block(node);
+    } else if (!read_key(key, node)) {
+      throw InputError(node.where(), "unknown key (known: " + known_keys + ")");
+    }
+  }
+}
+
+CampaignSpec load_campaign_config(const std::string& path, bool quick) {
   CampaignSpec spec;
   spec.config_file = path;
   spec.quick = quick;
-  for (const std::string& key : root.keys()) {
-    const YamlNode node = root[key];
-    if (key == "name") spec.name = node.as_string();
-    else if (key == "description") spec.description = node.as_string();
-    else if (key == "report") spec.report = node.as_string();
-    else if (key == "envs") spec.envs = string_list(node);
+  const auto read_key = [&spec](const std::string& key, const YamlNode& node) {
+    if (key == "envs") spec.envs = string_list(node);
     else if (key == "planners") {
       for (const auto& p : string_list(node)) spec.variants.push_back({p, p, {}});
     } else if (key == "variants") {
@@ -77,10 +91,6 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick) {
         }
         spec.variants.push_back(std::move(variant));
       }
-    } else if (key == "protocol") {
-      read_budget(node, spec);
-    } else if (key == "quick") {
-      if (quick) read_budget(node, spec);
     } else if (key == "paper") {
       // paper: {ENV: {PLANNER: {COLUMN: value}}}
       for (const std::string& env : node.keys())
@@ -88,10 +98,14 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick) {
           for (const std::string& column : node[env][planner].keys())
             spec.paper.push_back({env, planner, column, node[env][planner][column].as_double()});
     } else {
-      throw InputError(node.where(),
-                       "unknown key (known: name, description, report, envs, planners, variants, protocol, quick, paper)");
+      return false;
     }
-  }
+    return true;
+  };
+  load_config_file(
+      path, quick, {spec.name, spec.description, spec.report},
+      [&spec](const YamlNode& budget) { read_budget(budget, spec); }, read_key,
+      "name, description, report, envs, planners, variants, protocol, quick, paper");
   if (spec.envs.empty()) throw InputError(path + ": envs", "name at least one environment");
   if (spec.variants.empty()) throw InputError(path + ": planners", "name at least one planner or variant");
   for (std::size_t i = 0; i < spec.variants.size(); ++i)

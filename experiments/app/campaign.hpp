@@ -4,6 +4,7 @@
 // file per finished trial, so an interrupted campaign resumes where it stopped and shards of one
 // campaign can be merged.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include "experiments/scenes/environment.hpp"
 
 namespace ritstar {
+
+class YamlNode;
 
 struct Variant {
   std::string label;             // the name results carry in their `planner` column
@@ -46,6 +49,22 @@ struct CampaignSpec {
 // Reads a config file; with quick, its `quick:` block scales trials and budgets down.
 // Throws InputError naming the file and the key.
 CampaignSpec load_campaign_config(const std::string& path, bool quick);
+
+// The part every config file (experiments/configs/*.yaml) shares, campaigns and the
+// volume-mismatch study alike: name, description and report, a `protocol:` block and a `quick:`
+// one whose entries replace the protocol's with --quick. read_budget_block reads one such block;
+// read_key reads every other top-level key and returns false for one it does not know, which is
+// refused with the list `known_keys`. Keys are read in the file's order. Throws InputError naming
+// the file and the key.
+struct ConfigHeader {  // where the shared keys are stored
+  std::string& name;
+  std::string& description;
+  std::string& report;
+};
+void load_config_file(const std::string& path, bool quick, const ConfigHeader& header,
+                      const std::function<void(const YamlNode&)>& read_budget_block,
+                      const std::function<bool(const std::string&, const YamlNode&)>& read_key,
+                      const std::string& known_keys);
 
 struct Shard {
   int index = 1;  // 1-based

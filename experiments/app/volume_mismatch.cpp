@@ -12,6 +12,7 @@
 #include "core/search/planning_support.hpp"
 #include "core/model/rng.hpp"
 #include "core/search/sampler.hpp"
+#include "experiments/app/campaign.hpp"
 #include "experiments/app/results_io.hpp"
 #include "experiments/app/runner.hpp"
 #include "experiments/scenes/key_value.hpp"
@@ -198,16 +199,12 @@ bool is_volume_mismatch_config(const std::string& path) {
 }
 
 VolumeMismatchConfig load_volume_mismatch_config(const std::string& path, bool quick) {
-  const YamlNode root = YamlNode::load_file(path);
   VolumeMismatchConfig config;
   config.config_file = path;
   config.quick = quick;
-  for (const std::string& key : root.keys()) {
-    const YamlNode node = root[key];
-    if (key == "name") config.name = node.as_string();
-    else if (key == "description") config.description = node.as_string();
-    else if (key == "report") continue;
-    else if (key == "env") config.env = node.as_string();
+  std::string report;  // volume_mismatch: is_volume_mismatch_config has read it
+  const auto read_key = [&config](const std::string& key, const YamlNode& node) {
+    if (key == "env") config.env = node.as_string();
     else if (key == "betas") {
       config.betas = node.as_doubles();
       for (double b : config.betas)
@@ -216,26 +213,22 @@ VolumeMismatchConfig load_volume_mismatch_config(const std::string& path, bool q
       config.cost_factors = node.as_doubles();
       for (double f : config.cost_factors)
         if (!(f > 1.0)) throw InputError(node.where(), "every cost factor must be > 1 (c = factor * d_R(x_s, x_g))");
-    } else if (key == "protocol") {
-      read_budget(node, config);
-    } else if (key == "quick") {
-      if (quick) read_budget(node, config);
     } else if (key == "paper") {
       // paper: {BETA: median mismatch in %}
       for (const std::string& beta : node.keys()) {
-        double b;
-        try {
-          b = std::stod(beta);
-        } catch (const std::exception&) {
-          throw InputError(node.where() + "." + beta, "keys must be beta values");
-        }
-        config.paper.emplace_back(b, node[beta].as_double());
+        const std::optional<double> b = read_number(beta);
+        if (!b) throw InputError(node.where() + "." + beta, "keys must be beta values");
+        config.paper.emplace_back(*b, node[beta].as_double());
       }
     } else {
-      throw InputError(node.where(), "unknown key (known: name, description, report, env, betas, cost_factors, "
-                                     "protocol, quick, paper)");
+      return false;
     }
-  }
+    return true;
+  };
+  load_config_file(
+      path, quick, {config.name, config.description, report},
+      [&config](const YamlNode& budget) { read_budget(budget, config); }, read_key,
+      "name, description, report, env, betas, cost_factors, protocol, quick, paper");
   if (config.betas.empty()) throw InputError(path + ": betas", "name at least one beta");
   if (config.cost_factors.empty()) throw InputError(path + ": cost_factors", "name at least one cost factor");
   return config;
