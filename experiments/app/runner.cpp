@@ -31,17 +31,25 @@ std::unique_ptr<Environment> load_environment(const std::string& spec, const Key
 
 namespace {
 
-KeyValues budget_overrides(std::optional<double> time_limit_s, std::optional<int> max_batches) {
-  KeyValues overrides;
-  if (time_limit_s) {
-    if (!(*time_limit_s > 0.0)) throw InputError("--time-limit", "must be positive");
-    overrides.emplace_back("time_limit", format_number(*time_limit_s));
-  }
-  if (max_batches) {
-    if (*max_batches < 1) throw InputError("--max-batches", "must be at least 1");
-    overrides.emplace_back("max_batches", std::to_string(*max_batches));
-  }
-  return overrides;
+// The budget flags (`--time-limit`, `--max-batches`, or a config's protocol), checked before any
+// work.
+void check_budget(std::optional<double> time_limit_s, std::optional<int> max_batches) {
+  if (time_limit_s && !(*time_limit_s > 0.0)) throw InputError("--time-limit", "must be positive");
+  if (max_batches && *max_batches < 1) throw InputError("--max-batches", "must be at least 1");
+}
+
+// The budget set as values on settings resolved from the planner's defaults, the scene's planner
+// defaults and the --set overrides: it wins over all of them, except over a campaign variant's
+// own `set` (`own`), the most specific layer, which wins over the budget. Both values were
+// checked (check_budget), so the settings stay valid.
+PlannerSettings with_budget(PlannerSettings settings, std::optional<double> time_limit_s, std::optional<int> max_batches,
+                            const KeyValues& own = {}) {
+  const auto named = [&own](const char* key) {
+    return std::any_of(own.begin(), own.end(), [key](const auto& kv) { return kv.first == key; });
+  };
+  if (time_limit_s && !named("time_limit")) settings.time_limit_s = *time_limit_s;
+  if (max_batches && !named("max_batches")) settings.max_batches = *max_batches;
+  return settings;
 }
 
 class ProgressBar {
@@ -179,9 +187,8 @@ ResolvedCampaign resolve(const CampaignSpec& spec) {
   if (spec.envs.empty()) throw InputError("--envs", "name at least one environment");
   if (spec.variants.empty()) throw InputError("--planners", "name at least one planner");
   if (spec.trials < 1) throw InputError("--trials", "must be at least 1");
-  KeyValues common = parse_assignments(spec.set);
-  const KeyValues budget = budget_overrides(spec.time_limit_s, spec.max_batches);
-  common.insert(common.end(), budget.begin(), budget.end());
+  const KeyValues common = parse_assignments(spec.set);
+  check_budget(spec.time_limit_s, spec.max_batches);
   for (const auto& v : spec.variants) r.planners.push_back(&find_planner(v.planner));
   std::vector<std::string> env_names(spec.envs.size());
   r.envs.resize(spec.envs.size());
@@ -198,7 +205,8 @@ ResolvedCampaign resolve(const CampaignSpec& spec) {
         r.cost_envs[e][v] = load_environment(spec.envs[e], metric_overrides(common));
         r.envs[e][v]->problem.report_metric = r.cost_envs[e][v]->metric.get();
       }
-      r.settings[e].push_back(resolve_settings(*r.planners[v], *r.envs[e][v], overrides));
+      r.settings[e].push_back(with_budget(resolve_settings(*r.planners[v], *r.envs[e][v], overrides), spec.time_limit_s,
+                                          spec.max_batches, own));
     }
     env_names[e] = r.envs[e][0]->name;
   }
@@ -441,12 +449,11 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
 TrialRecord run_plan(const RunOptions& options, std::ostream& log) {
   if (options.envs.size() != 1) throw InputError("--env", "name exactly one environment or scene file");
   if (options.planners.size() != 1) throw InputError("--planner", "name exactly one planner");
-  KeyValues overrides = parse_assignments(options.set);
-  const KeyValues budget = budget_overrides(options.time_limit_s, options.max_batches);
-  overrides.insert(overrides.end(), budget.begin(), budget.end());
+  const KeyValues overrides = parse_assignments(options.set);
+  check_budget(options.time_limit_s, options.max_batches);
   auto env = load_environment(options.envs[0], metric_overrides(overrides));
   const PlannerSpec& spec = find_planner(options.planners[0]);
-  PlannerSettings settings = resolve_settings(spec, *env, overrides);
+  PlannerSettings settings = with_budget(resolve_settings(spec, *env, overrides), options.time_limit_s, options.max_batches);
   std::optional<SnapshotRecorder> recorder;
   if (options.snapshots_every > 0) {
     if (spec.family != PlannerFamily::kBatchInformed && spec.family != PlannerFamily::kApt)
