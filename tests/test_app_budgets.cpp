@@ -92,25 +92,25 @@ TEST_F(Budgets, PlanSceneDefaultsThenSetThenFlags) {
 }
 
 TEST_F(Budgets, PlanFlagsAreChecked) {
-  RunOptions o;
-  o.envs = {scene_};
-  o.planners = {"rit"};
-  std::ostringstream log;
-  o.time_limit_s = 0.0;
-  try {
-    run_plan(o, log);
-    ADD_FAILURE() << "a zero time limit was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--time-limit"), std::string::npos) << e.what();
-  }
-  o.time_limit_s.reset();
-  o.max_batches = 0;
-  try {
-    run_plan(o, log);
-    ADD_FAILURE() << "zero batches were accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--max-batches"), std::string::npos) << e.what();
-  }
+  // The InputError run_plan throws for options o, or "(none)".
+  const auto error_of = [this](RunOptions o) -> std::string {
+    o.envs = {scene_};
+    o.planners = {"rit"};
+    std::ostringstream log;
+    try {
+      run_plan(o, log);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(none)";
+  };
+  RunOptions zero_time;
+  zero_time.time_limit_s = 0.0;
+  EXPECT_NE(error_of(zero_time).find("--time-limit: must be positive"), std::string::npos) << error_of(zero_time);
+  RunOptions zero_batches;
+  zero_batches.max_batches = 0;
+  EXPECT_NE(error_of(zero_batches).find("--max-batches: must be at least 1"), std::string::npos)
+      << error_of(zero_batches);
 }
 
 // The settings of `label` in campaign.yaml: "max_batches/time_limit".

@@ -97,6 +97,17 @@ struct Layout {
   std::vector<std::vector<Cell>> cells;  // [row][column]
 };
 
+// Whether cell (r, c) holds the column's best value (ties are all best; NaN never is).
+bool is_best(const Layout& l, std::size_t r, std::size_t c) {
+  const double value = l.cells[r][c].value;
+  if (std::isnan(value)) return false;
+  for (std::size_t o = 0; o < l.row_names.size(); ++o) {
+    const double other = l.cells[o][c].value;
+    if (!std::isnan(other) && (l.higher_is_better[c] ? other > value : other < value)) return false;
+  }
+  return true;
+}
+
 std::string render_markdown(const Layout& l) {
   std::ostringstream out;
   out << "### " << l.title << "\n\n| " << l.row_heading << " |";
@@ -108,11 +119,7 @@ std::string render_markdown(const Layout& l) {
     out << "| " << l.row_names[r] << " |";
     for (std::size_t c = 0; c < l.column_names.size(); ++c) {
       const Cell& cell = l.cells[r][c];
-      bool best = !std::isnan(cell.value);
-      for (std::size_t o = 0; o < l.row_names.size() && best; ++o) {
-        const double other = l.cells[o][c].value;
-        if (!std::isnan(other) && (l.higher_is_better[c] ? other > cell.value : other < cell.value)) best = false;
-      }
+      const bool best = is_best(l, r, c);
       out << " " << (best ? "**" + cell.text + "**" : cell.text);
       if (!cell.paper.empty()) out << " (paper " << cell.paper << ")";
       out << " |";
@@ -148,11 +155,7 @@ std::string render_latex(const Layout& l) {
     out << latex_escape(l.row_names[r]);
     for (std::size_t c = 0; c < l.column_names.size(); ++c) {
       const Cell& cell = l.cells[r][c];
-      bool best = !std::isnan(cell.value);
-      for (std::size_t o = 0; o < l.row_names.size() && best; ++o) {
-        const double other = l.cells[o][c].value;
-        if (!std::isnan(other) && (l.higher_is_better[c] ? other > cell.value : other < cell.value)) best = false;
-      }
+      const bool best = is_best(l, r, c);
       out << " & " << (best ? "\\textbf{" + latex_escape(cell.text) + "}" : latex_escape(cell.text));
       if (!cell.paper.empty()) out << " (" << cell.paper << ")";
     }
