@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
-#include <fstream>
 #include <map>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +18,8 @@
 #include "core/search/planning_support.hpp"
 #include "core/search/snapshot_recorder.hpp"
 #include "experiments/app/planners.hpp"
+#include "experiments/scenes/key_value.hpp"
+#include "experiments/scenes/text_file.hpp"
 
 namespace ritstar {
 namespace fs = std::filesystem;
@@ -30,17 +31,25 @@ std::unique_ptr<Environment> load_environment(const std::string& spec, const Key
 
 namespace {
 
-KeyValues budget_overrides(std::optional<double> time_limit_s, std::optional<int> max_batches) {
-  KeyValues overrides;
-  if (time_limit_s) {
-    if (!(*time_limit_s > 0.0)) throw InputError("--time-limit", "must be positive");
-    overrides.emplace_back("time_limit", format_number(*time_limit_s));
-  }
-  if (max_batches) {
-    if (*max_batches < 1) throw InputError("--max-batches", "must be at least 1");
-    overrides.emplace_back("max_batches", std::to_string(*max_batches));
-  }
-  return overrides;
+// The budget flags (`--time-limit`, `--max-batches`, or a config's protocol), checked before any
+// work.
+void check_budget(std::optional<double> time_limit_s, std::optional<int> max_batches) {
+  if (time_limit_s && !(*time_limit_s > 0.0)) throw InputError("--time-limit", "must be positive");
+  if (max_batches && *max_batches < 1) throw InputError("--max-batches", "must be at least 1");
+}
+
+// The budget set as values on settings resolved from the planner's defaults, the scene's planner
+// defaults and the --set overrides: it wins over all of them, except over a campaign variant's
+// own `set` (`own`), the most specific layer, which wins over the budget. Both values were
+// checked (check_budget), so the settings stay valid.
+PlannerSettings with_budget(PlannerSettings settings, std::optional<double> time_limit_s, std::optional<int> max_batches,
+                            const KeyValues& own = {}) {
+  const auto named = [&own](const char* key) {
+    return std::any_of(own.begin(), own.end(), [key](const auto& kv) { return kv.first == key; });
+  };
+  if (time_limit_s && !named("time_limit")) settings.time_limit_s = *time_limit_s;
+  if (max_batches && !named("max_batches")) settings.max_batches = *max_batches;
+  return settings;
 }
 
 class ProgressBar {
@@ -82,12 +91,6 @@ int planner_threads(const PlannerSettings& settings, PlannerFamily family) {
   return settings.threads > 0 ? settings.threads : hardware_threads();
 }
 
-std::string csv_row(const std::vector<std::string>& fields) {
-  std::string line;
-  for (std::size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + fields[i];
-  return line + "\n";
-}
-
 // The scene for plots: the bounds, the start and the goal, and the boxes (lower corner, upper
 // corner; a point is written as both).
 std::string scene_csv(const Environment& env) {
@@ -96,12 +99,12 @@ std::string scene_csv(const Environment& env) {
   std::vector<std::string> header = {"kind"};
   for (const char* corner : {"l", "u"})
     for (int i = 0; i < d; ++i) header.push_back(corner + std::to_string(i));
-  std::string out = csv_row(header);
+  std::string out = csv_line(header);
   const auto row = [&](const std::string& kind, const double* lower, const double* upper) {
     std::vector<std::string> fields = {kind};
     for (int i = 0; i < d; ++i) fields.push_back(format_number(lower[i]));
     for (int i = 0; i < d; ++i) fields.push_back(format_number(upper[i]));
-    out += csv_row(fields);
+    out += csv_line(fields);
   };
   row("bounds", p.bounds.lower.data(), p.bounds.upper.data());
   row("start", p.start.data(), p.start.data());
@@ -117,22 +120,22 @@ void write_snapshots(const fs::path& dir, const SnapshotRecorder& recorder, cons
   const int d = env.problem.dim();
   std::vector<std::string> header = {"batch", "c_best", "carm_updates", "field_res"};
   for (int i = 0; i < d; ++i)
-    for (int j = 0; j < d; ++j) header.push_back("w" + std::to_string(i) + std::to_string(j));
-  std::string index = csv_row(header);
+    for (int j = 0; j < d; ++j) header.emplace_back("w").append(std::to_string(i)).append(std::to_string(j));
+  std::string index = csv_line(header);
   for (const SearchSnapshot& s : recorder.snapshots()) {
     std::vector<std::string> fields = {std::to_string(s.batch), format_number(s.c_best), std::to_string(s.carm_updates),
                                        std::to_string(s.field_res)};
     for (int i = 0; i < d; ++i)
       for (int j = 0; j < d; ++j) fields.push_back(format_number(s.whitening(i, j)));
-    index += csv_row(fields);
+    index += csv_line(fields);
     std::vector<std::string> tree_header = {"id", "status", "parent"};
-    for (int i = 0; i < d; ++i) tree_header.push_back("q" + std::to_string(i));
-    std::string tree = csv_row(tree_header);
+    for (int i = 0; i < d; ++i) tree_header.emplace_back("q").append(std::to_string(i));
+    std::string tree = csv_line(tree_header);
     for (std::size_t v = 0; v < s.parent.size(); ++v) {
       const char* status = s.status[v] == StateStatus::kVertex ? "vertex" : s.status[v] == StateStatus::kSample ? "sample" : "dead";
       std::vector<std::string> row = {std::to_string(v), status, std::to_string(s.parent[v])};
       for (int i = 0; i < d; ++i) row.push_back(format_number(s.states[v * static_cast<std::size_t>(d) + static_cast<std::size_t>(i)]));
-      tree += csv_row(row);
+      tree += csv_line(row);
     }
     write_file_atomically((sub / ("tree_" + std::to_string(s.batch) + ".csv")).string(), tree);
     if (s.field_res > 0) {
@@ -184,9 +187,8 @@ ResolvedCampaign resolve(const CampaignSpec& spec) {
   if (spec.envs.empty()) throw InputError("--envs", "name at least one environment");
   if (spec.variants.empty()) throw InputError("--planners", "name at least one planner");
   if (spec.trials < 1) throw InputError("--trials", "must be at least 1");
-  KeyValues common = parse_assignments(spec.set);
-  const KeyValues budget = budget_overrides(spec.time_limit_s, spec.max_batches);
-  common.insert(common.end(), budget.begin(), budget.end());
+  const KeyValues common = parse_assignments(spec.set);
+  check_budget(spec.time_limit_s, spec.max_batches);
   for (const auto& v : spec.variants) r.planners.push_back(&find_planner(v.planner));
   std::vector<std::string> env_names(spec.envs.size());
   r.envs.resize(spec.envs.size());
@@ -203,7 +205,8 @@ ResolvedCampaign resolve(const CampaignSpec& spec) {
         r.cost_envs[e][v] = load_environment(spec.envs[e], metric_overrides(common));
         r.envs[e][v]->problem.report_metric = r.cost_envs[e][v]->metric.get();
       }
-      r.settings[e].push_back(resolve_settings(*r.planners[v], *r.envs[e][v], overrides));
+      r.settings[e].push_back(with_budget(resolve_settings(*r.planners[v], *r.envs[e][v], overrides), spec.time_limit_s,
+                                          spec.max_batches, own));
     }
     env_names[e] = r.envs[e][0]->name;
   }
@@ -243,37 +246,14 @@ ResolvedCampaign resolve(const CampaignSpec& spec) {
   return r;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string strip_shard(const std::string& campaign) {
   const auto pos = campaign.find("shard: ");
   if (pos != 0) return campaign;
   return campaign.substr(campaign.find('\n') + 1);
 }
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string f;
-  while (std::getline(in, f, ',')) fields.push_back(f);
-  return fields;
-}
-
 // The trial file: its first line is the trials.csv row, the rest its progress.csv rows.
-std::string trial_file_text(const TrialRecord& record) {
-  std::string text;
-  const auto row = trial_row(record);
-  for (std::size_t i = 0; i < row.size(); ++i) text += (i ? "," : "") + row[i];
-  text += "\n";
-  const std::string progress = progress_csv({record});
-  text += progress.substr(progress.find('\n') + 1);  // without the header
-  return text;
-}
+std::string trial_file_text(const TrialRecord& record) { return csv_line(trial_row(record)) + progress_rows(record); }
 
 std::string machine_metadata(int threads) {
   std::ostringstream out;
@@ -288,20 +268,16 @@ std::string machine_metadata(int threads) {
 BenchOutcome aggregate(const fs::path& dir, const std::vector<std::string>& job_names, const std::string& campaign_text,
                        int threads, std::ostream& log) {
   BenchOutcome outcome;
-  std::string trials, progress;
-  const auto& columns = trial_columns();
-  for (std::size_t i = 0; i < columns.size(); ++i) trials += (i ? "," : "") + columns[i];
-  trials += "\n";
-  progress = "env,planner,trial,t_s,best_cost,iterations,collision_checks\n";
+  std::string trials = csv_line(trial_columns()), progress = progress_header();
   for (const std::string& name : job_names) {
     const fs::path file = dir / "trials" / name;
     if (!fs::exists(file)) continue;
-    const std::string text = read_text(file);
+    const std::string text = read_text_file(file.string());
     const auto newline = text.find('\n');
     const std::string row = text.substr(0, newline);
     trials += row + "\n";
     progress += text.substr(newline + 1);
-    outcome.rows.push_back(split_csv_line(row));
+    outcome.rows.push_back(split_fields(row));
   }
   const std::string summary = summary_markdown(summarise_rows(outcome.rows));
   write_file_atomically((dir / "trials.csv").string(), trials);
@@ -369,7 +345,7 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
       throw InputError("--out " + options.out_dir, "exists and is not a directory");
     if (fs::exists(dir / "campaign.yaml")) {
-      if (read_text(dir / "campaign.yaml") != campaign_text)
+      if (read_text_file((dir / "campaign.yaml").string()) != campaign_text)
         throw InputError("--out " + options.out_dir,
                          "holds results of a different campaign (settings, seeds, trials or shard differ); "
                          "use another directory");
@@ -440,7 +416,7 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
   for (const auto& shard_dir : shard_dirs) {
     const fs::path campaign_file = fs::path(shard_dir) / "campaign.yaml";
     if (!fs::exists(campaign_file)) throw InputError(shard_dir, "has no campaign.yaml (not a results directory)");
-    const std::string text = strip_shard(read_text(campaign_file));
+    const std::string text = strip_shard(read_text_file(campaign_file.string()));
     if (identity.empty()) {
       identity = text;
       std::stringstream in(text.substr(text.find("jobs:\n") + 6));
@@ -473,12 +449,11 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
 TrialRecord run_plan(const RunOptions& options, std::ostream& log) {
   if (options.envs.size() != 1) throw InputError("--env", "name exactly one environment or scene file");
   if (options.planners.size() != 1) throw InputError("--planner", "name exactly one planner");
-  KeyValues overrides = parse_assignments(options.set);
-  const KeyValues budget = budget_overrides(options.time_limit_s, options.max_batches);
-  overrides.insert(overrides.end(), budget.begin(), budget.end());
+  const KeyValues overrides = parse_assignments(options.set);
+  check_budget(options.time_limit_s, options.max_batches);
   auto env = load_environment(options.envs[0], metric_overrides(overrides));
   const PlannerSpec& spec = find_planner(options.planners[0]);
-  PlannerSettings settings = resolve_settings(spec, *env, overrides);
+  PlannerSettings settings = with_budget(resolve_settings(spec, *env, overrides), options.time_limit_s, options.max_batches);
   std::optional<SnapshotRecorder> recorder;
   if (options.snapshots_every > 0) {
     if (spec.family != PlannerFamily::kBatchInformed && spec.family != PlannerFamily::kApt)
