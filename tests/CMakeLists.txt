@@ -80,10 +80,12 @@ target_link_libraries(test_robot_kinematics PRIVATE ${orocos_kdl_LIBRARIES})
 
 # experiments/scenes/: the manipulator scenes, with the metric cache and cascade on their metric.
 ritstar_add_test(experiments/scenes/test_robot_environment.cpp LINK ritstar_scenes ritstar_evaluation)
+ritstar_add_test(experiments/scenes/test_key_value.cpp LINK ritstar_scenes)
 
 # experiments/app/: the program, through its library and through the binary.
 ritstar_add_test(experiments/app/test_planners.cpp LINK ritstar_app)
 ritstar_add_test(experiments/app/test_runner.cpp LINK ritstar_app)
+ritstar_add_test(experiments/app/test_budgets.cpp LINK ritstar_app)
 ritstar_add_test(experiments/app/test_volume_mismatch.cpp LINK ritstar_app SOURCE_DIR BINARY)
 ritstar_add_test(experiments/app/test_ompl_bridge.cpp LINK ritstar_app BINARY)
 ritstar_add_test(experiments/app/test_cli.cpp LINK ritstar_app SOURCE_DIR BINARY)

@@ -15,6 +15,8 @@
 #include <string>
 #include <system_error>
 
+#include "tests/support/scratch_dir.hpp"
+
 namespace ritstar::test_support {
 
 struct Outcome {
@@ -29,29 +31,6 @@ inline std::string slurp(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
-
-// A fresh directory under the system's temporary directory, named after the process and the
-// running test (so tests running at once never share one), removed with the object.
-class ScratchDir {
- public:
-  explicit ScratchDir(const std::string& tag)
-      : path_(std::filesystem::temp_directory_path() /
-              (tag + "_" + std::to_string(::getpid()) + "_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 // `ritstar <arguments>` as a shell command.
 inline std::string ritstar_command(const std::string& arguments) {

@@ -13,6 +13,7 @@
 #include "core/model/error.hpp"
 #include "experiments/app/runner.hpp"
 #include "experiments/scenes/text_file.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace ritstar {
 namespace {
@@ -21,18 +22,12 @@ namespace fs = std::filesystem;
 class Budgets : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ritstar_budgets_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     // A small 2-D scene whose planner defaults set both budgets.
     scene_ = write("scene.yaml",
                    "bounds: {lower: [0, 0], upper: [1, 1]}\nstart: [0.1, 0.5]\ngoal: [0.9, 0.5]\n"
                    "metric: {type: identity}\nobstacles:\n  - box: {min: [0.4, 0.2], max: [0.6, 0.8]}\n"
                    "planner: {time_limit: 50, max_batches: 7, batch_size: 20}\n");
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write(const std::string& name, const std::string& text) {
     const std::string path = (dir_ / name).string();
     std::ofstream(path) << text;
@@ -59,7 +54,8 @@ class Budgets : public ::testing::Test {
     return read_text_file(o.out_dir + "/campaign.yaml");
   }
 
-  fs::path dir_;
+  test_support::ScratchDir scratch_{"ritstar_budgets"};
+  const fs::path& dir_ = scratch_.path();
   std::string scene_;
 };
 
