@@ -86,7 +86,7 @@ void use_shipped_environments() {
 }
 
 // One whole RIT* run per built-in environment (T = 50 batches; 30 on the manipulators), at
-// settings.threads = state.range(0) threads inside the run. Wall time: the thread-scaling target
+// settings.bit.threads = state.range(0) threads inside the run. Wall time: the thread-scaling target
 // (2 threads >= 1.4x inside one 14-D run, issue 6) is about elapsed time.
 void BM_PlannerRun(benchmark::State& state, const char* env_name, int batches) {
   use_shipped_environments();

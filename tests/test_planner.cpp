@@ -95,8 +95,8 @@ class EveryPlanner : public ::testing::TestWithParam<std::string> {
                   CarmScaleMode carm_scale = CarmScaleMode::kAutomatic, int edge_batch = 0) {
     PlannerSettings settings = find_planner(GetParam()).defaults;
     settings.max_batches = batches;
-    settings.threads = threads;
-    settings.edge_batch = edge_batch;
+    settings.bit.threads = threads;
+    settings.bit.edge_batch = edge_batch;
     settings.carm.scale = carm_scale;
     // Batch budgets only: under a loaded machine a wall-clock limit would make the outcome depend
     // on timing.
@@ -205,7 +205,7 @@ void expect_same_counts(const Counters& a, const Counters& b) {
   EXPECT_EQ(a.pruned_vertices, b.pruned_vertices);
 }
 
-// Threads inside one run (settings.threads: RIT*/BIT* prepare queued edges in parallel) change
+// Threads inside one run (settings.bit.threads: RIT*/BIT* prepare queued edges in parallel) change
 // nothing but the timings, with CARM interpolated and exact alike.
 void expect_same_run(const PlanResult& one, const PlanResult& other) {
   EXPECT_EQ(one.final_cost, other.final_cost);

@@ -1,7 +1,10 @@
-# The planners: the Planner interface and settings, RIT*/BIT*, Informed RRT*, and the
-# asymmetric bidirectional informed trees (AIT*, EIT*, APT*) in informed_trees/.
+# The planners: the Planner interface, the settings (common + one aggregate per family), the
+# registry of planners by name, RIT*/BIT*, Informed RRT*, and the asymmetric bidirectional
+# informed trees (AIT*, EIT*, APT*) in informed_trees/.
 add_library(ritstar_planners STATIC
   planner.cpp
+  settings.cpp
+  registry.cpp
   batch_informed_trees.cpp
   informed_rrt_star.cpp
   informed_trees/bidirectional_graph.cpp

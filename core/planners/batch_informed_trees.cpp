@@ -22,28 +22,6 @@
 
 namespace ritstar {
 
-void validate_settings(const PlannerSettings& s) {
-  if (s.batch_size < 1) throw InputError("batch_size", "must be at least 1, got " + std::to_string(s.batch_size));
-  if (s.max_batches < 1) throw InputError("max_batches", "must be at least 1, got " + std::to_string(s.max_batches));
-  if (!(s.time_limit_s > 0.0)) throw InputError("time_limit", "must be positive");
-  if (s.mean_metric_points < 1) throw InputError("mean_metric_points", "must be at least 1");
-  if (!(s.radius_factor > 0.0) || !std::isfinite(s.radius_factor)) throw InputError("radius_factor", "must be positive");
-  if (s.quadrature_nodes < 1 || s.quadrature_nodes > 256) throw InputError("quadrature_nodes", "must be in [1, 256]");
-  if (s.cache_resolution < 2) throw InputError("cache_resolution", "must be at least 2");
-  if (!(s.carm.sigma > 0.0) || !std::isfinite(s.carm.sigma)) throw InputError("carm.sigma", "must be positive");
-  if (!(s.carm.alpha >= 0.0) || !std::isfinite(s.carm.alpha)) throw InputError("carm.alpha", "must be non-negative");
-  if (s.carm.update_every < 1) throw InputError("carm.update_every", "must be at least 1");
-  if (!(s.carm.freeze_tolerance >= 0.0)) throw InputError("carm.freeze_tolerance", "must be non-negative");
-  if (s.motion.checks_per_edge < 1) throw InputError("collision.checks_per_edge", "must be at least 1");
-  if (!(s.motion.max_step > 0.0)) throw InputError("collision.max_step", "must be positive");
-  if (s.report.quadrature_nodes < 1 || s.report.quadrature_nodes > 256)
-    throw InputError("report.quadrature_nodes", "must be in [1, 256]");
-  if (s.report.subdivisions < 1) throw InputError("report.subdivisions", "must be at least 1");
-  if (s.threads < 0) throw InputError("threads", "must be 0 (all cores) or positive, got " + std::to_string(s.threads));
-  if (s.edge_batch < 0 || s.edge_batch > 4096)
-    throw InputError("edge_batch", "must be in [0, 4096] (0: automatic), got " + std::to_string(s.edge_batch));
-}
-
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -91,7 +69,7 @@ class Search {
         carm_(problem.dim(), settings.carm),
         tree_(problem.dim()),
         solutions_(problem, settings.report, on_improvement),
-        workers_(settings.threads) {}
+        workers_(settings.bit.threads) {}
 
   PlanResult run();
 
@@ -208,10 +186,10 @@ void Search::configure_geometry() {
   // Sec. IV-A/B: the whitening of the informed set and of the neighbour search, from the mean
   // of the current metric on the start-goal segment; Euclidean variants use sqrt(lambda_min) I.
   const MatrixX euclidean = std::sqrt(geometry_.lambda_min) * MatrixX::Identity(d_, d_);
-  const MatrixX riemannian = mean_metric_whitening(problem_, &carm_, s_.mean_metric_points);
-  sampler_.set_whitening(s_.riemannian_sampling ? riemannian : euclidean);
+  const MatrixX riemannian = mean_metric_whitening(problem_, &carm_, s_.bit.mean_metric_points);
+  sampler_.set_whitening(s_.bit.riemannian_sampling ? riemannian : euclidean);
   fallback_sampler_.set_whitening(euclidean);
-  neighbour_whitening_ = s_.riemannian_neighbours ? riemannian : euclidean;
+  neighbour_whitening_ = s_.bit.riemannian_neighbours ? riemannian : euclidean;
   neighbour_det_ = std::abs(neighbour_whitening_.determinant());
   const std::size_t count = tree_.size();
   whitened_.resize(count * static_cast<std::size_t>(d_));
@@ -418,7 +396,7 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
   // order, so the processing order is unaffected).
   const std::size_t threads = static_cast<std::size_t>(std::max(1, workers_.threads()));
   const std::size_t lookahead =
-      s_.edge_batch > 0 ? static_cast<std::size_t>(s_.edge_batch) : (threads == 1 ? 1 : 8 * threads);
+      s_.bit.edge_batch > 0 ? static_cast<std::size_t>(s_.bit.edge_batch) : (threads == 1 ? 1 : 8 * threads);
   if (lookahead <= 1) return evaluator_.evaluate(x(u), x(v), threshold, s_.cascade, hit_.data(), counters_);
   lookahead_.assign(1, edge);
   lookahead_thresholds_.assign(1, threshold);
@@ -560,7 +538,7 @@ void Search::carm_update() {
 
 PlanResult Search::run() {
   hit_.assign(static_cast<std::size_t>(d_), 0.0);
-  geometry_ = make_heuristic_geometry(problem_, s_.riemannian_heuristic);
+  geometry_ = make_heuristic_geometry(problem_, s_.bit.riemannian_heuristic);
   {
     ScopedTimer timer(counters_.time_metric_s);
     cache_.build(*problem_.metric, nullptr, problem_.bounds, s_.cache_resolution, s_.cascade_deflation);
@@ -603,7 +581,7 @@ PlanResult Search::run() {
 }  // namespace
 
 std::unique_ptr<Planner> make_batch_informed_trees(PlannerSettings settings, std::string name) {
-  validate_settings(settings);
+  settings.validate(PlannerFamily::kBatchInformed);
   return make_search_planner<Search>(std::move(name), std::move(settings));
 }
 

@@ -11,7 +11,7 @@
 
 #include "core/search/neighbours.hpp"
 #include "core/planners/planner.hpp"
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/settings.hpp"
 #include "core/search/sampler.hpp"
 
 namespace ritstar {

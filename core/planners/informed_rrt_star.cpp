@@ -18,17 +18,6 @@
 
 namespace ritstar {
 
-void validate_informed_rrt_settings(const InformedRrtSettings& s) {
-  if (!(s.goal_bias >= 0.0 && s.goal_bias <= 1.0)) throw InputError("rrt.goal_bias", "must be in [0, 1]");
-  if (!std::isfinite(s.range) || s.range < 0.0)
-    throw InputError("rrt.range", "must be a finite length >= 0 (0: 0.2 x the maximum extent)");
-  if (!(s.rewire_factor > 0.0) || !std::isfinite(s.rewire_factor))
-    throw InputError("rrt.rewire_factor", "must be positive");
-  if (!(s.prune_threshold >= 0.0 && s.prune_threshold <= 1.0))
-    throw InputError("rrt.prune_threshold", "must be in [0, 1]");
-  if (s.sampling_attempts < 1) throw InputError("rrt.sampling_attempts", "must be at least 1");
-}
-
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -428,8 +417,7 @@ PlanResult RrtSearch::run() {
 }  // namespace
 
 std::unique_ptr<Planner> make_informed_rrt_star(PlannerSettings settings, std::string name) {
-  validate_settings(settings);
-  validate_informed_rrt_settings(settings.rrt);
+  settings.validate(PlannerFamily::kInformedRrt);
   return make_search_planner<RrtSearch>(std::move(name), std::move(settings));
 }
 

@@ -10,14 +10,11 @@
 #include <string>
 
 #include "core/planners/planner.hpp"
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/settings.hpp"
 
 namespace ritstar {
 
 // Throws InputError for settings that cannot work (shared ones and the rrt.* fields).
 std::unique_ptr<Planner> make_informed_rrt_star(PlannerSettings settings, std::string name);
-
-// Throws InputError naming the rrt.* setting that cannot work.
-void validate_informed_rrt_settings(const InformedRrtSettings& settings);
 
 }  // namespace ritstar

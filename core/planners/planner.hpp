@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/settings.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/result.hpp"
 

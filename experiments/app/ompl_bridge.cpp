@@ -49,7 +49,7 @@ double* coords(ob::State* s) noexcept { return s->as<ob::RealVectorStateSpace::S
 
 // Everything one run shares between OMPL's callbacks and our engine (the run's "Data").
 struct Run {
-  Run(const Problem& p, const PlannerSettings& s, std::uint64_t seed)
+  Run(const Problem& p, const CommonSettings& s, std::uint64_t seed)
       : problem(p),
         settings(s),
         rng(seed, StreamId::kPlannerSampling),
@@ -75,7 +75,7 @@ struct Run {
   std::uint64_t valid_samples() const noexcept { return draws > invalid_states ? draws - invalid_states : 0; }
 
   const Problem& problem;
-  const PlannerSettings& settings;
+  const CommonSettings& settings;
   RandomStream rng;
   InformedSampler sampler;
   EdgeEvaluator evaluator;
@@ -282,9 +282,10 @@ bool same_state(const double* a, const VectorX& b) noexcept {
 
 class OmplPlanner final : public Planner {
  public:
-  OmplPlanner(Kind kind, PlannerSettings settings, std::string name)
-      : kind_(kind), settings_(std::move(settings)), name_(std::move(name)) {
-    validate_settings(settings_);
+  // Only the common settings: the bridge reads no family's own aggregate (family_uses(kOmpl, ...)).
+  OmplPlanner(Kind kind, const CommonSettings& settings, std::string name)
+      : kind_(kind), settings_(settings), name_(std::move(name)) {
+    settings_.validate();
     // The bridge runs OMPL on the base metric with OMPL's own edge processing: there is no CARM
     // and no L1/L2 screening to honour, so the recorded settings must say so.
     if (settings_.carm.enabled)
@@ -297,7 +298,7 @@ class OmplPlanner final : public Planner {
 
  private:
   Kind kind_;
-  PlannerSettings settings_;
+  CommonSettings settings_;
   std::string name_;
 };
 
@@ -477,13 +478,14 @@ PlannerSettings ompl_defaults(double rewire_factor) {
 
 }  // namespace
 
-const std::vector<OmplPlannerInfo>& ompl_planners() {
+const std::vector<PlannerEntry>& ompl_planners() {
   // Rewire factors: OMPL 1.5.2's defaults (BITstar ImplicitGraph 1.1, AITstar ImplicitGraph 1.0,
   // RRTstar 1.1).
   auto entry = [](std::size_t i, const char* description, double rewire_factor) {
-    return OmplPlannerInfo{std::string(kOmplPlannerNames[i]), description, ompl_defaults(rewire_factor)};
+    return PlannerEntry{std::string(kOmplPlannerNames[i]), description, PlannerFamily::kOmpl,
+                        ompl_defaults(rewire_factor), make_ompl_planner};
   };
-  static const std::vector<OmplPlannerInfo> table = {
+  static const std::vector<PlannerEntry> table = {
       entry(0, "OMPL 1.5.2 BIT* (Gammell et al. 2020), OMPL defaults (k-nearest, rewire factor 1.1), B = batch_size", 1.1),
       entry(1, "OMPL 1.5.2 ABIT* (Strub & Gammell 2020), OMPL defaults (inflation 1e6, scaling 10, truncation 5)", 1.1),
       entry(2, "OMPL 1.5.2 AIT* (Strub & Gammell 2020), OMPL defaults (k-nearest, rewire factor 1.0, LPA* repair)", 1.0),
@@ -492,10 +494,10 @@ const std::vector<OmplPlannerInfo>& ompl_planners() {
   return table;
 }
 
-std::unique_ptr<Planner> make_ompl_planner(const std::string& name, const PlannerSettings& settings) {
+std::unique_ptr<Planner> make_ompl_planner(PlannerSettings settings, std::string name) {
   static constexpr Kind kinds[] = {Kind::kBit, Kind::kAbit, Kind::kAit, Kind::kInformedRrt};
   for (std::size_t i = 0; i < kOmplPlannerNames.size(); ++i)
-    if (kOmplPlannerNames[i] == name) return std::make_unique<OmplPlanner>(kinds[i], settings, name);
+    if (kOmplPlannerNames[i] == name) return std::make_unique<OmplPlanner>(kinds[i], settings, std::move(name));
   throw InputError("--planner " + name, "not an OMPL planner");
 }
 

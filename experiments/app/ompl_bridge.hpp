@@ -15,7 +15,8 @@
 #include <vector>
 
 #include "core/planners/planner.hpp"
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/registry.hpp"
+#include "core/planners/settings.hpp"
 
 namespace ritstar {
 
@@ -34,16 +35,14 @@ inline constexpr std::string_view kOmplUnavailable =
     "-DRITSTAR_WITH_OMPL=ON";
 
 #ifdef RITSTAR_HAVE_OMPL
-struct OmplPlannerInfo {
-  std::string name;
-  std::string description;
-  PlannerSettings defaults;  // OMPL's published defaults where our settings carry them
-};
-// One entry per name of kOmplPlannerNames, in that order.
-const std::vector<OmplPlannerInfo>& ompl_planners();
+// One entry per name of kOmplPlannerNames, in that order, of family kOmpl: they read the common
+// settings only (CommonSettings; family_uses), with OMPL's published defaults where those
+// settings carry them.
+const std::vector<PlannerEntry>& ompl_planners();
 
-// Throws InputError for an unknown name or for settings the bridge cannot honour (CARM, cascade).
-std::unique_ptr<Planner> make_ompl_planner(const std::string& name, const PlannerSettings& settings);
+// A PlannerFactory: throws InputError for an unknown name or for settings the bridge cannot
+// honour (CARM, cascade).
+std::unique_ptr<Planner> make_ompl_planner(PlannerSettings settings, std::string name);
 #endif
 
 }  // namespace ritstar

@@ -1,26 +1,22 @@
 #pragma once
 // The planners the command line knows, their settings as key = value text, and the factory.
-// Settings stay plain aggregates in core/; this table only translates them for the command line
-// and for the results files, where every setting of every run is written.
+// Settings stay plain aggregates in core/ (core/planners/settings.hpp); this table only translates
+// them for the command line and for the results files, where every setting of every run is
+// written. Each key sets one field of one aggregate, and a key applies to a planner when the
+// planner's family reads that aggregate (family_uses).
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/planners/batch_informed_trees.hpp"
+#include "core/planners/registry.hpp"
 #include "experiments/scenes/environment.hpp"
 #include "experiments/scenes/key_value.hpp"
 
 namespace ritstar {
 
-// A planner family: the planners built by one implementation. Settings apply to families.
-enum class PlannerFamily { kBatchInformed, kInformedRrt, kAit, kEit, kApt, kOmpl };
-
-struct PlannerSpec {
-  std::string name;
-  std::string description;
-  PlannerFamily family = PlannerFamily::kBatchInformed;
-  PlannerSettings defaults;
-};
+// A planner the command line knows: core's registry entries (core/planners/registry.hpp) and, in
+// builds with OMPL, the OMPL bridge's ompl_* planners (family kOmpl).
+using PlannerSpec = PlannerEntry;
 
 const std::vector<PlannerSpec>& planner_specs();
 // Throws InputError("--planner", ...) for an unknown name.
@@ -30,7 +26,8 @@ struct SettingDescription {
   std::string key;
   std::string description;
 };
-// The settings that apply to a planner family, in the table's order.
+// The settings that apply to a planner family (the fields of the aggregates it reads), in the
+// table's order.
 std::vector<SettingDescription> setting_descriptions(PlannerFamily family);
 
 // Applies one key = value; throws InputError("--set key", ...) for an unknown key or bad value.

@@ -434,7 +434,7 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
                                     {"in collision", "", false, rate("rejected_collision")}},
                                    paper));
   } else if (kind == "scaling") {
-    // Every result but the timings is identical across the thread variants (settings.threads),
+    // Every result but the timings is identical across the thread variants (settings.bit.threads),
     // so the median wall times compare like for like; the speed-up plot is plots/scaling.
     layouts.push_back(build_layout("Scaling: median wall time per run (s) and median final cost", groups,
                                    {{"wall med", "wall_median", false,

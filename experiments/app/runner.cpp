@@ -79,7 +79,7 @@ std::string file_safe(const std::string& text) {
 // as the count it means, so the scaling plot has a real abscissa), else 1.
 int planner_threads(const PlannerSettings& settings, PlannerFamily family) {
   if (family != PlannerFamily::kBatchInformed) return 1;
-  return settings.threads > 0 ? settings.threads : hardware_threads();
+  return settings.bit.threads > 0 ? settings.bit.threads : hardware_threads();
 }
 
 std::string csv_row(const std::vector<std::string>& fields) {

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "core/model/error.hpp"
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/settings.hpp"
 #include "core/search/planning_support.hpp"
 #include "core/model/rng.hpp"
 #include "core/search/sampler.hpp"
@@ -266,7 +266,7 @@ std::vector<VolumeMismatchRow> run_volume_mismatch(const VolumeMismatchConfig& c
   // Validate everything first: every beta's scene loads, the output directory is usable.
   std::vector<std::unique_ptr<Environment>> envs;
   for (double beta : config.betas) envs.push_back(load_environment(config.env, {{"metric.beta", format_number(beta)}}));
-  const int n_seg = PlannerSettings{}.mean_metric_points;
+  const int n_seg = PlannerSettings{}.bit.mean_metric_points;
   std::ostringstream id;
   id << "campaign: \"" << config.name << "\"\nconfig: \"" << config.config_file << "\"\nreport: volume_mismatch\n"
      << "quick: " << (config.quick ? "true" : "false") << "\nenvironment: " << envs[0]->name << "\nsource: \""

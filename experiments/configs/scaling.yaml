@@ -1,4 +1,4 @@
-# Thread scaling inside one run (issue 6): RIT* with settings.threads = 1 and 2 on the 3-D and
+# Thread scaling inside one run (issue 6): RIT* with settings.bit.threads = 1 and 2 on the 3-D and
 # 14-D benchmarks. Every result except the timings is identical between the two variants (the
 # lookahead prepares edges in parallel and decides them in queue order), so the wall times are
 # directly comparable. Run the campaign itself on one thread so that trials do not compete:

@@ -211,9 +211,7 @@ void AitSearch::forward_iteration() {
 }  // namespace
 
 std::unique_ptr<Planner> make_ait_star(PlannerSettings settings, std::string name) {
-  validate_settings(settings);
-  if (!(settings.ait.rewire_factor > 0.0) || !std::isfinite(settings.ait.rewire_factor))
-    throw InputError("ait.rewire_factor", "must be positive");
+  settings.validate(PlannerFamily::kAit);
   // Sec. V-A: the baselines do not use CARM.
   if (settings.carm.enabled) throw InputError("carm.enabled", "AIT* does not use CARM (a baseline, Sec. V-A)");
   return std::make_unique<AsymmetricPlanner<AitSearch>>(std::move(settings), std::move(name));

@@ -225,16 +225,7 @@ PlannerSettings apt_settings(PlannerSettings s) {
   // r-nearest neighbours"), so the RGG is EIT*'s r-disc model, never k-nearest.
   s.eit.use_k_nearest = false;
   s.carm.enabled = false;
-  const AptSettings& a = s.apt;
-  if (a.min_batch_size < 1 || a.min_batch_size > s.batch_size)
-    throw InputError("apt.min_batch_size", "must be in [1, batch_size], got " + std::to_string(a.min_batch_size));
-  if (!(a.batch_sigmoid_steepness > 0.0) || !std::isfinite(a.batch_sigmoid_steepness))
-    throw InputError("apt.batch_sigmoid_steepness", "must be positive");
-  if (!(a.min_charge >= 0.0) || !(a.max_charge >= a.min_charge) || !std::isfinite(a.max_charge))
-    throw InputError("apt.max_charge", "charges must satisfy 0 <= apt.min_charge <= apt.max_charge");
-  if (!(a.charge_steepness > 0.0) || !std::isfinite(a.charge_steepness))
-    throw InputError("apt.charge_steepness", "must be positive");
-  if (a.force_passes < 1 || a.force_passes > 16) throw InputError("apt.force_passes", "must be in [1, 16]");
+  s.apt.validate(s.batch_size);
   return s;
 }
 

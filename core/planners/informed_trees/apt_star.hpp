@@ -13,7 +13,7 @@
 #include <memory>
 
 #include "core/planners/informed_trees/bidirectional_graph.hpp"
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/settings.hpp"
 
 namespace ritstar {
 

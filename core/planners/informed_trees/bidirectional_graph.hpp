@@ -27,7 +27,7 @@
 #include "core/evaluation/metric_cache.hpp"
 #include "core/search/neighbours.hpp"
 #include "core/planners/planner.hpp"
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/settings.hpp"
 #include "core/search/planning_support.hpp"
 #include "core/model/rng.hpp"
 #include "core/search/sampler.hpp"

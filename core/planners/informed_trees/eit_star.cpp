@@ -362,10 +362,7 @@ void EitSearch::begin_batch() {
 
 std::unique_ptr<Planner> make_extended_eit_star(PlannerSettings settings, std::string name,
                                                 RggExtensionFactory extension) {
-  validate_settings(settings);
-  if (!(settings.eit.rewire_factor > 0.0) || !std::isfinite(settings.eit.rewire_factor))
-    throw InputError("eit.rewire_factor", "must be positive");
-  if (settings.eit.initial_sparse_checks < 1) throw InputError("eit.initial_sparse_checks", "must be at least 1");
+  settings.validate(PlannerFamily::kEit);
   // Sec. V-A: the baselines do not use CARM.
   if (settings.carm.enabled) throw InputError("carm.enabled", "EIT* does not use CARM (a baseline, Sec. V-A)");
   return std::make_unique<AsymmetricPlanner<EitSearch>>(std::move(settings), std::move(name), std::move(extension));

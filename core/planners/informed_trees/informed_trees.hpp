@@ -17,7 +17,7 @@
 #include <string>
 
 #include "core/planners/planner.hpp"
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/settings.hpp"
 
 namespace ritstar {
 

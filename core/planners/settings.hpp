@@ -1,0 +1,191 @@
+#pragma once
+// Planner settings: plain aggregates with in-class defaults (the paper's, Sec. V-A). CommonSettings
+// drives every planner (budget, edge cost, cascade, CARM, collision, reporting); each planner
+// family's own parameters sit in its own aggregate, and PlannerSettings is the common settings plus
+// every family's aggregate, so that one value configures any planner (a campaign over several
+// planners shares one list of settings). Each aggregate's validate() throws InputError naming the
+// setting (its key in experiments/app/planners.cpp, which translates them to key = value and
+// writes the ones a planner uses into every result).
+#include "core/evaluation/carm.hpp"
+#include "core/evaluation/metric_cache.hpp"
+#include "core/evaluation/path_cost.hpp"
+#include "core/model/validity.hpp"
+
+namespace ritstar {
+
+class SnapshotRecorder;
+
+// The settings every planner reads (each one's metadata.yaml lists them all).
+struct CommonSettings {
+  // Algorithm 1 and Sec. V-A.
+  int batch_size = 100;         // B: valid samples per batch
+  int max_batches = 200;        // T
+  double time_limit_s = 200.0;  // per-run timeout
+  double radius_factor = 1.0;  // multiplies eq. (8)
+  // Sec. IV-C.
+  bool cascade = true;        // false: every edge straight to L3 (the "w/o cascading" ablation)
+  // eta_e of the L1/L2 thresholds (core/evaluation/metric_cache.hpp explains the choice); paths and costs
+  // are the same either way, the edge counters and times are not.
+  CascadeDeflation cascade_deflation = CascadeDeflation::kDirectional;
+  int quadrature_nodes = 10;  // n of GL-n
+  int cache_resolution = 32;  // res, grid points per axis of the metric cache
+  // Sec. IV-E.
+  CarmSettings carm;
+  // Table III.
+  MotionCheckSettings motion;
+  // Reported costs (a posteriori, base metric).
+  PathCostSettings report;
+
+  // Throws InputError naming the setting when a value cannot work (B = 0, sigma <= 0, ...).
+  void validate() const;
+};
+
+// RIT* and BIT* (core/planners/batch_informed_trees.cpp): the Riemannian replacements of
+// Sec. IV-A/B and Remark 1 (RIT*'s defaults; BIT* and the ablations switch them off) and the
+// in-run parallelism.
+struct BatchInformedSettings {
+  // Sec. IV-A: sample the whitened (Riemannian) informed set; false samples the Euclidean
+  // informed set scaled by sqrt(lambda_min) (the "w/o Riemannian sampling" ablation).
+  bool riemannian_sampling = true;
+  int mean_metric_points = 10;  // N_seg, points on the start-goal segment averaged into G_bar
+  // Sec. IV-B: neighbours in whitened coordinates with the radius of eq. (8); false: Euclidean
+  // coordinates scaled by sqrt(lambda_min), with the Euclidean informed measure.
+  bool riemannian_neighbours = true;
+  // Remark 1: exact sqrt(D^T G D) for a constant base metric, sqrt(lambda_min)||D|| otherwise;
+  // false: always sqrt(lambda_min)||D||.
+  bool riemannian_heuristic = true;
+  // Threads inside one run (0: all cores). RIT*/BIT* prepare the edges the queue will process
+  // next in parallel and decide them one at a time in queue order, and CARM updates split their
+  // sums by index, so every result is the same at any value. Campaigns parallelise over trials
+  // instead, hence the default of 1.
+  int threads = 1;
+  // Queued edges RIT*/BIT* prepare together: their cascade runs through the SIMD kernels a
+  // batch at a time and their motions are checked in Embree packets, split over the threads,
+  // then they are decided one by one in queue order. 0: automatic, one edge at a time at one
+  // thread and 8 per thread above (at one thread the look-ahead's speculative work outweighs
+  // what the kernels save: BM_EdgeBatch in bench/README.md). Results are identical at any value.
+  int edge_batch = 0;
+
+  // Throws InputError naming the setting that cannot work.
+  void validate() const;
+};
+
+// Informed RRT* (Gammell et al. 2014/2018), fields owned by core/planners/informed_rrt_star.cpp. The
+// defaults are OMPL's InformedRRTstar (its constructor's switches over RRTstar's member defaults).
+struct InformedRrtSettings {
+  double goal_bias = 0.05;  // RRTstar goalBias_ (OMPL), the probability of steering to the goal
+  // Maximum extension; <= 0: 0.2 x the maximum extent (the box diagonal), OMPL's
+  // SelfConfig::configurePlannerRange with MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION = 0.2.
+  double range = 0.0;
+  double rewire_factor = 1.1;  // RRTstar rewireFactor_: k = s k*_RRT or r = s r*_RRT
+  bool k_nearest = true;       // RRTstar useKNearest_: k-nearest rewiring instead of the r-disc
+  // RRTstar delayCC_: parents are tried cheapest first, so collision checks stop at the first
+  // valid candidate; false tries the neighbours in distance order.
+  bool delay_collision_checking = true;
+  bool informed_sampling = true;  // InformedRRTstar: direct sampling of the informed set
+  bool tree_pruning = true;       // InformedRRTstar: prune the tree by the informed set
+  double prune_threshold = 0.05;  // RRTstar pruneThreshold_: prune after a >= 5% improvement
+  bool pruned_measure = true;     // InformedRRTstar: the r-disc radius uses the informed measure
+  bool new_state_rejection = false;      // InformedRRTstar disables it
+  bool admissible_cost_to_come = true;   // InformedRRTstar: prune by g_hat + h_hat, not g + h_hat
+  int sampling_attempts = 100;           // RRTstar numSampleAttempts_ per informed draw
+
+  // Throws InputError naming the rrt.* setting that cannot work.
+  void validate() const;
+};
+// AIT* (Strub & Gammell 2022), fields owned by core/planners/informed_trees/ait_star.cpp. Defaults are OMPL's AITstar
+// (AITstar.h, aitstar/ImplicitGraph.h); the batch size is the shared batch_size (B = 100).
+struct AitSettings {
+  bool use_k_nearest = true;          // ImplicitGraph useKNearest_: k = ceil(f (e + e/d) log n)
+  double rewire_factor = 1.0;         // ImplicitGraph rewireFactor_ (f of k or of the r-disc)
+  bool use_graph_pruning = true;      // AITstar isPruningEnabled_
+  bool repair_reverse_search = true;  // AITstar repairReverseSearch_: LPA* repair on invalid edges
+
+  // Throws InputError naming the ait.* setting that cannot work.
+  void validate() const;
+};
+// EIT* (Strub & Gammell 2022), fields owned by core/planners/informed_trees/eit_star.cpp. Defaults are OMPL's EITstar
+// (EITstar.h, eitstar/RandomGeometricGraph.h); the batch size is the shared batch_size (B = 100).
+struct EitSettings {
+  bool use_k_nearest = true;       // RandomGeometricGraph useKNearest_
+  double rewire_factor = 1.001;    // RandomGeometricGraph radiusFactor_ (eta of the paper)
+  bool use_graph_pruning = true;   // RandomGeometricGraph isPruningEnabled_
+  int initial_sparse_checks = 1;   // EITstar initialNumSparseCollisionChecks_ (level 0)
+
+  // Throws InputError naming the eit.* setting that cannot work.
+  void validate() const;
+};
+// APT* (Zhang et al., RA-L 2025), fields owned by core/planners/informed_trees/apt_star.cpp. Defaults are the authors'
+// (OMPL-based APTstar: APTstar.h, aptstar/TotalForce.h, aptstar/AdaptiveBatchSize.cpp); the
+// largest batch is the shared batch_size (B = 100). APT* extends EIT*, whose settings (eit.*,
+// with the r-disc RGG and eta = 1.001) it uses for everything else.
+struct AptSettings {
+  // Adaptive batch-sizing module: m in [min_batch_size, batch_size] from the informed set's
+  // hypervolume (the LOG decay with a sigmoid-smoothed ratio, the authors' default).
+  bool adaptive_batch_size = true;      // APTstar useAdaptiveBatchSize_
+  int min_batch_size = 1;               // APTstar minSamples_
+  double batch_sigmoid_steepness = 10;  // AdaptiveBatchSize: s(rho) = 1 / (1 + exp(-10 (rho - 0.5)))
+  // Elliptical r-nearest-neighbour module: the r-ball stretched to a semi-major axis r (1 + q)
+  // along the unit goal direction plus the unit Coulomb force of valid (+) and invalid (-) samples.
+  bool elliptical_neighbours = true;
+  double max_charge = 1.9;       // TotalForce maxCharges_
+  double min_charge = 0.1;       // TotalForce minCharges_
+  double charge_steepness = 6.0;  // TotalForce tanh decay, tanh(6 (m~ - 0.5))
+  int force_passes = 3;          // RandomGeometricGraph: one force update plus at most two more
+
+  // Throws InputError naming the apt.* setting that cannot work; the adaptive batches lie in
+  // [min_batch_size, max_batch_size], the shared batch_size.
+  void validate(int max_batch_size) const;
+};
+
+// A planner family: the planners built by one implementation. kOmpl are the OMPL bridge's
+// planners (experiments/app/ompl_bridge.hpp), registered by the app, not by core.
+enum class PlannerFamily { kBatchInformed, kInformedRrt, kAit, kEit, kApt, kOmpl };
+
+// The aggregates of PlannerSettings.
+enum class SettingsPart { kCommon, kBatchInformed, kInformedRrt, kAit, kEit, kApt };
+
+// Whether the family's planners read that aggregate: every family reads the common settings and
+// its own; APT* extends EIT* and reads EIT*'s too; the OMPL bridge reads the common settings
+// only. The one rule for which settings apply to a planner (and are written into its results).
+constexpr bool family_uses(PlannerFamily family, SettingsPart part) noexcept {
+  switch (part) {
+    case SettingsPart::kCommon:
+      return true;
+    case SettingsPart::kBatchInformed:
+      return family == PlannerFamily::kBatchInformed;
+    case SettingsPart::kInformedRrt:
+      return family == PlannerFamily::kInformedRrt;
+    case SettingsPart::kAit:
+      return family == PlannerFamily::kAit;
+    case SettingsPart::kEit:
+      return family == PlannerFamily::kEit || family == PlannerFamily::kApt;
+    case SettingsPart::kApt:
+      return family == PlannerFamily::kApt;
+  }
+  return false;
+}
+
+// The common settings plus each family's aggregate: what the registry and the app pass around.
+// The common part is the base, so the settings every planner shares read the same everywhere
+// (settings.batch_size) and a user of the common settings alone (the OMPL bridge) takes a
+// CommonSettings; a family's own settings read as settings.bit.*, settings.rrt.*, ...
+struct PlannerSettings : CommonSettings {
+  BatchInformedSettings bit;  // RIT*, BIT* and the rit_* ablations
+  // Each baseline's own parameters, with its paper's published defaults.
+  InformedRrtSettings rrt;
+  AitSettings ait;
+  EitSettings eit;
+  AptSettings apt;
+  // Not a setting of the algorithm and never written to results: when set (`ritstar plan
+  // --snapshots N`), BIT*/RIT* hand this recorder their tree, informed set and CARM field at the
+  // end of each batch (core/search/snapshot_recorder.hpp). Borrowed; null records nothing.
+  SnapshotRecorder* snapshots = nullptr;
+
+  // Validates the aggregates the family uses (family_uses), the common settings first; throws
+  // InputError naming the setting. The aggregates it does not use are not read, so their values
+  // do not matter. Hides CommonSettings::validate(), which checks the common part alone.
+  void validate(PlannerFamily family) const;
+};
+
+}  // namespace ritstar
