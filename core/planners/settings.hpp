@@ -15,8 +15,16 @@ namespace ritstar {
 
 class SnapshotRecorder;
 
+// A planner family: the planners built by one implementation. kOmpl are the OMPL bridge's
+// planners (experiments/app/ompl_bridge.hpp), registered by the app, not by core.
+enum class PlannerFamily { kBatchInformed, kInformedRrt, kAit, kEit, kApt, kOmpl };
+
+// The aggregates of PlannerSettings; each aggregate names its own as kPart.
+enum class SettingsPart { kCommon, kBatchInformed, kInformedRrt, kAit, kEit, kApt };
+
 // The settings every planner reads (each one's metadata.yaml lists them all).
 struct CommonSettings {
+  static constexpr SettingsPart kPart = SettingsPart::kCommon;
   // Algorithm 1 and Sec. V-A.
   int batch_size = 100;         // B: valid samples per batch
   int max_batches = 200;        // T
@@ -44,6 +52,7 @@ struct CommonSettings {
 // Sec. IV-A/B and Remark 1 (RIT*'s defaults; BIT* and the ablations switch them off) and the
 // in-run parallelism.
 struct BatchInformedSettings {
+  static constexpr SettingsPart kPart = SettingsPart::kBatchInformed;
   // Sec. IV-A: sample the whitened (Riemannian) informed set; false samples the Euclidean
   // informed set scaled by sqrt(lambda_min) (the "w/o Riemannian sampling" ablation).
   bool riemannian_sampling = true;
@@ -73,6 +82,7 @@ struct BatchInformedSettings {
 // Informed RRT* (Gammell et al. 2014/2018), fields owned by core/planners/informed_rrt_star.cpp. The
 // defaults are OMPL's InformedRRTstar (its constructor's switches over RRTstar's member defaults).
 struct InformedRrtSettings {
+  static constexpr SettingsPart kPart = SettingsPart::kInformedRrt;
   double goal_bias = 0.05;  // RRTstar goalBias_ (OMPL), the probability of steering to the goal
   // Maximum extension; <= 0: 0.2 x the maximum extent (the box diagonal), OMPL's
   // SelfConfig::configurePlannerRange with MAX_MOTION_LENGTH_AS_SPACE_EXTENT_FRACTION = 0.2.
@@ -96,6 +106,7 @@ struct InformedRrtSettings {
 // AIT* (Strub & Gammell 2022), fields owned by core/planners/informed_trees/ait_star.cpp. Defaults are OMPL's AITstar
 // (AITstar.h, aitstar/ImplicitGraph.h); the batch size is the shared batch_size (B = 100).
 struct AitSettings {
+  static constexpr SettingsPart kPart = SettingsPart::kAit;
   bool use_k_nearest = true;          // ImplicitGraph useKNearest_: k = ceil(f (e + e/d) log n)
   double rewire_factor = 1.0;         // ImplicitGraph rewireFactor_ (f of k or of the r-disc)
   bool use_graph_pruning = true;      // AITstar isPruningEnabled_
@@ -107,6 +118,7 @@ struct AitSettings {
 // EIT* (Strub & Gammell 2022), fields owned by core/planners/informed_trees/eit_star.cpp. Defaults are OMPL's EITstar
 // (EITstar.h, eitstar/RandomGeometricGraph.h); the batch size is the shared batch_size (B = 100).
 struct EitSettings {
+  static constexpr SettingsPart kPart = SettingsPart::kEit;
   bool use_k_nearest = true;       // RandomGeometricGraph useKNearest_
   double rewire_factor = 1.001;    // RandomGeometricGraph radiusFactor_ (eta of the paper)
   bool use_graph_pruning = true;   // RandomGeometricGraph isPruningEnabled_
@@ -120,6 +132,7 @@ struct EitSettings {
 // largest batch is the shared batch_size (B = 100). APT* extends EIT*, whose settings (eit.*,
 // with the r-disc RGG and eta = 1.001) it uses for everything else.
 struct AptSettings {
+  static constexpr SettingsPart kPart = SettingsPart::kApt;
   // Adaptive batch-sizing module: m in [min_batch_size, batch_size] from the informed set's
   // hypervolume (the LOG decay with a sigmoid-smoothed ratio, the authors' default).
   bool adaptive_batch_size = true;      // APTstar useAdaptiveBatchSize_
@@ -137,13 +150,6 @@ struct AptSettings {
   // [min_batch_size, max_batch_size], the shared batch_size.
   void validate(int max_batch_size) const;
 };
-
-// A planner family: the planners built by one implementation. kOmpl are the OMPL bridge's
-// planners (experiments/app/ompl_bridge.hpp), registered by the app, not by core.
-enum class PlannerFamily { kBatchInformed, kInformedRrt, kAit, kEit, kApt, kOmpl };
-
-// The aggregates of PlannerSettings.
-enum class SettingsPart { kCommon, kBatchInformed, kInformedRrt, kAit, kEit, kApt };
 
 // Whether the family's planners read that aggregate: every family reads the common settings and
 // its own; APT* extends EIT* and reads EIT*'s too; the OMPL bridge reads the common settings

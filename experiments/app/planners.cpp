@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <sstream>
+#include <type_traits>
 
 #include "experiments/app/ompl_bridge.hpp"
 
@@ -23,39 +24,19 @@ struct SettingEntry {
   std::function<void(PlannerSettings&, const std::string& key, const std::string&)> set;
 };
 
-// The aggregate of PlannerSettings of each type, and which part it is.
+// The aggregate of type Aggregate in a PlannerSettings.
 template <class Aggregate>
-struct Part;
-template <>
-struct Part<CommonSettings> {
-  static constexpr SettingsPart kPart = SettingsPart::kCommon;
-  static CommonSettings& of(PlannerSettings& s) { return s; }
-};
-template <>
-struct Part<BatchInformedSettings> {
-  static constexpr SettingsPart kPart = SettingsPart::kBatchInformed;
-  static BatchInformedSettings& of(PlannerSettings& s) { return s.bit; }
-};
-template <>
-struct Part<InformedRrtSettings> {
-  static constexpr SettingsPart kPart = SettingsPart::kInformedRrt;
-  static InformedRrtSettings& of(PlannerSettings& s) { return s.rrt; }
-};
-template <>
-struct Part<AitSettings> {
-  static constexpr SettingsPart kPart = SettingsPart::kAit;
-  static AitSettings& of(PlannerSettings& s) { return s.ait; }
-};
-template <>
-struct Part<EitSettings> {
-  static constexpr SettingsPart kPart = SettingsPart::kEit;
-  static EitSettings& of(PlannerSettings& s) { return s.eit; }
-};
-template <>
-struct Part<AptSettings> {
-  static constexpr SettingsPart kPart = SettingsPart::kApt;
-  static AptSettings& of(PlannerSettings& s) { return s.apt; }
-};
+Aggregate& aggregate_in(PlannerSettings& s) {
+  if constexpr (std::is_same_v<Aggregate, CommonSettings>) return s;
+  else if constexpr (std::is_same_v<Aggregate, BatchInformedSettings>) return s.bit;
+  else if constexpr (std::is_same_v<Aggregate, InformedRrtSettings>) return s.rrt;
+  else if constexpr (std::is_same_v<Aggregate, AitSettings>) return s.ait;
+  else if constexpr (std::is_same_v<Aggregate, EitSettings>) return s.eit;
+  else {
+    static_assert(std::is_same_v<Aggregate, AptSettings>, "not an aggregate of PlannerSettings");
+    return s.apt;
+  }
+}
 
 // One field of one aggregate: the part, and the field of a PlannerSettings.
 template <class Access>
@@ -98,7 +79,7 @@ SettingEntry boolean(std::string key, std::string description, Field<Access> fie
 
 // The field `path` of the aggregate of type `Aggregate`.
 #define RITSTAR_FIELD(Aggregate, path) \
-  Field{Part<Aggregate>::kPart, [](PlannerSettings& s) -> auto& { return Part<Aggregate>::of(s).path; }}
+  Field{Aggregate::kPart, [](PlannerSettings& s) -> auto& { return aggregate_in<Aggregate>(s).path; }}
 
 SettingEntry fixed_by(SettingEntry entry, std::vector<PlannerFamily> families) {
   entry.fixed_by = std::move(families);
