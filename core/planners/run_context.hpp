@@ -15,7 +15,7 @@
 #include "core/model/problem.hpp"
 #include "core/model/result.hpp"
 #include "core/model/rng.hpp"
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/settings.hpp"
 #include "core/search/neighbours.hpp"
 #include "core/search/planning_support.hpp"
 #include "core/search/sampler.hpp"

@@ -88,7 +88,7 @@ std::string file_safe(const std::string& text) {
 // as the count it means, so the scaling plot has a real abscissa), else 1.
 int planner_threads(const PlannerSettings& settings, PlannerFamily family) {
   if (family != PlannerFamily::kBatchInformed) return 1;
-  return settings.threads > 0 ? settings.threads : hardware_threads();
+  return settings.bit.threads > 0 ? settings.bit.threads : hardware_threads();
 }
 
 // The scene for plots: the bounds, the start and the goal, and the boxes (lower corner, upper

@@ -24,7 +24,7 @@
 
 #include "core/model/flat_hash.hpp"
 #include "core/planners/planner.hpp"
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/settings.hpp"
 #include "core/planners/run_context.hpp"
 
 namespace ritstar {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/planners/informed_trees/bidirectional_graph.hpp"
-#include "core/planners/planner_settings.hpp"
+#include "core/planners/settings.hpp"
 #include "tests/support/box_problems.hpp"
 
 namespace ritstar {
