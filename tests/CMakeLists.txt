@@ -55,15 +55,18 @@ ritstar_add_test(core/search/test_path_refinement.cpp LINK ritstar_search ritsta
 # The bidirectional graph on a hand-built box problem (tests/support/box_problems.hpp: a point
 # robot in an Embree scene, hence geometry).
 ritstar_add_test(core/planners/informed_trees/test_bidirectional_graph.cpp LINK ritstar_planners ritstar_geometry)
-# The planners run with their published defaults, which the registry of experiments/app/planners
-# holds, so these link the app until a registry lives in core.
+# The planners run with their published defaults from core's registry
+# (tests/support/planner_registry.hpp); scenes from files need the scenes wing, hand-built ones
+# geometry.
 # The abstract planner suite holds the longest cases (the baselines' 200-batch runs): a high
 # COST makes ctest start them first on a fresh build, which has no timing history.
-ritstar_add_test(core/planners/test_planner.cpp LINK ritstar_app COST 1000)
+ritstar_add_test(core/planners/test_planner.cpp LINK ritstar_planners ritstar_geometry COST 1000)
+# Resolves a manipulator scene's planner defaults (key = value in the scene file), which only the
+# app's settings table reads.
 ritstar_add_test(core/planners/test_batch_informed_trees.cpp LINK ritstar_app)
-ritstar_add_test(core/planners/test_informed_rrt_star.cpp LINK ritstar_app)
-ritstar_add_test(core/planners/informed_trees/test_ait_eit_star.cpp LINK ritstar_app)
-ritstar_add_test(core/planners/informed_trees/test_apt_star.cpp LINK ritstar_app)
+ritstar_add_test(core/planners/test_informed_rrt_star.cpp LINK ritstar_planners ritstar_scenes)
+ritstar_add_test(core/planners/informed_trees/test_ait_eit_star.cpp LINK ritstar_planners ritstar_scenes)
+ritstar_add_test(core/planners/informed_trees/test_apt_star.cpp LINK ritstar_planners ritstar_geometry)
 
 # geometry/: on the model wing alone.
 ritstar_add_test(geometry/test_mesh.cpp LINK ritstar_geometry)

@@ -11,11 +11,14 @@
 #include "core/model/error.hpp"
 #include "core/model/metric_fields.hpp"
 #include "core/planners/informed_rrt_star.hpp"
-#include "experiments/app/planners.hpp"
 #include "experiments/scenes/environment.hpp"
+#include "tests/support/planner_registry.hpp"
 
 namespace ritstar {
 namespace {
+
+using test_support::make_planner;
+using test_support::planner_entry;
 
 // ---- The planner ----------------------------------------------------------------------------------
 
@@ -57,7 +60,7 @@ struct FreeProblem {
 
 // The registered defaults with T = max_batches.
 PlannerSettings rrt_defaults(int max_batches = 200) {
-  PlannerSettings s = find_planner("informed_rrt").defaults;
+  PlannerSettings s = planner_entry("informed_rrt").defaults;
   s.max_batches = max_batches;
   return s;
 }

@@ -1,7 +1,7 @@
 // One abstract suite that every registered planner must pass (the habit of Drake's
 // collision-checker suites): free space, a few-box 2-D scene against a visibility-graph optimum,
 // monotone best cost, exact collision-freedom, a-posteriori costs and bit-identical results. The
-// planners come from the registry of experiments/app/planners.hpp, with their published defaults.
+// planners come from core's registry (core/planners/registry.hpp), with their published defaults.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,11 +10,14 @@
 #include <queue>
 
 #include "core/evaluation/path_cost.hpp"
-#include "experiments/app/planners.hpp"
 #include "tests/support/box_problems.hpp"
+#include "tests/support/planner_registry.hpp"
 
 namespace ritstar {
 namespace {
+
+using test_support::make_planner;
+using test_support::planner_entry;
 
 using test_support::BoxProblem;
 using Box2 = test_support::Rect;
@@ -92,7 +95,7 @@ class EveryPlanner : public ::testing::TestWithParam<std::string> {
  protected:
   PlanResult plan(const Problem& problem, std::uint64_t seed, int batches, int threads = 1,
                   CarmScaleMode carm_scale = CarmScaleMode::kAutomatic, int edge_batch = 0) {
-    PlannerSettings settings = find_planner(GetParam()).defaults;
+    PlannerSettings settings = planner_entry(GetParam()).defaults;
     settings.max_batches = batches;
     settings.bit.threads = threads;
     settings.bit.edge_batch = edge_batch;
@@ -100,7 +103,7 @@ class EveryPlanner : public ::testing::TestWithParam<std::string> {
     // Batch budgets only: under a loaded machine a wall-clock limit would make the outcome depend
     // on timing.
     settings.time_limit_s = 1e9;
-    auto planner = make_planner(find_planner(GetParam()), settings);
+    auto planner = make_planner(planner_entry(GetParam()), settings);
     return planner->solve(problem, seed);
   }
 };
@@ -217,7 +220,7 @@ void expect_same_run(const PlanResult& one, const PlanResult& other) {
 
 TEST_P(EveryPlanner, SameResultsAtOneAndTwoThreadsInsideARun) {
   // Only the batch-informed family has a threads setting (the others are single-threaded).
-  if (find_planner(GetParam()).family != PlannerFamily::kBatchInformed) GTEST_SKIP() << "no threads setting";
+  if (planner_entry(GetParam()).family != PlannerFamily::kBatchInformed) GTEST_SKIP() << "no threads setting";
   const auto boxes = few_boxes();
   // A radial field on a diagonal base: the cache is a full diagonal grid, so a batch of queued
   // edges goes through the SIMD cascade kernels (MetricCache::has_simd_forms) while one edge at
@@ -244,8 +247,7 @@ TEST_P(EveryPlanner, SameResultsAtOneAndTwoThreadsInsideARun) {
 // tests in tests/experiments/app/test_ompl_bridge.cpp: they run at OMPL's speed, minutes for this suite.
 std::vector<std::string> planner_names() {
   std::vector<std::string> names;
-  for (const auto& spec : planner_specs())
-    if (spec.family != PlannerFamily::kOmpl) names.push_back(spec.name);
+  for (const auto& entry : core_planners()) names.push_back(entry.name);
   return names;
 }
 

@@ -13,10 +13,13 @@
 #include "core/model/error.hpp"
 #include "core/planners/informed_trees/informed_trees.hpp"
 #include "experiments/scenes/environment.hpp"
-#include "experiments/app/planners.hpp"
+#include "tests/support/planner_registry.hpp"
 
 namespace ritstar {
 namespace {
+
+using test_support::make_planner;
+using test_support::planner_entry;
 
 // A scene file in the project's own format, loaded by the environment loader.
 std::unique_ptr<Environment> scene(const std::string& name, const std::string& body) {
@@ -45,13 +48,13 @@ std::unique_ptr<Environment> free_scene() {
 }
 
 PlannerSettings defaults_of(const std::string& planner, int batches) {
-  PlannerSettings s = find_planner(planner).defaults;
+  PlannerSettings s = planner_entry(planner).defaults;
   s.max_batches = batches;
   return s;
 }
 
 PlanResult plan(const std::string& planner, const PlannerSettings& s, const Problem& problem, std::uint64_t seed) {
-  return make_planner(find_planner(planner), s)->solve(problem, seed);
+  return make_planner(planner_entry(planner), s)->solve(problem, seed);
 }
 
 // Collision checks spent neither on samples nor by the edge evaluator: in continuous mode the

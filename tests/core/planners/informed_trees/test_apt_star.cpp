@@ -14,11 +14,14 @@
 #include "core/model/error.hpp"
 #include "core/planners/informed_trees/apt_star.hpp"
 #include "core/planners/informed_trees/bidirectional_graph.hpp"
-#include "experiments/app/planners.hpp"
 #include "tests/support/box_problems.hpp"
+#include "tests/support/planner_registry.hpp"
 
 namespace ritstar {
 namespace {
+
+using test_support::make_planner;
+using test_support::planner_entry;
 
 TEST(AptBatchSize, FullAtTheFirstSolutionAndDecaysWithTheInformedVolume) {
   // rho = 1: s = 1 / (1 + e^-5), m = 1 + 99 log(1 + 50.5 s) / log(51.5) = 99.85, truncated.
@@ -104,7 +107,7 @@ TEST(AptExtension, BatchSizeFollowsTheInformedVolume) {
 // force, and the graph stays symmetric.
 TEST(AptExtension, EllipsoidsContainTheBallAndReachFurther) {
   auto scene = square(0.1, 0.5, 0.9, 0.5, {{0.30, 0.15, 0.40, 0.85}, {0.60, 0.00, 0.70, 0.45}});
-  PlannerSettings settings = find_planner("apt").defaults;
+  PlannerSettings settings = planner_entry("apt").defaults;
   auto extension = make_apt_extension(scene->problem, settings);
   RggSettings rgg;
   rgg.use_k_nearest = false;
@@ -150,7 +153,7 @@ TEST(AptExtension, EllipsoidsContainTheBallAndReachFurther) {
 
 PlanResult run(const std::string& name, const Problem& problem, std::uint64_t seed, int batches,
                void (*tweak)(PlannerSettings&) = nullptr) {
-  const PlannerSpec& spec = find_planner(name);
+  const PlannerEntry& spec = planner_entry(name);
   PlannerSettings settings = spec.defaults;
   settings.max_batches = batches;
   if (tweak) tweak(settings);
