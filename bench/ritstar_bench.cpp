@@ -108,7 +108,7 @@ BENCHMARK_CAPTURE(BM_PlannerRun, tiago_bimanual_14d, "tiago_bimanual_14d", 30)->
 // One RIT* run (T = 50) at one thread with edge_batch = state.range(0) queued edges prepared
 // together (the SIMD cascade and Embree packets, then decided in queue order): 1 is one edge at
 // a time, the automatic choice (edge_batch = 0) at one thread. Every result is the same at any
-// value (tests/test_planner.cpp), so this measures only speed, in CPU time: one thread works,
+// value (tests/core/planners/test_planner.cpp), so this measures only speed, in CPU time: one thread works,
 // and CPU time is steadier than wall time on a shared host.
 void BM_EdgeBatch(benchmark::State& state, const char* env_name) {
   use_shipped_environments();

@@ -29,7 +29,7 @@ class EmbreeScene {
   // Batch forms of first_hit and segment_blocked: out[i] is the single query's answer for the
   // segment a[i] -> b[i], i < count. Traced kPacketWidth segments at a time as one Embree ray
   // packet (rtcIntersect16, rtcOccluded16): the rays are set up as the single queries set theirs,
-  // so the answers agree (tests/test_geometry.cpp checks that); whether a packet is faster than
+  // so the answers agree (tests/geometry/test_embree_scene.cpp checks that); whether a packet is faster than
   // count single rays is measured in bench/README.md, "Collision: single vs packet queries".
   static constexpr int kPacketWidth = 16;
   void first_hits(const std::array<double, 3>* a, const std::array<double, 3>* b, int count,
