@@ -71,4 +71,13 @@ void PlannerSettings::validate(PlannerFamily family) const {
   if (family_uses(family, SettingsPart::kApt)) apt.validate(batch_size);
 }
 
+void PlannerSettings::validate_every_part() const {
+  CommonSettings::validate();
+  bit.validate();
+  rrt.validate();
+  ait.validate();
+  eit.validate();
+  apt.validate(batch_size);
+}
+
 }  // namespace ritstar

@@ -192,6 +192,10 @@ struct PlannerSettings : CommonSettings {
   // InputError naming the setting. The aggregates it does not use are not read, so their values
   // do not matter. Hides CommonSettings::validate(), which checks the common part alone.
   void validate(PlannerFamily family) const;
+  // Validates every aggregate, also those no planner of the family reads: where one list of
+  // key = value settings serves several planners (a campaign, `--set`), a bad value must be
+  // refused even for the planners that ignore it, not pass unseen.
+  void validate_every_part() const;
 };
 
 }  // namespace ritstar

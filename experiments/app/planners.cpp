@@ -291,6 +291,9 @@ PlannerSettings resolve_settings(const PlannerSpec& planner, const Environment& 
     if (k.rfind("metric.", 0) == 0) continue;
     apply_setting(settings, k, v);
   }
+  // Every part, not only the family's: a value given for a setting this planner does not read
+  // is still checked (`--planner ait --set threads=-1` is refused, not ignored).
+  settings.validate_every_part();
   settings.validate(planner.family);
   return settings;
 }

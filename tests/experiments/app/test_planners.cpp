@@ -9,6 +9,7 @@
 #include "core/planners/informed_rrt_star.hpp"
 #include "core/planners/informed_trees/informed_trees.hpp"
 #include "experiments/app/planners.hpp"
+#include "experiments/scenes/environment.hpp"
 
 namespace ritstar {
 namespace {
@@ -80,6 +81,18 @@ TEST(AitEit, PublishedDefaultsAndValidation) {
   bad_eit = eit.defaults;
   bad_eit.batch_size = 0;
   EXPECT_THROW(make_eit_star(bad_eit, "eit"), InputError);
+}
+
+// A bad value is refused for every planner, also one that does not read the setting: one --set
+// list serves a campaign over several planners.
+TEST(Settings, ABadValueIsRefusedEvenWhereThePlannerIgnoresIt) {
+  const auto env = load_builtin_environment("random_world_2d");
+  EXPECT_THROW(resolve_settings(find_planner("ait"), *env, {{"threads", "-1"}}), InputError);
+  EXPECT_THROW(resolve_settings(find_planner("rit"), *env, {{"rrt.goal_bias", "2"}}), InputError);
+  EXPECT_THROW(resolve_settings(find_planner("bit"), *env, {{"apt.min_batch_size", "0"}}), InputError);
+  // Valid values for settings the planner does not read are accepted, with no effect.
+  const PlannerSettings ok = resolve_settings(find_planner("ait"), *env, {{"threads", "2"}});
+  EXPECT_EQ(ok.ait.rewire_factor, find_planner("ait").defaults.ait.rewire_factor);
 }
 
 TEST(AptStar, IsRegisteredWithItsPublishedDefaults) {
