@@ -64,6 +64,9 @@ ritstar_add_test(core/planners/test_planner.cpp LINK ritstar_planners ritstar_ge
 # Resolves a manipulator scene's planner defaults (key = value in the scene file), which only the
 # app's settings table reads.
 ritstar_add_test(core/planners/test_batch_informed_trees.cpp LINK ritstar_app)
+# The 3-D reference optimum (tests/support/reference_optimum.hpp) and the planners against it, run
+# as the app runs them (the scene's planner defaults resolved by the app's settings table).
+ritstar_add_test(core/planners/test_reference_optimum.cpp LINK ritstar_app COST 500)
 ritstar_add_test(core/planners/test_informed_rrt_star.cpp LINK ritstar_planners ritstar_scenes)
 ritstar_add_test(core/planners/informed_trees/test_ait_eit_star.cpp LINK ritstar_planners ritstar_scenes)
 ritstar_add_test(core/planners/informed_trees/test_apt_star.cpp LINK ritstar_planners ritstar_geometry)

@@ -1,5 +1,6 @@
 // One abstract suite that every registered planner must pass (the habit of Drake's
-// collision-checker suites): free space, a few-box 2-D scene against a visibility-graph optimum,
+// collision-checker suites): free space, a few-box 2-D scene against a visibility-graph optimum
+// (tests/support/reference_optimum.hpp, which also holds the 3-D one of test_reference_optimum.cpp),
 // monotone best cost, exact collision-freedom, a-posteriori costs and bit-identical results. The
 // planners come from core's registry (core/planners/registry.hpp), with their published defaults.
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include "core/evaluation/path_cost.hpp"
 #include "tests/support/box_problems.hpp"
 #include "tests/support/planner_registry.hpp"
+#include "tests/support/reference_optimum.hpp"
 
 namespace ritstar {
 namespace {
@@ -20,64 +22,14 @@ using test_support::make_planner;
 using test_support::planner_entry;
 
 using test_support::BoxProblem;
+using test_support::segment_enters_box;
+using test_support::visibility_graph_optimum;
 using Box2 = test_support::Rect;
 
 std::unique_ptr<BoxProblem> make_problem(const VectorX& lower, const VectorX& upper, const VectorX& start,
                                          const VectorX& goal, const MatrixX& g, const std::vector<Box2>& boxes,
                                          double beta = 0.0) {
   return test_support::make_box_problem(lower, upper, start, goal, g, boxes, beta);
-}
-
-// True when the open segment a-b passes through the interior of the box (slab test).
-bool segment_enters_box(const double* a, const double* b, const Box2& box, double margin) {
-  double t0 = 0.0, t1 = 1.0;
-  const double lo[2] = {box.x0 + margin, box.y0 + margin};
-  const double hi[2] = {box.x1 - margin, box.y1 - margin};
-  for (int i = 0; i < 2; ++i) {
-    const double delta = b[i] - a[i];
-    if (std::abs(delta) < 1e-15) {
-      if (a[i] <= lo[i] || a[i] >= hi[i]) return false;
-      continue;
-    }
-    double ta = (lo[i] - a[i]) / delta, tb = (hi[i] - a[i]) / delta;
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 >= t1) return false;
-  }
-  return true;
-}
-
-// The exact Euclidean shortest path among rectangles: Dijkstra over the visibility graph of
-// start, goal and the rectangles' corners.
-double visibility_graph_optimum(const VectorX& start, const VectorX& goal, const std::vector<Box2>& boxes) {
-  std::vector<std::array<double, 2>> nodes = {{start[0], start[1]}, {goal[0], goal[1]}};
-  for (const auto& b : boxes) {
-    nodes.push_back({b.x0, b.y0});
-    nodes.push_back({b.x1, b.y0});
-    nodes.push_back({b.x0, b.y1});
-    nodes.push_back({b.x1, b.y1});
-  }
-  const std::size_t n = nodes.size();
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<bool> done(n, false);
-  dist[0] = 0.0;
-  for (std::size_t iter = 0; iter < n; ++iter) {
-    std::size_t u = n;
-    for (std::size_t i = 0; i < n; ++i)
-      if (!done[i] && (u == n || dist[i] < dist[u])) u = i;
-    if (u == n || !std::isfinite(dist[u])) break;
-    done[u] = true;
-    for (std::size_t v = 0; v < n; ++v) {
-      if (done[v]) continue;
-      bool visible = true;
-      for (const auto& b : boxes) visible = visible && !segment_enters_box(nodes[u].data(), nodes[v].data(), b, 1e-12);
-      if (!visible) continue;
-      const double w = std::hypot(nodes[u][0] - nodes[v][0], nodes[u][1] - nodes[v][1]);
-      dist[v] = std::min(dist[v], dist[u] + w);
-    }
-  }
-  return dist[1];
 }
 
 VectorX vec(std::initializer_list<double> values) {
