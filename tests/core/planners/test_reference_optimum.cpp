@@ -16,6 +16,7 @@
 #include "core/search/planning_support.hpp"
 #include "experiments/app/planners.hpp"
 #include "experiments/scenes/environment.hpp"
+#include "tests/support/box_problems.hpp"
 #include "tests/support/reference_optimum.hpp"
 
 namespace ritstar {
@@ -215,6 +216,45 @@ TEST(ReferenceOptimum, AgreesWithTheTwoDimensionalVisibilityGraph) {
     EXPECT_NEAR(ref.cost, planar, 1e-12 * planar);
     EXPECT_TRUE(ref.path_free);
   }
+}
+
+// A full SPD metric (x-y, x-z and y-z coupling) on test_planner's three walls, which span z, with
+// start and goal at different heights: the reference converges, and bounds from below a planner's
+// and the refiner's paths on the same scene built for the planners (Embree-checked prisms).
+TEST(ReferenceOptimum, UnderAFullSpdMetricBoundsThePlannersPaths) {
+  MatrixX g(3, 3);
+  g << 2.0, 0.3, 0.8, 0.3, 1.5, -0.2, 0.8, -0.2, 1.0;
+  const std::vector<test_support::Rect> rects = {{0.30, 0.15, 0.40, 0.85}, {0.60, 0.00, 0.70, 0.45}, {0.60, 0.55, 0.70, 1.00}};
+  VectorX lower = VectorX::Zero(3), upper = VectorX::Ones(3), start(3), goal(3);
+  start << 0.1, 0.5, 0.2;
+  goal << 0.9, 0.5, 0.8;
+  auto p = test_support::make_box_problem(lower, upper, start, goal, g, rects);
+  ReferenceScene scene;
+  scene.lower = {0, 0, 0};
+  scene.upper = {1, 1, 1};
+  scene.start = {0.1, 0.5, 0.2};
+  scene.goal = {0.9, 0.5, 0.8};
+  for (const auto& r : rects) scene.boxes.push_back({{r.x0, r.y0, -1.0}, {r.x1, r.y1, 1.0}});  // make_box_problem's prisms
+  for (int i = 0; i < 9; ++i) scene.g[i] = g(i / 3, i % 3);
+  const ReferenceOptimum ref = reference_optimum_3d(scene, 16);
+  expect_converged(scene, ref);
+  const VectorX d = goal - start;
+  EXPECT_GT(ref.cost, std::sqrt(d.dot(g * d)) + 0.01);  // the walls force a detour
+  const PlannerSpec& spec = find_planner("rit_no_carm");
+  PlannerSettings settings = spec.defaults;
+  settings.max_batches = 100;
+  settings.time_limit_s = 1e9;
+  const PlanResult r = make_planner(spec, settings)->solve(p->problem, 60);
+  ASSERT_TRUE(r.success);
+  RefineSettings refine;
+  refine.mode = RefineMode::kOptimize;
+  RandomStream rng(60, StreamId::kTesting);
+  const Path better = PathRefiner(p->problem, *p->problem.metric, PathCostSettings{}, refine).refine(r.path, rng);
+  const double refined_cost = path_cost(*p->problem.metric, better);
+  std::printf("full SPD G: reference %.10f, rit_no_carm %.8f, refined %.8f\n", ref.cost, r.final_cost, refined_cost);
+  EXPECT_GE(r.final_cost, ref.cost * (1 - 1e-9));
+  EXPECT_GE(refined_cost, ref.cost * (1 - 1e-9));
+  EXPECT_LE(refined_cost, ref.cost * 1.05);
 }
 
 // ---- The planners against it ---------------------------------------------------------------------
