@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -305,6 +306,8 @@ const ConvergenceCase kConvergenceCases[] = {
     {"bit", 200, 0.17, 0.13, 60},           {"bit", 200, 0.17, 0.13, 61},
     {"informed_rrt", 100, 0.24, 0.155, 60}, {"informed_rrt", 100, 0.24, 0.155, 61},
 };
+
+void PrintTo(const ConvergenceCase& c, std::ostream* os) { *os << c.planner << " B=" << c.batches << " seed " << c.seed; }
 
 // The best cost the planner had reported when it had started at most `batches` batches.
 double best_after(const PlanResult& r, int batches) {
