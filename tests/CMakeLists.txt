@@ -52,6 +52,9 @@ ritstar_add_test(core/evaluation/test_edge_evaluator.cpp LINK ritstar_evaluation
 ritstar_add_test(core/search/test_sampler.cpp LINK ritstar_search)
 ritstar_add_test(core/search/test_neighbours.cpp LINK ritstar_search)
 ritstar_add_test(core/search/test_path_refinement.cpp LINK ritstar_search ritstar_geometry)
+# The containment test measures the true informed set with the volume-mismatch study's relaxed
+# geodesics (experiments/app/volume_mismatch.hpp).
+ritstar_add_test(core/search/test_admissible_set.cpp LINK ritstar_search ritstar_app)
 # The bidirectional graph on a hand-built box problem (tests/support/box_problems.hpp: a point
 # robot in an Embree scene, hence geometry).
 ritstar_add_test(core/planners/informed_trees/test_bidirectional_graph.cpp LINK ritstar_planners ritstar_geometry)
@@ -64,6 +67,7 @@ ritstar_add_test(core/planners/test_planner.cpp LINK ritstar_planners ritstar_ge
 # Resolves a manipulator scene's planner defaults (key = value in the scene file), which only the
 # app's settings table reads.
 ritstar_add_test(core/planners/test_batch_informed_trees.cpp LINK ritstar_app)
+ritstar_add_test(core/planners/test_informed_set_forms.cpp LINK ritstar_planners ritstar_geometry)
 ritstar_add_test(core/planners/test_informed_rrt_star.cpp LINK ritstar_planners ritstar_scenes)
 ritstar_add_test(core/planners/informed_trees/test_ait_eit_star.cpp LINK ritstar_planners ritstar_scenes)
 ritstar_add_test(core/planners/informed_trees/test_apt_star.cpp LINK ritstar_planners ritstar_geometry)

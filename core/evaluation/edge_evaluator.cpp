@@ -25,7 +25,7 @@ EdgeEvaluator::EdgeEvaluator(const MetricField& base, const ValidityChecker& val
 EdgeEvaluator::EdgeEvaluator(const EffectiveMetric& metric, const ValidityChecker& validity,
                              const MotionCheckSettings& motion, int quadrature_nodes)
     : EdgeEvaluator(metric.base(), validity, motion, quadrature_nodes) {
-  carm_ = metric.carm();
+  carm_ = metric.cost_scale();
   cache_ = &metric.cache();
 }
 

@@ -20,8 +20,12 @@ class ParallelWorkers;
 class EffectiveMetric {
  public:
   // `carm` (copied) configures the refinement; null: s = 1 for the whole run. The cache has
-  // `cache_resolution` nodes per axis over the problem's bounds.
-  EffectiveMetric(const Problem& problem, int cache_resolution, CascadeDeflation deflation, const CarmSettings* carm);
+  // `cache_resolution` nodes per axis over the problem's bounds. With scales_costs false the
+  // refinement is kept and updated but never enters a cost: the cache and the edge evaluator see
+  // G alone, and the planner reads s only to order its search (RIT*'s admissible form,
+  // core/planners/settings.hpp InformedSetForm).
+  EffectiveMetric(const Problem& problem, int cache_resolution, CascadeDeflation deflation, const CarmSettings* carm,
+                  bool scales_costs = true);
 
   // The cache of the current metric: at the start of a run, G alone (CARM has not updated yet).
   void build_cache();
@@ -32,6 +36,8 @@ class EffectiveMetric {
 
   const MetricField& base() const noexcept { return base_; }
   const MetricCache& cache() const noexcept { return cache_; }
+  // The refinement that scales edge costs (G_eff = s G), or null: the one the evaluator reads.
+  const CollisionAdaptiveMetric* cost_scale() const noexcept { return scales_costs_ ? carm() : nullptr; }
   // The refinement, or null when the run does not use CARM.
   CollisionAdaptiveMetric* carm() noexcept { return carm_ ? &*carm_ : nullptr; }
   const CollisionAdaptiveMetric* carm() const noexcept { return carm_ ? &*carm_ : nullptr; }
@@ -41,6 +47,7 @@ class EffectiveMetric {
   const Bounds& bounds_;
   int cache_resolution_;
   CascadeDeflation deflation_;
+  bool scales_costs_ = true;
   std::optional<CollisionAdaptiveMetric> carm_;
   MetricCache cache_;
 };

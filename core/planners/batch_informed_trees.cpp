@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <unordered_set>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "core/model/error.hpp"
 #include "core/model/parallel.hpp"
 #include "core/planners/run_context.hpp"
+#include "core/search/admissible_set.hpp"
 #include "core/search/snapshot_recorder.hpp"
 
 namespace ritstar {
@@ -33,8 +35,14 @@ struct VertexOrder {
 };
 
 struct EdgeEntry {
-  double key;                // g(u) + c_hat(u, x) + h(x)
+  double key;                // g(u) + c_hat(u, x) + h(x): the queue's order
   double key_cost;           // g(u) + c_hat(u, x), BIT*'s tie-break
+  // The lower bounds every test that discards the entry compares: bound_cost of the target's
+  // cost-to-come through u, bound of a solution through the edge. The key itself in the paper's
+  // form; in the admissible form, once CARM orders the queue, key and key_cost weight c_hat by
+  // the CARM scale while the bounds stay those of the base metric (Search::expand).
+  double bound;
+  double bound_cost;
   std::uint32_t source;
   std::uint32_t target;
   std::uint32_t generation;  // of the source when queued
@@ -53,7 +61,10 @@ class Search : private RunContext {
  public:
   Search(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
          const ImprovementCallback& on_improvement)
-      : RunContext(problem, settings, seed, on_improvement, RunMetric::kCollisionAdaptive),
+      : RunContext(problem, settings, seed, on_improvement,
+                   settings.bit.informed_set == InformedSetForm::kAdmissible ? RunMetric::kCollisionOrdering
+                                                                              : RunMetric::kCollisionAdaptive),
+        admissible_(settings.bit.informed_set == InformedSetForm::kAdmissible),
         fallback_sampler_(problem.bounds, problem.start, problem.goal),
         workers_(settings.bit.threads),
         batcher_(evaluator_, workers_, settings.bit.edge_batch, settings.cascade) {}
@@ -83,11 +94,23 @@ class Search : private RunContext {
   // BIT*'s tests before an edge is evaluated: its target can still improve (g(u) + c_hat < g(v))
   // and the edge is not known to be in collision.
   bool worth_evaluating(const EdgeEntry& e) const {
-    return !is(e.target, Status::kDead) && e.key_cost < tree_.cost_to_come(e.target) &&
+    return !is(e.target, Status::kDead) && e.bound_cost < tree_.cost_to_come(e.target) &&
            !invalid_edges_.count(edge_key(e.source, e.target));
   }
   void connect(std::uint32_t parent, std::uint32_t child, double edge_cost);
   void carm_update();
+  // The cost whose informed set is sampled: c_best itself in the paper's form, the transverse
+  // diameter of the whitened set that contains the base metric's informed set in the admissible
+  // form (AdmissibleInformedBound).
+  double sampled_cost() const { return admissible_bound_ ? admissible_bound_->sampled_cost(c_best_) : c_best_; }
+  const InformedSampler& active_sampler(double cost) const {
+    return cost < sampler_.minimum_cost() ? fallback_sampler_ : sampler_;
+  }
+  // Whether CARM orders the edge queue (admissible form, after CARM's first update): key and
+  // bound differ, so a batch no longer ends at the first key >= c_best.
+  bool carm_orders() const noexcept { return admissible_ && s_.carm.enabled && metric_.carm()->active(); }
+  // The CARM scale at state i as L3 would read it, computed once per CARM update.
+  double state_scale(std::uint32_t i);
   CollisionAdaptiveMetric& carm() noexcept { return *metric_.carm(); }
 
   static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) noexcept {
@@ -97,6 +120,10 @@ class Search : private RunContext {
   const double* x(std::uint32_t i) const noexcept { return tree_.state(i); }
   bool is(std::uint32_t i, Status s) const noexcept { return tree_.status(i) == s; }
 
+  const bool admissible_;  // InformedSetForm::kAdmissible
+  std::optional<AdmissibleInformedBound> admissible_bound_;
+  std::vector<double> scale_;             // state_scale() values
+  std::vector<int> scale_update_;         // the CARM update scale_[i] belongs to (-1: none yet)
   InformedSampler fallback_sampler_;  // sqrt(lambda_min) I: used when sampler_'s set is empty
   // index_ (the kit's) holds every live state.
   NeighbourIndex new_index_;  // this batch's samples only: all an old vertex can still connect to
@@ -141,8 +168,13 @@ void Search::configure_geometry() {
   // Sec. IV-A/B: the whitening of the informed set and of the neighbour search, from the mean
   // of the current metric on the start-goal segment; Euclidean variants use sqrt(lambda_min) I.
   const MatrixX euclidean = std::sqrt(geometry_.lambda_min) * MatrixX::Identity(d_, d_);
-  const MatrixX riemannian = mean_metric_whitening(problem_, metric_.carm(), s_.bit.mean_metric_points);
+  // The admissible form whitens with the base metric's G_bar, at the start of the run only (CARM
+  // never changes its geometry).
+  const MatrixX riemannian =
+      mean_metric_whitening(problem_, admissible_ ? nullptr : metric_.carm(), s_.bit.mean_metric_points);
   sampler_.set_whitening(s_.bit.riemannian_sampling ? riemannian : euclidean);
+  if (admissible_)
+    admissible_bound_.emplace(*problem_.metric, problem_.bounds, problem_.start, problem_.goal, sampler_.whitening());
   fallback_sampler_.set_whitening(euclidean);
   neighbour_whitening_ = s_.bit.riemannian_neighbours ? riemannian : euclidean;
   neighbour_det_ = std::abs(neighbour_whitening_.determinant());
@@ -170,6 +202,8 @@ std::uint32_t Search::add_state(const double* point, Status status) {
   batch_added_.push_back(batch_);
   generation_.push_back(0);
   expand_vertices_.push_back(0);
+  scale_.push_back(1.0);
+  scale_update_.push_back(-1);
   if (id >= 2) {
     g_hat_[id] = heuristic(start_id_, id);
     h_hat_[id] = heuristic(id, goal_id_);
@@ -207,8 +241,9 @@ double Search::current_radius() const {
   // Euclidean neighbours (W = sqrt(lambda_min) I) this is BIT*'s radius in the units of the costs.
   std::size_t live = 0;
   for (std::uint32_t i = 0; i < tree_.size(); ++i) live += !is(i, Status::kDead);
-  const InformedSampler& sampler = c_best_ < sampler_.minimum_cost() ? fallback_sampler_ : sampler_;
-  const double sampled_volume = sampler.informed_measure(c_best_) / sampler.whitening_determinant();
+  const double cost = sampled_cost();
+  const InformedSampler& sampler = active_sampler(cost);
+  const double sampled_volume = sampler.informed_measure(cost) / sampler.whitening_determinant();
   return connection_radius(d_, sampled_volume * neighbour_det_, live, s_.radius_factor);
 }
 
@@ -218,10 +253,12 @@ void Search::sample_batch() {
   // current solution (by Jensen's inequality c_min = sqrt(D^T G_bar D) can exceed the cost of
   // the straight start-goal edge), and then it is empty. We then sample the sqrt(lambda_min)
   // Euclidean informed set, which contains I_R (eq. 15), rather than stall.
+  // The admissible form draws from the enlarged set of sampled_cost() (Sec. IV-A's set times the
+  // certified factor); it contains I_R, so the fallback is only a guard.
+  const double cost = sampled_cost();
   draw_valid_samples(
-      s_.batch_size,
-      [&]() -> const InformedSampler& { return c_best_ < sampler_.minimum_cost() ? fallback_sampler_ : sampler_; },
-      [](const double*) {}, [&](const double* point) { add_state(point, Status::kSample); });
+      s_.batch_size, cost, [&]() -> const InformedSampler& { return active_sampler(cost); }, [](const double*) {},
+      [&](const double* point) { add_state(point, Status::kSample); });
 }
 
 void Search::prune() {
@@ -265,20 +302,31 @@ void Search::expand(std::uint32_t v) {
   }
   ++counters_.neighbour_queries;
   const double g_v = tree_.cost_to_come(v);
+  const bool ordered = carm_orders();
+  const double scale_v = ordered ? state_scale(v) : 1.0;
   for (const std::uint32_t w : neighbours_) {
     if (w == v || w == start_id_ || is(w, Status::kDead)) continue;
     const double c_hat = heuristic(v, w);
-    const double key_cost = g_v + c_hat;
-    const double key = key_cost + h_hat_[w];
-    if (!(key < c_best_)) continue;
+    const double bound_cost = g_v + c_hat;
+    const double bound = bound_cost + h_hat_[w];
+    if (!(bound < c_best_)) continue;
     if (is(w, Status::kVertex)) {
       // Rewiring candidates (eq. 11): only from vertices that are new or whose cost fell.
       if (!with_vertices) continue;
       if (tree_.parent(w) == static_cast<std::int32_t>(v) || tree_.parent(v) == static_cast<std::int32_t>(w)) continue;
-      if (!(key_cost < tree_.cost_to_come(w))) continue;
+      if (!(bound_cost < tree_.cost_to_come(w))) continue;
     }
     if (invalid_edges_.count(edge_key(v, w))) continue;
-    edge_queue_.push(EdgeEntry{key, key_cost, v, w, generation_[v]});
+    if (!ordered) {
+      edge_queue_.push(EdgeEntry{bound, bound_cost, bound, bound_cost, v, w, generation_[v]});
+      continue;
+    }
+    // The admissible form's CARM order: c_hat weighted by the trapezoid estimate of the mean
+    // scale along the edge, (s(v) + s(w)) / 2 >= 1, so edges through regions where collisions
+    // were found come later (the role G_CARM plays in the paper's keys, Sec. IV-E) while the
+    // bounds above, which decide what is discarded, stay those of G.
+    const double order_cost = g_v + 0.5 * (scale_v + state_scale(w)) * c_hat;
+    edge_queue_.push(EdgeEntry{order_cost + h_hat_[w], order_cost, bound, bound_cost, v, w, generation_[v]});
   }
 }
 
@@ -309,7 +357,7 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
     const EdgeEntry next = edge_queue_.top();
     edge_queue_.pop();
     popped_.push_back(next);
-    if (!(next.key < c_best_)) break;  // the batch ends there
+    if (!(next.key < c_best_)) break;  // the batch ends there (or, ordered by CARM, its look-ahead)
     const std::uint32_t a = next.source, b = next.target;
     if (!is_live(next) || !worth_evaluating(next)) continue;
     if (batcher_.holds(a, b)) continue;
@@ -351,7 +399,9 @@ void Search::process_batch() {
     const std::uint32_t u = edge.source;
     const std::uint32_t v = edge.target;
     if (!is_live(edge)) continue;  // stale
-    if (!(edge.key < c_best_)) {
+    if (!(edge.bound < c_best_)) {
+      // Ordered by CARM, a later entry can still have a bound below c_best: skip this one only.
+      if (carm_orders()) continue;
       // Nothing left in this batch can improve the solution.
       edge_queue_ = {};
       vertex_queue_ = {};
@@ -374,6 +424,15 @@ void Search::process_batch() {
   }
 }
 
+double Search::state_scale(std::uint32_t i) {
+  const int update = metric_.carm()->updates();
+  if (scale_update_[i] != update) {
+    scale_[i] = metric_.carm()->l3_scale(x(i));
+    scale_update_[i] = update;
+  }
+  return scale_[i];
+}
+
 void Search::carm_update() {
   // Algorithm 2: KDE, scale field, refined metric; then the cache, the informed set (G_bar and
   // the whitening) and the tree follow: every tree edge is re-costed exactly under G_CARM so that
@@ -381,6 +440,8 @@ void Search::carm_update() {
   ScopedTimer timer(counters_.time_carm_s);
   metric_.update_carm(&workers_);
   ++counters_.carm_updates;
+  // The admissible form keeps G's costs and geometry: s only orders the queue (state_scale).
+  if (admissible_) return;
   configure_geometry();
   // The edge costs are independent: computed by child index over the workers, each with its own
   // timing counters, added in index order.

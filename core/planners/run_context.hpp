@@ -23,8 +23,10 @@
 
 namespace ritstar {
 
-// Whether a run refines its metric with CARM (RIT*) or keeps G (the baselines, Sec. V-A).
-enum class RunMetric { kBase, kCollisionAdaptive };
+// Whether a run refines its metric with CARM (RIT*) or keeps G (the baselines, Sec. V-A); with
+// kCollisionOrdering CARM is kept and updated but costs stay those of G, and s only orders the
+// search (RIT*'s admissible form).
+enum class RunMetric { kBase, kCollisionAdaptive, kCollisionOrdering };
 
 class RunContext {
  protected:
@@ -39,7 +41,13 @@ class RunContext {
   // on_valid(x) and counts as a sample, an invalid one to on_invalid(x). Bounded effort: at most
   // 100 draws per sample, so a space that is almost all obstacle yields a short batch, never a hang.
   template <class SamplerFor, class OnInvalid, class OnValid>
-  void draw_valid_samples(int count, SamplerFor&& sampler_for, OnInvalid&& on_invalid, OnValid&& on_valid);
+  void draw_valid_samples(int count, SamplerFor&& sampler_for, OnInvalid&& on_invalid, OnValid&& on_valid) {
+    draw_valid_samples(count, c_best_, sampler_for, on_invalid, on_valid);
+  }
+  // The same, from the informed set of `cost` rather than of c_best (RIT*'s admissible form).
+  template <class SamplerFor, class OnInvalid, class OnValid>
+  void draw_valid_samples(int count, double cost, SamplerFor&& sampler_for, OnInvalid&& on_invalid,
+                          OnValid&& on_valid);
   // The time budget: true from the first call at or past time_limit on.
   bool time_up();
   // When the goal's cost-to-come (infinite while it is not in the tree) beats c_best: the new
@@ -67,13 +75,14 @@ class RunContext {
 };
 
 template <class SamplerFor, class OnInvalid, class OnValid>
-void RunContext::draw_valid_samples(int count, SamplerFor&& sampler_for, OnInvalid&& on_invalid, OnValid&& on_valid) {
+void RunContext::draw_valid_samples(int count, double cost, SamplerFor&& sampler_for, OnInvalid&& on_invalid,
+                                    OnValid&& on_valid) {
   std::vector<double> point(static_cast<std::size_t>(d_));
   int accepted = 0;
   const long max_draws = 100L * count;
   for (long draw = 0; draw < max_draws && accepted < count; ++draw) {
     const InformedSampler& sampler = sampler_for();
-    if (!sampler.sample(rng_, c_best_, point.data(), 1000)) continue;
+    if (!sampler.sample(rng_, cost, point.data(), 1000)) continue;
     if (!check_state(point.data())) {
       ++counters_.samples_rejected;
       on_invalid(point.data());

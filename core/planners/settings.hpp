@@ -48,6 +48,20 @@ struct CommonSettings {
   void validate() const;
 };
 
+// Which informed set RIT*/BIT* sample and which costs their search compares (issue 12).
+//  kPaper: Sec. IV-A as written: the whitened hyperspheroid of G_bar at the internal c_best, and
+//    (with CARM) G_bar, the tree's costs, the queue keys, the cascade thresholds and pruning all
+//    under G_CARM = s G. Under a varying G or after a CARM update the set can exclude regions
+//    that would improve the base cost, so the search can stall above the optimum.
+//  kAdmissible: a sampled set that provably contains the Riemannian informed set of the base
+//    metric G at the best base cost (core/search/admissible_set.hpp), and a search whose tree
+//    costs, queue-entry tests, cascade thresholds and pruning are all those of G, so nothing that
+//    could improve the base cost is discarded; CARM still learns s from the collisions and orders
+//    the edge queue by s-weighted keys, so it can only reorder the search. For a constant G
+//    without CARM both forms are the same search, bit for bit.
+enum class InformedSetForm { kPaper, kAdmissible };
+const char* informed_set_form_name(InformedSetForm form) noexcept;
+
 // RIT* and BIT* (core/planners/batch_informed_trees.cpp): the Riemannian replacements of
 // Sec. IV-A/B and Remark 1 (RIT*'s defaults; BIT* and the ablations switch them off) and the
 // in-run parallelism.
@@ -57,6 +71,7 @@ struct BatchInformedSettings {
   // informed set scaled by sqrt(lambda_min) (the "w/o Riemannian sampling" ablation).
   bool riemannian_sampling = true;
   int mean_metric_points = 10;  // N_seg, points on the start-goal segment averaged into G_bar
+  InformedSetForm informed_set = InformedSetForm::kPaper;
   // Sec. IV-B: neighbours in whitened coordinates with the radius of eq. (8); false: Euclidean
   // coordinates scaled by sqrt(lambda_min), with the Euclidean informed measure.
   bool riemannian_neighbours = true;

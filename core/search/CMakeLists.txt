@@ -6,6 +6,7 @@ add_library(ritstar_search STATIC
   neighbours.cpp
   tree.cpp
   planning_support.cpp
+  admissible_set.cpp
   path_refinement.cpp
   snapshot_recorder.cpp)
 target_link_libraries(ritstar_search PUBLIC ritstar_evaluation PRIVATE nanoflann::nanoflann)

@@ -98,6 +98,16 @@ const std::vector<SettingEntry>& entries() {
       boolean("riemannian_sampling", "sample the whitened Riemannian informed set (Sec. IV-A); false: Euclidean",
               RITSTAR_FIELD(BatchInformedSettings, riemannian_sampling)),
       integer("mean_metric_points", "N_seg, points averaged into G_bar (Sec. IV-A)", RITSTAR_FIELD(BatchInformedSettings, mean_metric_points)),
+      {"informed_set",
+       "paper (Sec. IV-A as written: whitened set, costs and pruning under G_CARM) or admissible (a set that provably "
+       "contains the base metric's informed set, base costs everywhere, CARM only orders the queue)",
+       SettingsPart::kBatchInformed, {},
+       [](const PlannerSettings& s) { return std::string(informed_set_form_name(s.bit.informed_set)); },
+       [](PlannerSettings& s, const std::string& k, const std::string& v) {
+         if (v == "paper") s.bit.informed_set = InformedSetForm::kPaper;
+         else if (v == "admissible") s.bit.informed_set = InformedSetForm::kAdmissible;
+         else throw InputError("--set " + k, "expected paper or admissible, got '" + v + "'");
+       }},
       boolean("riemannian_neighbours", "neighbours in whitened coordinates with eq. (8) (Sec. IV-B)",
               RITSTAR_FIELD(BatchInformedSettings, riemannian_neighbours)),
       number("radius_factor", "multiplies the connection radius of eq. (8)", RITSTAR_FIELD(CommonSettings, radius_factor)),

@@ -1,0 +1,105 @@
+// RIT*'s two informed-set forms (core/planners/settings.hpp InformedSetForm): the admissible form
+// is the paper's search where the paper's is already admissible (a constant metric without
+// CARM), keeps every cost under the base metric when CARM is on (so CARM only reorders), and is
+// deterministic at any thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "tests/support/box_problems.hpp"
+#include "tests/support/planner_registry.hpp"
+
+namespace ritstar {
+namespace {
+
+using test_support::make_box_problem;
+using test_support::planner_entry;
+using test_support::Rect;
+
+VectorX vec(std::initializer_list<double> v) {
+  VectorX out(static_cast<int>(v.size()));
+  int i = 0;
+  for (double x : v) out[i++] = x;
+  return out;
+}
+
+std::vector<Rect> two_walls() { return {{0.3, 0.0, 0.4, 0.6}, {0.6, 0.4, 0.7, 1.0}}; }
+
+PlanResult plan(const std::string& name, const Problem& problem, InformedSetForm form, int batches, int threads = 1,
+                bool frequent_carm = false) {
+  PlannerSettings settings = planner_entry(name).defaults;
+  settings.bit.informed_set = form;
+  settings.max_batches = batches;
+  settings.time_limit_s = 1e9;  // batch budgets only, so that timing cannot change a result
+  settings.bit.threads = threads;
+  if (frequent_carm) settings.carm.update_every = 3;
+  return test_support::make_planner(planner_entry(name), settings)->solve(problem, 60);
+}
+
+void expect_same_run(const PlanResult& a, const PlanResult& b) {
+  ASSERT_EQ(a.success, b.success);
+  EXPECT_EQ(a.final_cost, b.final_cost);
+  EXPECT_EQ(a.final_internal_cost, b.final_internal_cost);
+  EXPECT_EQ(a.path.waypoints, b.path.waypoints);
+  EXPECT_EQ(a.counters.samples, b.counters.samples);
+  EXPECT_EQ(a.counters.edges_considered, b.counters.edges_considered);
+  EXPECT_EQ(a.counters.rejected_l1, b.counters.rejected_l1);
+  EXPECT_EQ(a.counters.rewirings, b.counters.rewirings);
+  EXPECT_EQ(a.counters.vertices, b.counters.vertices);
+}
+
+// Constant G, no CARM: E(c) is I_R(c) and every cost is G's, so both forms are one search.
+TEST(InformedSetForms, SameSearchForAConstantMetricWithoutCarm) {
+  MatrixX g(2, 2);
+  g << 1.5, 0.4, 0.4, 2.0;
+  auto p = make_box_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), g, two_walls());
+  for (const char* name : {"rit_no_carm", "bit"}) {
+    SCOPED_TRACE(name);
+    expect_same_run(plan(name, p->problem, InformedSetForm::kPaper, 30),
+                    plan(name, p->problem, InformedSetForm::kAdmissible, 30));
+  }
+}
+
+// With CARM on, the paper's tree costs are G_CARM's (above G's after an update), the admissible
+// form's are G's: its internal best cost is the reported base cost, while CARM still learns.
+TEST(InformedSetForms, AdmissibleFormKeepsBaseCostsUnderCarm) {
+  auto p = make_box_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2),
+                            two_walls());
+  const PlanResult paper = plan("rit", p->problem, InformedSetForm::kPaper, 40, 1, true);
+  const PlanResult admissible = plan("rit", p->problem, InformedSetForm::kAdmissible, 40, 1, true);
+  ASSERT_TRUE(paper.success);
+  ASSERT_TRUE(admissible.success);
+  EXPECT_GT(paper.counters.carm_updates, 0u);
+  EXPECT_GT(admissible.counters.carm_updates, 0u);
+  EXPECT_GT(admissible.counters.collision_points, 0u);
+  EXPECT_GT(paper.final_internal_cost, paper.final_cost * (1.0 + 1e-6));  // G_CARM inflates the tree
+  EXPECT_NEAR(admissible.final_internal_cost, admissible.final_cost, 1e-9 * admissible.final_cost);
+  EXPECT_TRUE(admissible.path_valid_exact);
+}
+
+// CARM's order changes the search (a different run from the same form without it), and the
+// result is the same at one and two threads.
+TEST(InformedSetForms, AdmissibleFormIsDeterministicAndCarmReordersIt) {
+  auto p = make_box_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2),
+                            two_walls());
+  const PlanResult one = plan("rit", p->problem, InformedSetForm::kAdmissible, 40, 1, true);
+  const PlanResult two = plan("rit", p->problem, InformedSetForm::kAdmissible, 40, 2, true);
+  expect_same_run(one, two);
+  const PlanResult without_carm = plan("rit_no_carm", p->problem, InformedSetForm::kAdmissible, 40, 1, true);
+  EXPECT_NE(one.counters.edges_considered, without_carm.counters.edges_considered);
+}
+
+// Under a varying metric the admissible set is larger than the paper's; the planner still solves,
+// and its path is valid and costed under G.
+TEST(InformedSetForms, AdmissibleFormSolvesUnderAVaryingMetric) {
+  auto p = make_box_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2),
+                            two_walls(), 2.0);
+  const PlanResult r = plan("rit", p->problem, InformedSetForm::kAdmissible, 40, 1, true);
+  ASSERT_TRUE(r.success);
+  EXPECT_TRUE(r.path_valid_exact);
+  EXPECT_NEAR(r.final_internal_cost, r.final_cost, 1e-6 * r.final_cost);
+}
+
+}  // namespace
+}  // namespace ritstar
