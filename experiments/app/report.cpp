@@ -245,7 +245,7 @@ Layout volume_mismatch_layout(const CsvTable& t, const PaperValues& paper, const
   l.row_heading = "metric";
   l.column_names = {"c",        "vol(L^-T E)",        "closed form",         "vol(I_R)",     "vol(both)",
                     "mismatch %", "I_R missed by L^-T E %", "L^-T E outside I_R %", "sampler draws outside I_R %",
-                    "vol(I_R): 2K - K segments"};
+                    "vol(I_R): 2K - K segments", "admissible c'/c", "I_R missed by admissible set %"};
   l.higher_is_better.assign(l.column_names.size(), false);
   for (const auto& row : t.rows) {
     const auto v = [&](const std::string& name) { return field_number(row.at(t.require(name))); };
@@ -262,7 +262,9 @@ Layout volume_mismatch_layout(const CsvTable& t, const PaperValues& paper, const
                                pm("missed_fraction", "se_missed_fraction", 100.0),
                                pm("outside_fraction", "se_outside_fraction", 100.0),
                                pm("sampler_outside_fraction", "se_sampler_outside_fraction", 100.0),
-                               pm("refinement_change", "se_refinement_change", 1.0)};
+                               pm("refinement_change", "se_refinement_change", 1.0),
+                               Cell{NAN, general(v("admissible_factor")), ""},
+                               pm("admissible_missed_fraction", "se_admissible_missed_fraction", 100.0)};
     const auto it = paper.find(env + "/beta=" + row.at(t.require("beta")) + "/mismatch_median_pct");
     if (it != paper.end()) cells[5].paper = fixed(it->second, 1);
     l.cells.push_back(std::move(cells));

@@ -11,6 +11,7 @@
 #include "core/planners/settings.hpp"
 #include "core/search/planning_support.hpp"
 #include "core/model/rng.hpp"
+#include "core/search/admissible_set.hpp"
 #include "core/search/sampler.hpp"
 #include "experiments/app/campaign.hpp"
 #include "experiments/app/results_io.hpp"
@@ -240,7 +241,8 @@ const std::vector<std::string>& volume_mismatch_columns() {
       "se_vol_whitened", "vol_whitened_formula", "vol_true", "se_vol_true", "vol_intersection", "se_vol_intersection",
       "mismatch", "se_mismatch", "missed_fraction", "se_missed_fraction", "outside_fraction", "se_outside_fraction",
       "sampler_draws", "sampler_outside_fraction", "se_sampler_outside_fraction", "segments", "vol_true_refined",
-      "refinement_change", "se_refinement_change", "relaxations", "unconverged"};
+      "refinement_change", "se_refinement_change", "relaxations", "unconverged", "admissible_factor",
+      "admissible_missed_fraction", "se_admissible_missed_fraction"};
   return columns;
 }
 
@@ -252,7 +254,8 @@ std::vector<std::string> volume_mismatch_fields(const VolumeMismatchRow& r) {
           f(r.missed_fraction), f(r.se_missed_fraction), f(r.outside_fraction), f(r.se_outside_fraction),
           std::to_string(r.sampler_draws), f(r.sampler_outside_fraction), f(r.se_sampler_outside_fraction),
           std::to_string(r.segments), f(r.vol_true_refined), f(r.refinement_change), f(r.se_refinement_change),
-          std::to_string(r.relaxations), std::to_string(r.unconverged)};
+          std::to_string(r.relaxations), std::to_string(r.unconverged), f(r.admissible_factor),
+          f(r.admissible_missed_fraction), f(r.se_admissible_missed_fraction)};
 }
 
 std::vector<VolumeMismatchRow> run_volume_mismatch(const VolumeMismatchConfig& config, const std::string& out_dir,
@@ -298,6 +301,7 @@ std::vector<VolumeMismatchRow> run_volume_mismatch(const VolumeMismatchConfig& c
     const MatrixX w = mean_metric_whitening(problem, nullptr, n_seg);
     InformedSampler sampler(problem.bounds, s, g);
     sampler.set_whitening(w);
+    const AdmissibleInformedBound admissible(metric, problem.bounds, s, g, w);
     // A rigorous outer set of I_R: d_R(x, y) >= sqrt(phi_min) ||H (x - y)|| with G = phi G0,
     // H = chol(G0)^T and phi_min the least conformal factor over the bounds (for a field that is
     // not conformal, H = I and phi_min = lambda_min). Points outside it are outside I_R; inside
@@ -323,6 +327,8 @@ std::vector<VolumeMismatchRow> run_volume_mismatch(const VolumeMismatchConfig& c
       r.whitened_c_min = sampler.minimum_cost();
       r.segments = config.segments;
       const double c = r.c;
+      const double c_admissible = admissible.sampled_cost(c);
+      r.admissible_factor = c_admissible / c;
       // The proposal: the bounding box of the outer set and of the whitened set, within bounds.
       Box box = hyperspheroid_box(outer, s, g, c);
       const Box whitened_box = hyperspheroid_box(w, s, g, c);
@@ -352,7 +358,7 @@ std::vector<VolumeMismatchRow> run_volume_mismatch(const VolumeMismatchConfig& c
         return to + solver.distance(x, g.data()) <= c;
       };
       RandomStream rng(config.seed, StreamId::kVolumeMismatch);
-      std::uint64_t n_w = 0, n_t = 0, n_wt = 0, n_t2 = 0, n_diff_sq = 0;
+      std::uint64_t n_w = 0, n_t = 0, n_wt = 0, n_t2 = 0, n_diff_sq = 0, n_at = 0;
       long long diff = 0;
       VectorX x(d);
       for (std::uint64_t i = 0; i < config.samples; ++i) {
@@ -366,6 +372,7 @@ std::vector<VolumeMismatchRow> run_volume_mismatch(const VolumeMismatchConfig& c
         n_w += in_w;
         n_t += in_t;
         n_wt += in_w && in_t;
+        n_at += in_t && sampler.in_informed_set(x.data(), c_admissible);
         n_t2 += in_t2;
         diff += static_cast<int>(in_t2) - static_cast<int>(in_t);
         n_diff_sq += in_t2 != in_t;
@@ -387,6 +394,8 @@ std::vector<VolumeMismatchRow> run_volume_mismatch(const VolumeMismatchConfig& c
       r.se_mismatch = std::sqrt(std::max(var_ratio, 0.0));
       r.missed_fraction = n_t ? 1.0 - static_cast<double>(n_wt) / n_t : NAN;
       r.se_missed_fraction = standard_error(r.missed_fraction, static_cast<double>(n_t));
+      r.admissible_missed_fraction = n_t ? 1.0 - static_cast<double>(n_at) / n_t : NAN;
+      r.se_admissible_missed_fraction = standard_error(r.admissible_missed_fraction, static_cast<double>(n_t));
       r.outside_fraction = n_w ? 1.0 - static_cast<double>(n_wt) / n_w : NAN;
       r.se_outside_fraction = standard_error(r.outside_fraction, static_cast<double>(n_w));
       r.vol_true_refined = r.proposal_volume * (n_t2 / n);

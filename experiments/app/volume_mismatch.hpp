@@ -68,6 +68,11 @@ struct VolumeMismatchRow {
   double vol_true_refined = 0;  // with 2K segments, the same draws
   double refinement_change = 0, se_refinement_change = 0;
   std::uint64_t relaxations = 0, unconverged = 0;
+  // RIT*'s admissible form (core/search/admissible_set.hpp): the same whitened set at the
+  // enlarged cost c' = admissible_factor * c, and the share of I_R it misses (zero by its
+  // containment argument, up to the geodesic solver's discretisation).
+  double admissible_factor = 0;
+  double admissible_missed_fraction = 0, se_admissible_missed_fraction = 0;
 };
 
 struct VolumeMismatchConfig {

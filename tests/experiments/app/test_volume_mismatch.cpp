@@ -88,6 +88,9 @@ TEST(VolumeMismatch, QuickRunIsConsistent) {
     EXPECT_LT(std::abs(r.outside_fraction - r.sampler_outside_fraction), 4.0 * se + 1e-12);
     EXPECT_GE(r.d_start_goal, 0.0);
     EXPECT_NEAR(r.c, 1.1 * r.d_start_goal, 1e-12);
+    // RIT*'s admissible set contains I_R at every beta (core/search/admissible_set.hpp).
+    EXPECT_GE(r.admissible_factor, 1.0);
+    EXPECT_EQ(r.admissible_missed_fraction, 0.0);
   }
   // beta = 0: G is constant, mean-metric whitening is exact and the two sets coincide.
   EXPECT_EQ(rows[0].beta, 0.0);
@@ -98,6 +101,8 @@ TEST(VolumeMismatch, QuickRunIsConsistent) {
   // beta = 2: the metric varies; the whitened set misses part of I_R measurably.
   EXPECT_GT(rows[3].mismatch, 3.0 * rows[3].se_mismatch);
   EXPECT_GT(rows[3].missed_fraction, 0.0);
+  EXPECT_EQ(rows[0].admissible_factor, 1.0);  // exact for a constant G
+  EXPECT_GT(rows[3].admissible_factor, 1.0);
 }
 
 // At c = 1.1 d_R the whitened set lies inside I_R, so the comparison above of the two
