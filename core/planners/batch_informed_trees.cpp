@@ -64,12 +64,27 @@ class Search : private RunContext {
   void configure_geometry();
   double heuristic(std::uint32_t a, std::uint32_t b) const noexcept;
   std::uint32_t add_state(const double* x, Status status);
-  void rebuild_neighbours();
+  void update_neighbours();
+  void query_new_samples();
   double current_radius() const;
   void sample_batch();
   void prune();
   void expand(std::uint32_t v);
   void process_batch();
+  bool is_idle(std::uint32_t v) const noexcept {
+    return expand_vertices_[v] == 0 && batch_added_[v] != batch_ && (v >= rev_head_.size() || rev_head_[v] == kNone);
+  }
+  // Whether idle entry e is below the frontier, i.e. has been popped (see process_batch).
+  bool below_frontier(const VertexEntry& e) const noexcept {
+    return e.key < frontier_key_ || (e.key == frontier_key_ && e.id < frontier_id_);
+  }
+  void advance_frontier(double key, std::uint64_t id) noexcept {
+    if (key > frontier_key_ || (key == frontier_key_ && id > frontier_id_)) {
+      frontier_key_ = key;
+      frontier_id_ = id;
+    }
+  }
+  void count_idle_expansions();
   EdgeEvaluation evaluate_edge(const EdgeEntry& edge, double threshold);
   double edge_threshold(std::uint32_t u, std::uint32_t v) const noexcept {
     // An edge is only useful if it improves both the solution (through v's admissible
@@ -98,8 +113,20 @@ class Search : private RunContext {
   bool is(std::uint32_t i, Status s) const noexcept { return tree_.status(i) == s; }
 
   InformedSampler fallback_sampler_;  // sqrt(lambda_min) I: used when sampler_'s set is empty
-  // index_ (the kit's) holds every live state.
-  NeighbourIndex new_index_;  // this batch's samples only: all an old vertex can still connect to
+  // index_ (the kit's) holds every live state, kept across batches (update_neighbours):
+  // in_index_[i] marks the states in it, indexed_ states have been offered to it, and
+  // index_stale_ says that the whitened coordinates changed (CARM), so it must be rebuilt.
+  std::vector<std::uint8_t> in_index_;
+  std::uint32_t indexed_ = 0;
+  bool index_stale_ = true;
+  // This batch's neighbourhoods, found once per batch by query_new_samples (Sec. IV-B's radius
+  // radius_): each new sample's neighbours among the live states, near_[near_begin_[k],
+  // near_begin_[k + 1]) for the k-th new sample (near_slot_[s] = k + 1, 0 for any other state),
+  // and, read backwards, each vertex's new-sample neighbours: the linked list rev_head_[v],
+  // rev_next_, of pairs rev_sample_ (rev_head_ entries are kNone outside the list of touched_).
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> near_, near_begin_, near_slot_;
+  std::vector<std::uint32_t> rev_head_, rev_next_, rev_sample_, touched_;
 
   HeuristicGeometry geometry_;
   MatrixX neighbour_whitening_;
@@ -135,6 +162,15 @@ class Search : private RunContext {
   double radius_ = kInf;
   std::uint32_t batch_ = 0;
   std::uint64_t pops_ = 0;
+  // The batch's idle vertices (process_batch): their entries, idle_slot_[v] = 1 + v's position
+  // there (0 for any other state, kStale once v was rewired before its entry was reached), and
+  // the frontier (key, id) below which the merged vertex queue has reached them.
+  static constexpr std::uint32_t kStale = std::numeric_limits<std::uint32_t>::max();
+  std::vector<VertexEntry> idle_;
+  std::vector<std::uint32_t> idle_slot_;
+  double frontier_key_ = -kInf;
+  std::uint64_t frontier_id_ = 0;
+  bool idle_open_ = false;
 };
 
 void Search::configure_geometry() {
@@ -146,6 +182,7 @@ void Search::configure_geometry() {
   fallback_sampler_.set_whitening(euclidean);
   neighbour_whitening_ = s_.bit.riemannian_neighbours ? riemannian : euclidean;
   neighbour_det_ = std::abs(neighbour_whitening_.determinant());
+  index_stale_ = true;  // every state's neighbour coordinates change
   const std::size_t count = tree_.size();
   whitened_.resize(count * static_cast<std::size_t>(d_));
   for (std::uint32_t i = 0; i < count; ++i)
@@ -177,24 +214,78 @@ std::uint32_t Search::add_state(const double* point, Status status) {
   return id;
 }
 
-void Search::rebuild_neighbours() {
+void Search::update_neighbours() {
+  // index_ holds every live state. It is kept from batch to batch: the states that died since
+  // (pruned) leave it, the new ones (this batch's samples) enter it, so a batch costs
+  // O(B log n) here rather than a rebuild over all n states. Searches return exact point sets
+  // (neighbours.hpp), so the neighbourhoods are the ones a fresh index would give.
   ScopedTimer timer(counters_.time_neighbours_s);
-  std::vector<std::uint32_t> ids, new_ids;
-  std::vector<double> points, new_points;
-  ids.reserve(tree_.size());
-  points.reserve(static_cast<std::size_t>(tree_.size()) * d_);
-  for (std::uint32_t i = 0; i < tree_.size(); ++i) {
-    if (is(i, Status::kDead)) continue;
-    const auto first = whitened_.begin() + static_cast<std::ptrdiff_t>(i) * d_;
-    ids.push_back(i);
-    points.insert(points.end(), first, first + d_);
-    if (is(i, Status::kSample) && batch_added_[i] == batch_) {
-      new_ids.push_back(i);
-      new_points.insert(new_points.end(), first, first + d_);
+  const std::uint32_t count = tree_.size();
+  in_index_.resize(count, 0);
+  if (index_stale_) {
+    std::vector<std::uint32_t> ids;
+    std::vector<double> points;
+    ids.reserve(count);
+    points.reserve(static_cast<std::size_t>(count) * d_);
+    for (std::uint32_t i = 0; i < count; ++i) {
+      in_index_[i] = !is(i, Status::kDead);
+      if (!in_index_[i]) continue;
+      const auto first = whitened_.begin() + static_cast<std::ptrdiff_t>(i) * d_;
+      ids.push_back(i);
+      points.insert(points.end(), first, first + d_);
+    }
+    index_.build(points.data(), ids.data(), ids.size(), d_);
+    index_stale_ = false;
+  } else {
+    for (std::uint32_t i = 0; i < indexed_; ++i)
+      if (in_index_[i] && is(i, Status::kDead)) {
+        index_.remove(i);
+        in_index_[i] = 0;
+      }
+    for (std::uint32_t i = indexed_; i < count; ++i) {
+      in_index_[i] = !is(i, Status::kDead);
+      if (in_index_[i]) index_.insert(whitened_.data() + static_cast<std::size_t>(i) * d_, i);
     }
   }
-  index_.build(points.data(), ids.data(), ids.size(), d_);
-  new_index_.build(new_points.data(), new_ids.data(), new_ids.size(), d_);
+  indexed_ = count;
+}
+
+void Search::query_new_samples() {
+  // BIT*'s V_old rule: an old vertex has already seen the old samples in earlier batches, so it
+  // only connects to this batch's samples (those added now or recycled by prune), within
+  // radius_. Rather than a query per old vertex (every vertex, every batch), each new sample is
+  // queried once against index_, and the results are read both ways: they are the new sample's
+  // own neighbourhood (what its expansions query, index_ being fixed during the batch), and the
+  // vertices among them are exactly the old vertices it neighbours. The exact squared distance
+  // is symmetric bit for bit ((q_a - p_a)^2 = (p_a - q_a)^2, summed in the same axis order), and
+  // expand() only pushes each neighbour into a queue with a total order, so neither the order
+  // of a neighbourhood nor which side queried changes the search.
+  ScopedTimer timer(counters_.time_neighbours_s);
+  const std::uint32_t count = tree_.size();
+  for (const std::uint32_t v : touched_) rev_head_[v] = kNone;
+  for (const std::uint32_t v : touched_) near_slot_[v] = 0;
+  touched_.clear();
+  rev_head_.resize(count, kNone);
+  near_slot_.resize(count, 0);
+  near_.clear();
+  near_begin_.assign(1, 0);
+  rev_next_.clear();
+  rev_sample_.clear();
+  for (std::uint32_t s = 0; s < count; ++s) {
+    if (!is(s, Status::kSample) || batch_added_[s] != batch_) continue;
+    index_.radius_search_unordered(whitened_.data() + static_cast<std::size_t>(s) * d_, radius_, neighbours_);
+    near_.insert(near_.end(), neighbours_.begin(), neighbours_.end());
+    near_begin_.push_back(static_cast<std::uint32_t>(near_.size()));
+    near_slot_[s] = static_cast<std::uint32_t>(near_begin_.size() - 1);
+    touched_.push_back(s);
+    for (const std::uint32_t w : neighbours_) {
+      if (!is(w, Status::kVertex)) continue;
+      if (rev_head_[w] == kNone) touched_.push_back(w);
+      rev_next_.push_back(rev_head_[w]);
+      rev_sample_.push_back(s);
+      rev_head_[w] = static_cast<std::uint32_t>(rev_sample_.size() - 1);
+    }
+  }
 }
 
 double Search::current_radius() const {
@@ -258,12 +349,20 @@ void Search::expand(std::uint32_t v) {
   // BIT*'s V_old rule: an old vertex has already seen the old samples in earlier batches, so it
   // only queries this batch's samples.
   const bool everything = with_vertices || batch_added_[v] == batch_;
-  {
+  // The neighbourhoods query_new_samples found (see there; a read, timed there), else a query
+  // of index_: a rewired old vertex, or the start in the first batch.
+  if (!everything) {
+    neighbours_.clear();
+    for (std::uint32_t p = v < rev_head_.size() ? rev_head_[v] : kNone; p != kNone; p = rev_next_[p])
+      neighbours_.push_back(rev_sample_[p]);
+  } else if (v < near_slot_.size() && near_slot_[v] != 0) {
+    const std::uint32_t k = near_slot_[v] - 1;
+    neighbours_.assign(near_.begin() + near_begin_[k], near_.begin() + near_begin_[k + 1]);
+  } else {
     ScopedTimer timer(counters_.time_neighbours_s);
-    const NeighbourIndex& candidates = everything ? index_ : new_index_;
-    candidates.radius_search(whitened_.data() + static_cast<std::size_t>(v) * d_, radius_, neighbours_);
+    index_.radius_search_unordered(whitened_.data() + static_cast<std::size_t>(v) * d_, radius_, neighbours_);
   }
-  ++counters_.neighbour_queries;
+  ++counters_.neighbour_queries;  // neighbourhoods looked up, by a query or from the batch's results
   const double g_v = tree_.cost_to_come(v);
   for (const std::uint32_t w : neighbours_) {
     if (w == v || w == start_id_ || is(w, Status::kDead)) continue;
@@ -288,6 +387,10 @@ void Search::connect(std::uint32_t parent, std::uint32_t child, double edge_cost
   // neighbours. Its descendants only take the new costs; their queued entries keep keys that are
   // now upper bounds, which delays them slightly but never discards them.
   if (tree_.connect(parent, child, edge_cost)) ++counters_.rewirings;
+  // An idle entry of the child that the queue has not reached yet is now stale (its generation).
+  if (child < idle_slot_.size() && idle_slot_[child] != 0 && idle_slot_[child] != kStale &&
+      !below_frontier(idle_[idle_slot_[child] - 1]))
+    idle_slot_[child] = kStale;
   ++generation_[child];
   expand_vertices_[child] = 1;
   vertex_queue_.push(VertexEntry{tree_.cost_to_come(child) + h_hat_[child], child, generation_[child]});
@@ -320,26 +423,64 @@ EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
 }
 
 void Search::process_batch() {
+  // Every vertex is queued (BIT*). Most old vertices are idle: not rewired, and no new sample
+  // within radius_ (query_new_samples), so expanding one pushes nothing, whenever it happens. They
+  // stay out of the heap, in idle_, in no order; the heap holds the others. The vertex queue of
+  // BIT* is the two merged by VertexOrder, and since idle entries never change the search, only
+  // how many of them are expanded (the neighbour_queries count) must be tracked: the merged queue
+  // pops idle entries in (key, id) order, each as long as it passes the tests the loop below
+  // applies to the heap's top (below the heap's next live entry, key <= the best edge key, key <
+  // c_best), so the ones popped so far are exactly those below a frontier (key, id) that the loop
+  // advances to the least of those three bounds. An idle entry is stale (skipped, not counted)
+  // when its vertex was rewired before the frontier reached it (connect). Once the merged top
+  // reaches c_best, BIT* clears the queue; an idle top doing so instead of the heap's changes
+  // nothing, as every entry left has a key >= c_best, as has every queued edge (key <= the
+  // idle key), so no vertex is expanded and no edge processed in that batch any more.
   batcher_.discard(counters_);
   vertex_queue_ = {};
   edge_queue_ = {};
+  idle_.clear();
+  idle_slot_.assign(tree_.size(), 0);
+  frontier_key_ = -kInf;
+  frontier_id_ = 0;
+  idle_open_ = true;
   for (std::uint32_t v = 0; v < tree_.size(); ++v) {
     if (!is(v, Status::kVertex)) continue;
     ++generation_[v];
-    vertex_queue_.push(VertexEntry{tree_.cost_to_come(v) + h_hat_[v], v, generation_[v]});
+    const VertexEntry entry{tree_.cost_to_come(v) + h_hat_[v], v, generation_[v]};
+    if (is_idle(v)) {
+      idle_.push_back(entry);
+      idle_slot_[v] = static_cast<std::uint32_t>(idle_.size());
+    } else {
+      vertex_queue_.push(entry);
+    }
   }
+  constexpr std::uint64_t kAboveEveryId = std::uint64_t{1} << 32;
   while (true) {
     if ((++pops_ & 63u) == 0 && time_up()) return;
     // Expand vertices while the best vertex could still beat the best edge (BIT*).
-    while (!vertex_queue_.empty()) {
-      const VertexEntry top = vertex_queue_.top();
-      if (top.generation != generation_[top.id] || !is(top.id, Status::kVertex)) {
-        vertex_queue_.pop();
-        continue;
+    while (true) {
+      while (!vertex_queue_.empty() && (vertex_queue_.top().generation != generation_[vertex_queue_.top().id] ||
+                                        !is(vertex_queue_.top().id, Status::kVertex)))
+        vertex_queue_.pop();  // stale
+      const double edge_key = edge_queue_.empty() ? kInf : edge_queue_.top().key;
+      if (idle_open_) {
+        // The idle entries the merged queue pops before the heap's top (or before leaving).
+        double key = c_best_;
+        std::uint64_t id = 0;  // key < c_best
+        if (edge_key < key) key = edge_key, id = kAboveEveryId;  // key <= the best edge key
+        if (!vertex_queue_.empty()) {
+          const VertexEntry& top = vertex_queue_.top();
+          if (top.key < key || (top.key == key && top.id < id)) key = top.key, id = top.id;
+        }
+        advance_frontier(key, id);
       }
+      if (vertex_queue_.empty()) break;
+      const VertexEntry top = vertex_queue_.top();
       if (!edge_queue_.empty() && top.key > edge_queue_.top().key) break;
       if (!(top.key < c_best_)) {
         vertex_queue_ = {};
+        idle_open_ = false;
         break;
       }
       vertex_queue_.pop();
@@ -372,6 +513,14 @@ void Search::process_batch() {
     connect(u, v, eval.cost);
     offer_if_improved(goal_id_);  // Algorithm 1, line 14
   }
+}
+
+void Search::count_idle_expansions() {
+  // The idle entries the merged vertex queue expanded (process_batch): below the frontier and
+  // not stale. Their expansions found no neighbours; they count as neighbourhoods looked up.
+  for (const VertexEntry& e : idle_)
+    if (idle_slot_[e.id] != kStale && below_frontier(e)) ++counters_.neighbour_queries;
+  idle_.clear();
 }
 
 void Search::carm_update() {
@@ -416,9 +565,11 @@ PlanResult Search::run() {
     ++counters_.batches;
     if (c_best_ < c_pruned_ || metric_changed_) prune();  // line 5
     sample_batch();                                        // line 3
-    rebuild_neighbours();
+    update_neighbours();
     radius_ = current_radius();  // line 6, eq. (8)
+    query_new_samples();
     process_batch();             // lines 7-15
+    count_idle_expansions();
     if (stopped_) break;
     if (s_.carm.enabled && batch_ % static_cast<std::uint32_t>(s_.carm.update_every) == 0 && carm().recorded() > 0 &&
         !carm().frozen()) {

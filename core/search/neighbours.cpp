@@ -5,7 +5,9 @@
 #include <bit>
 #include <limits>
 #include <nanoflann.hpp>
+#include <numeric>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 #include "kernels/simd_distances.hpp"
@@ -19,6 +21,10 @@ namespace {
 // amortised rebuild cost per insertion at O(log n), and the scanned part of a query at n / 8.
 constexpr std::size_t kMinBuffer = 32;
 constexpr std::size_t kBufferFraction = 8;
+// Removed points stay stored, marked, until max(kMinBuffer, n / kRemovedFraction) of the n stored
+// points are marked; then they are dropped and the structure rebuilt: O(log n) amortised per
+// removal, and at most a quarter of the points a search visits are dead weight.
+constexpr std::size_t kRemovedFraction = 4;
 // Smallest capacity of the structure-of-arrays store: below it, regrowing would copy more often
 // than the points are worth.
 constexpr std::size_t kMinCapacity = 64;
@@ -102,7 +108,9 @@ void radix_sort_matches(std::vector<Match>& matches, std::vector<Match>& scratch
 // point to a rounded box distance; offer() then decides exactly.
 class KnnHeap {
  public:
-  KnnHeap(std::size_t k, std::vector<Match>& heap, const std::uint32_t* ids) : k_(k), heap_(heap), ids_(ids) {
+  // removed: per stored point, nonzero when it was removed (nullptr when none was).
+  KnnHeap(std::size_t k, std::vector<Match>& heap, const std::uint32_t* ids, const std::uint8_t* removed)
+      : k_(k), heap_(heap), ids_(ids), removed_(removed) {
     heap_.clear();
   }
   double worstDist() const noexcept {
@@ -110,7 +118,7 @@ class KnnHeap {
   }
   bool full() const noexcept { return heap_.size() == k_; }
   bool addPoint(double dist_sq, std::uint32_t index) noexcept {
-    offer(Match{ids_[index], dist_sq});
+    if (!(removed_ && removed_[index])) offer(Match{ids_[index], dist_sq});
     return true;  // keep searching
   }
   void offer(const Match& m) noexcept {
@@ -128,18 +136,19 @@ class KnnHeap {
   std::size_t k_;
   std::vector<Match>& heap_;
   const std::uint32_t* ids_;
+  const std::uint8_t* removed_;
 };
 
 // nanoflann result set of a radius query: visits with the inflated bound (see KnnHeap), keeps
 // the points whose exact distance is strictly below radius^2 (nanoflann's own rule).
 class RadiusCollector {
  public:
-  RadiusCollector(double radius_sq, std::vector<Match>& matches, const std::uint32_t* ids)
-      : radius_sq_(radius_sq), bound_(inflate(radius_sq)), matches_(matches), ids_(ids) {}
+  RadiusCollector(double radius_sq, std::vector<Match>& matches, const std::uint32_t* ids, const std::uint8_t* removed)
+      : radius_sq_(radius_sq), bound_(inflate(radius_sq)), matches_(matches), ids_(ids), removed_(removed) {}
   double worstDist() const noexcept { return bound_; }
   bool full() const noexcept { return true; }
   bool addPoint(double dist_sq, std::uint32_t index) {
-    if (dist_sq < radius_sq_) matches_.emplace_back(ids_[index], dist_sq);
+    if (dist_sq < radius_sq_ && !(removed_ && removed_[index])) matches_.emplace_back(ids_[index], dist_sq);
     return true;
   }
 
@@ -147,6 +156,7 @@ class RadiusCollector {
   double radius_sq_, bound_;
   std::vector<Match>& matches_;
   const std::uint32_t* ids_;
+  const std::uint8_t* removed_;
 };
 
 }  // namespace
@@ -209,6 +219,12 @@ struct NeighbourIndex::Impl {
   std::size_t stride = 0;
   std::size_t count = 0;
   std::vector<std::uint32_t> ids;  // ids[i] of point i
+  // removed[i] != 0 when point i was removed (empty until the first removal); removed_count of
+  // them. slot_of maps an identifier to its point once remove() has been called (mapped).
+  std::vector<std::uint8_t> removed;
+  std::size_t removed_count = 0;
+  bool mapped = false;
+  std::unordered_map<std::uint32_t, std::size_t> slot_of;
   // kd-tree backend: the tree over points [0, tree_count); points [tree_count, count) are the
   // buffer, scanned.
   bool tree_active = false;
@@ -245,7 +261,53 @@ struct NeighbourIndex::Impl {
     if (count == stride) reserve(std::max(kMinCapacity, 2 * stride));
     for (int a = 0; a < dim; ++a) soa[static_cast<std::size_t>(a) * stride + count] = point[a];
     ids.push_back(id);
+    if (!removed.empty()) removed.push_back(0);
+    if (mapped) slot_of[id] = count;
     ++count;
+  }
+
+  const std::uint8_t* removed_marks() const noexcept { return removed.empty() ? nullptr : removed.data(); }
+  bool is_removed(std::size_t i) const noexcept { return !removed.empty() && removed[i] != 0; }
+
+  // Replaces every point by `n` row-major points with identifiers; the tree follows the
+  // requested backend.
+  void assign(const double* points, const std::uint32_t* point_ids, std::size_t n) {
+    drop_tree();
+    // Exactly n columns: a batch planner builds and only queries; an insert regrows once.
+    stride = std::max(n, kMinCapacity);
+    soa.assign(stride * static_cast<std::size_t>(dim), 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < dim; ++a)
+        soa[static_cast<std::size_t>(a) * stride + i] = points[i * static_cast<std::size_t>(dim) + a];
+    ids.assign(point_ids, point_ids + n);
+    count = n;
+    removed.clear();
+    removed_count = 0;
+    if (mapped) {
+      slot_of.clear();
+      for (std::size_t i = 0; i < n; ++i) slot_of[ids[i]] = i;
+    }
+    if (wants_tree()) {
+      // The row-major input is the tree's layout already: copy it rather than transpose back.
+      rows.dim = dim;
+      rows.points.assign(points, points + n * static_cast<std::size_t>(dim));
+      tree_count = n;
+      rebuild_tree();
+    }
+  }
+
+  // Drops the removed points: the others keep their order, so results are unchanged.
+  void compact() {
+    std::vector<double> kept;
+    std::vector<std::uint32_t> kept_ids;
+    kept.reserve((count - removed_count) * static_cast<std::size_t>(dim));
+    kept_ids.reserve(count - removed_count);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (removed[i]) continue;
+      for (int a = 0; a < dim; ++a) kept.push_back(coordinate(i, a));
+      kept_ids.push_back(ids[i]);
+    }
+    assign(kept.data(), kept_ids.data(), kept_ids.size());
   }
 
   bool wants_tree() const noexcept {
@@ -265,6 +327,39 @@ struct NeighbourIndex::Impl {
     if (count == 0) return;
     tree = std::make_unique<Tree>(dim, rows, nanoflann::KDTreeSingleIndexAdaptorParams(10));
     tree->buildIndex();
+    store_in_leaf_order();
+  }
+
+  // nanoflann's leaves are ranges of its permutation vAcc of the points, so a leaf's points lie
+  // scattered in memory and a query misses the cache on nearly every point it tests. The points
+  // (rows, the structure-of-arrays copy, identifiers, removal marks) are moved into that order
+  // and vAcc made the identity: the tree is the same, and a leaf's points are contiguous. Only
+  // the storage order changes, which no result depends on (searches return exact sets, ordered
+  // by distance and identifier). O(n d), once per rebuild.
+  void store_in_leaf_order() {
+    std::vector<std::uint32_t>& order = tree->vAcc;
+    const std::size_t n = order.size();
+    const auto d = static_cast<std::size_t>(dim);
+    std::vector<double> moved_rows(n * d);
+    std::vector<std::uint32_t> moved_ids(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::copy_n(rows.points.begin() + static_cast<std::ptrdiff_t>(order[i] * d), d,
+                  moved_rows.begin() + static_cast<std::ptrdiff_t>(i * d));
+      moved_ids[i] = ids[order[i]];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t a = 0; a < d; ++a) soa[a * stride + i] = moved_rows[i * d + a];
+    if (!removed.empty()) {
+      std::vector<std::uint8_t> moved_marks(n);
+      for (std::size_t i = 0; i < n; ++i) moved_marks[i] = removed[order[i]];
+      std::copy(moved_marks.begin(), moved_marks.end(), removed.begin());
+    }
+    rows.points.swap(moved_rows);
+    std::copy(moved_ids.begin(), moved_ids.end(), ids.begin());
+    if (mapped)
+      for (std::size_t i = 0; i < n; ++i)
+        if (!is_removed(i)) slot_of[ids[i]] = i;
+    std::iota(order.begin(), order.end(), std::uint32_t{0});
   }
 
   void drop_tree() noexcept {
@@ -301,6 +396,9 @@ struct NeighbourIndex::Impl {
     }
   }
 
+  // The points strictly within radius of query, into matches, unordered.
+  void radius_matches(const double* query, double radius) const;
+
   // Sorts matches (identifier, squared distance) by distance, then identifier, into out;
   // `radius` marks a radius query's matches (see radix_sort_matches).
   void emit_sorted(std::vector<std::uint32_t>& out, bool radius = false) const {
@@ -325,22 +423,10 @@ NeighbourIndex& NeighbourIndex::operator=(NeighbourIndex&&) noexcept = default;
 void NeighbourIndex::build(const double* points, const std::uint32_t* ids, std::size_t count, int d) {
   if (d < 1) throw std::invalid_argument("NeighbourIndex::build needs a dimension of at least 1");
   Impl& m = *impl_;
-  m.drop_tree();
   m.dim = d;
-  // Exactly count columns: a batch planner builds and only queries; an insert regrows once.
-  m.stride = std::max(count, kMinCapacity);
-  m.soa.assign(m.stride * static_cast<std::size_t>(d), 0.0);
-  for (std::size_t i = 0; i < count; ++i)
-    for (int a = 0; a < d; ++a) m.soa[static_cast<std::size_t>(a) * m.stride + i] = points[i * static_cast<std::size_t>(d) + a];
-  m.ids.assign(ids, ids + count);
-  m.count = count;
-  if (m.wants_tree()) {
-    // The row-major input is the tree's layout already: copy it rather than transpose back.
-    m.rows.dim = d;
-    m.rows.points.assign(points, points + count * static_cast<std::size_t>(d));
-    m.tree_count = count;
-    m.rebuild_tree();
-  }
+  m.mapped = false;
+  m.slot_of.clear();
+  m.assign(points, ids, count);
 }
 
 void NeighbourIndex::insert(const double* point, std::uint32_t id) {
@@ -354,38 +440,72 @@ void NeighbourIndex::insert(const double* point, std::uint32_t id) {
   if (m.count - m.tree_count >= std::max(kMinBuffer, m.tree_count / kBufferFraction)) m.rebuild_tree();
 }
 
+bool NeighbourIndex::remove(std::uint32_t id) {
+  Impl& m = *impl_;
+  if (!m.mapped) {
+    m.slot_of.clear();
+    m.slot_of.reserve(m.count);
+    for (std::size_t i = 0; i < m.count; ++i) m.slot_of[m.ids[i]] = i;
+    m.mapped = true;
+  }
+  const auto found = m.slot_of.find(id);
+  if (found == m.slot_of.end()) return false;
+  const std::size_t slot = found->second;
+  m.slot_of.erase(found);
+  if (m.removed.empty()) m.removed.assign(m.count, 0);
+  m.removed[slot] = 1;
+  ++m.removed_count;
+  if (m.removed_count >= std::max(kMinBuffer, m.count / kRemovedFraction)) m.compact();
+  return true;
+}
+
 void NeighbourIndex::radius_search(const double* query, double radius, std::vector<std::uint32_t>& out) const {
+  impl_->radius_matches(query, radius);
+  impl_->emit_sorted(out, /*radius=*/true);
+}
+
+void NeighbourIndex::radius_search_unordered(const double* query, double radius,
+                                             std::vector<std::uint32_t>& out) const {
   const Impl& m = *impl_;
+  m.radius_matches(query, radius);
+  out.clear();
+  out.reserve(m.matches.size());
+  for (const auto& match : m.matches) out.push_back(match.first);
+}
+
+void NeighbourIndex::Impl::radius_matches(const double* query, double radius) const {
+  const Impl& m = *this;
   m.matches.clear();
   const double radius_sq = radius * radius;
   if (m.tree) {
-    RadiusCollector collector(radius_sq, m.matches, m.ids.data());
+    RadiusCollector collector(radius_sq, m.matches, m.ids.data(), m.removed_marks());
     m.tree->findNeighbors(collector, query, nanoflann::SearchParams(32, 0.0f, false));
   }
   const double bound = inflate(radius_sq);
   m.scan(
       m.tree_count, m.count, query, [bound] { return bound; },
       [&m, radius_sq](std::size_t i, double dist_sq) {
-        if (dist_sq < radius_sq) m.matches.emplace_back(m.ids[i], dist_sq);
+        if (dist_sq < radius_sq && !m.is_removed(i)) m.matches.emplace_back(m.ids[i], dist_sq);
       });
-  m.emit_sorted(out, /*radius=*/true);
 }
 
 void NeighbourIndex::knn_search(const double* query, std::size_t k, std::vector<std::uint32_t>& out) const {
   const Impl& m = *impl_;
-  const std::size_t kept = std::min(k, m.count);
+  const std::size_t kept = std::min(k, m.count - m.removed_count);
   m.matches.reserve(kept);
-  KnnHeap best(kept, m.matches, m.ids.data());
+  KnnHeap best(kept, m.matches, m.ids.data(), m.removed_marks());
   if (kept > 0) {
     if (m.tree) m.tree->findNeighbors(best, query, nanoflann::SearchParams());
     m.scan(
         m.tree_count, m.count, query, [&best] { return best.worstDist(); },
-        [&best, &m](std::size_t i, double dist_sq) { best.offer(Match{m.ids[i], dist_sq}); });
+        [&best, &m](std::size_t i, double dist_sq) {
+          if (!m.is_removed(i)) best.offer(Match{m.ids[i], dist_sq});
+        });
   }
   m.emit_sorted(out);
 }
 
-std::size_t NeighbourIndex::size() const noexcept { return impl_->count; }
+std::size_t NeighbourIndex::size() const noexcept { return impl_->count - impl_->removed_count; }
 
 void NeighbourIndex::set_backend(NeighbourBackend backend) {
   impl_->requested = backend;

@@ -42,6 +42,9 @@ class NeighbourIndex {
   // Identifiers of the points strictly within Euclidean distance `radius` of query (in the same
   // whitened coordinates), ordered by distance and then by identifier, written to out.
   void radius_search(const double* query, double radius, std::vector<std::uint32_t>& out) const;
+  // The same identifiers in no particular order (deterministic: the structure's own), without
+  // the sort: for a caller to whom the order does not matter (BIT*'s once-per-batch queries).
+  void radius_search_unordered(const double* query, double radius, std::vector<std::uint32_t>& out) const;
 
   // Incremental use (an RRT grows one vertex at a time): build(nullptr, nullptr, 0, d) starts an
   // empty index of dimension d; insert copies one more point, O(d) amortised (the points live in
@@ -51,10 +54,21 @@ class NeighbourIndex {
   // build() discards everything inserted before. Throws std::logic_error before any build().
   void insert(const double* point, std::uint32_t id);
 
+  // Removes the point inserted (or built) with identifier id: searches no longer return it.
+  // Returns false, changing nothing, when no point in the index has that identifier (also when
+  // it was removed already). The point is marked and skipped by the searches; once a quarter of
+  // the stored points are marked they are dropped and the structure rebuilt, so a removal costs
+  // O(log n) amortised, like an insertion. The first removal builds a map from identifiers to
+  // storage, kept up to date by later insertions. A batch planner keeps one index of its live
+  // states across batches this way (insert the new samples, remove the pruned ones) instead of
+  // rebuilding it every batch.
+  bool remove(std::uint32_t id);
+
   // Identifiers of the min(k, size()) points nearest to query, ordered by distance and then by
   // identifier (so ties at the k-th distance go to the smaller identifier), written to out.
   void knn_search(const double* query, std::size_t k, std::vector<std::uint32_t>& out) const;
 
+  // The points searches can return: inserted (or built) and not removed.
   std::size_t size() const noexcept;
 
   // The structure as the owner set it; takes effect at once (the points are kept). Results

@@ -2,7 +2,8 @@
 // choice must return the same identifiers in the same order for radius and k-nearest queries,
 // in d = 2, 3, 6, 14, on random points, on lattices full of ties and duplicates, and under
 // incremental insertion; and the default backend against brute force under incremental insertion
-// and rebuilds (what Informed RRT* needs).
+// and rebuilds (what Informed RRT* needs); every backend under interleaved insertions and removals
+// (what RIT*/BIT*'s index of live states needs).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -62,23 +63,34 @@ std::vector<std::uint32_t> scrambled_ids(std::size_t count) {
   return ids;
 }
 
+// (exact squared distance, identifier) of the points at `positions`, sorted: what every query
+// over them returns.
+std::vector<std::pair<double, std::uint32_t>> sorted_by_distance(const std::vector<double>& points,
+                                                                 const std::vector<std::uint32_t>& ids, int d,
+                                                                 const std::vector<std::size_t>& positions,
+                                                                 const double* q) {
+  std::vector<std::pair<double, std::uint32_t>> all;
+  for (const std::size_t i : positions) {
+    double sum = 0.0;
+    for (int a = 0; a < d; ++a) {
+      const double diff = q[a] - points[i * d + a];
+      sum += diff * diff;
+    }
+    all.emplace_back(sum, ids[i]);
+  }
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
 struct Reference {
   const std::vector<double>& points;
   const std::vector<std::uint32_t>& ids;
   int d;
-  // (exact squared distance, identifier) of the first n points, sorted: what every query returns.
+  // Of the first n points.
   std::vector<std::pair<double, std::uint32_t>> sorted(std::size_t n, const double* q) const {
-    std::vector<std::pair<double, std::uint32_t>> all;
-    for (std::size_t i = 0; i < n; ++i) {
-      double sum = 0.0;
-      for (int a = 0; a < d; ++a) {
-        const double diff = q[a] - points[i * d + a];
-        sum += diff * diff;
-      }
-      all.emplace_back(sum, ids[i]);
-    }
-    std::sort(all.begin(), all.end());
-    return all;
+    std::vector<std::size_t> first(n);
+    std::iota(first.begin(), first.end(), std::size_t{0});
+    return sorted_by_distance(points, ids, d, first, q);
   }
   std::vector<std::uint32_t> knn(std::size_t n, const double* q, std::size_t k) const {
     const auto all = sorted(n, q);
@@ -203,6 +215,83 @@ TEST_P(NeighbourBackends, IncrementalInsertsAgreeAcrossRebuildsAndSwitches) {
     expect_all_agree(all, ref, n, queries, {r, 0.25}, {1, 4, 40}, "insert d=" + std::to_string(d) + " n=" + std::to_string(n));
   }
   EXPECT_EQ(switching.active_backend(), NeighbourIndex::automatic_backend(d, total));
+}
+
+// The live points of a growing and shrinking set, answered by brute force: what an index kept
+// across batches by insert() and remove() must return.
+struct LiveSet {
+  const std::vector<double>& points;
+  const std::vector<std::uint32_t>& ids;
+  int d;
+  std::vector<std::size_t> live;  // positions in points, in any order
+  std::vector<std::pair<double, std::uint32_t>> sorted(const double* q) const {
+    return sorted_by_distance(points, ids, d, live, q);
+  }
+};
+
+// Interleaved insertions and removals, as BIT*'s index of live states sees them (new samples in,
+// pruned states out), against brute force over the live set: radius queries sorted and unsorted,
+// k-nearest queries, sizes, and remove()'s answer for identifiers not (or no longer) present. Half
+// the points sit on an integer lattice and radii 1 and 2 are exact, so points lie exactly on the
+// sphere (excluded) and ties abound; removals outnumber a quarter of the points many times over,
+// so the marked points are dropped and the structure rebuilt repeatedly, from a static build too.
+TEST_P(NeighbourBackends, InsertsAndRemovesMatchBruteForce) {
+  const int d = GetParam();
+  constexpr std::size_t total = 2400;
+  const int side = d <= 3 ? 10 : 3;
+  auto points = random_points(41 + d, total, d);
+  const auto lattice = lattice_points(42 + d, total, d, side);
+  for (std::size_t i = 0; i < total; ++i)
+    for (int a = 0; a < d; ++a) points[i * d + a] = i % 2 ? lattice[i * d + a] : points[i * d + a] * side;
+  const auto ids = scrambled_ids(total);
+  const auto queries = lattice_points(43 + d, 8, d, side);
+  for (const auto backend : kBackends) {
+    for (const std::size_t built : {std::size_t{0}, std::size_t{600}}) {
+      const std::string where = name(backend) + " d=" + std::to_string(d) + " built=" + std::to_string(built);
+      NeighbourIndex index(backend);
+      index.build(points.data(), ids.data(), built, d);
+      LiveSet ref{points, ids, d, {}};
+      for (std::size_t i = 0; i < built; ++i) ref.live.push_back(i);
+      RandomStream rng(44 + d, StreamId::kTesting);
+      std::vector<std::uint32_t> out;
+      for (std::size_t n = built; n < total; ++n) {
+        index.insert(points.data() + n * d, ids[n]);
+        ref.live.push_back(n);
+        // Remove a random live point 45% of the time: the set still grows, slowly.
+        if (rng.uniform01() < 0.45) {
+          const auto k = static_cast<std::size_t>(rng.uniform01() * static_cast<double>(ref.live.size()));
+          const std::uint32_t gone = ids[ref.live[k]];
+          ref.live.erase(ref.live.begin() + static_cast<std::ptrdiff_t>(k));
+          ASSERT_TRUE(index.remove(gone)) << where;
+          ASSERT_FALSE(index.remove(gone)) << where << ": removed twice";
+        }
+        if (n % 211 != 0 && n + 1 != total) continue;
+        ASSERT_EQ(index.size(), ref.live.size()) << where;
+        ASSERT_FALSE(index.remove(static_cast<std::uint32_t>(total * 3 + 1))) << where << ": unknown identifier";
+        for (std::size_t q = 0; q < 8; ++q) {
+          const double* query = queries.data() + q * d;
+          const auto all = ref.sorted(query);
+          for (const double r : {1.0, 2.0, std::sqrt(5.0), all.empty() ? 1.0 : std::sqrt(all[all.size() / 3].first)}) {
+            std::vector<std::uint32_t> expected;
+            for (const auto& [dist, id] : all)
+              if (dist < r * r) expected.push_back(id);
+            index.radius_search(query, r, out);
+            ASSERT_EQ(out, expected) << where << " n " << n << " radius " << r;
+            index.radius_search_unordered(query, r, out);
+            std::sort(out.begin(), out.end());
+            std::sort(expected.begin(), expected.end());
+            ASSERT_EQ(out, expected) << where << " n " << n << " unordered radius " << r;
+          }
+          for (const std::size_t k : {std::size_t{1}, std::size_t{6}, std::size_t{50}}) {
+            std::vector<std::uint32_t> expected;
+            for (std::size_t i = 0; i < std::min(k, all.size()); ++i) expected.push_back(all[i].second);
+            index.knn_search(query, k, out);
+            ASSERT_EQ(out, expected) << where << " n " << n << " k " << k;
+          }
+        }
+      }
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, NeighbourBackends, ::testing::Values(2, 3, 6, 14));
