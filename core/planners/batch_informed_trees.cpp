@@ -433,9 +433,9 @@ void Search::process_batch() {
   // c_best), so the ones popped so far are exactly those below a frontier (key, id) that the loop
   // advances to the least of those three bounds. An idle entry is stale (skipped, not counted)
   // when its vertex was rewired before the frontier reached it (connect). Once the merged top
-  // reaches c_best, BIT* clears the queue; an idle top doing so instead of the heap's changes
-  // nothing, as every entry left has a key >= c_best, as has every queued edge (key <= the
-  // idle key), so no vertex is expanded and no edge processed in that batch any more.
+  // reaches c_best, BIT* clears the queue; an idle top doing so, where the heap keeps its
+  // entries, changes nothing: every entry left has a key >= c_best, which only falls, so none
+  // is ever expanded, and one at the heap's top ends a vertex phase just as an empty queue does.
   batcher_.discard(counters_);
   vertex_queue_ = {};
   edge_queue_ = {};
