@@ -64,6 +64,8 @@ ritstar_add_test(core/planners/test_planner.cpp LINK ritstar_planners ritstar_ge
 # Resolves a manipulator scene's planner defaults (key = value in the scene file), which only the
 # app's settings table reads.
 ritstar_add_test(core/planners/test_batch_informed_trees.cpp LINK ritstar_app)
+# Descendant re-sorting: the built-in scenes' batch-limited runs, against main's numbers.
+ritstar_add_test(core/planners/test_descendant_resorting.cpp LINK ritstar_app COST 100)
 ritstar_add_test(core/planners/test_informed_rrt_star.cpp LINK ritstar_planners ritstar_scenes)
 ritstar_add_test(core/planners/informed_trees/test_ait_eit_star.cpp LINK ritstar_planners ritstar_scenes)
 ritstar_add_test(core/planners/informed_trees/test_apt_star.cpp LINK ritstar_planners ritstar_geometry)

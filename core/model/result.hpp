@@ -24,6 +24,11 @@ struct Counters {
   std::uint64_t collision_checks = 0;   // state and motion queries
   std::uint64_t neighbour_queries = 0;
   std::uint64_t rewirings = 0;
+  // RIT*/BIT* diagnostics of descendant re-sorting (not written to trials.csv): descendants
+  // requeued after a rewiring, and vertices left unexpanded at their current cost at the end of a
+  // batch although g + h_hat < c_best.
+  std::uint64_t resorted_vertices = 0;
+  std::uint64_t unexpanded_vertices = 0;
   std::uint64_t carm_updates = 0;
   std::uint64_t collision_points = 0;   // recorded for CARM
   std::uint64_t pruned_vertices = 0;

@@ -86,6 +86,7 @@ class Search : private RunContext {
     return !is(e.target, Status::kDead) && e.key_cost < tree_.cost_to_come(e.target) &&
            !invalid_edges_.count(edge_key(e.source, e.target));
   }
+  void requeue(std::uint32_t v);
   void connect(std::uint32_t parent, std::uint32_t child, double edge_cost);
   void carm_update();
   CollisionAdaptiveMetric& carm() noexcept { return *metric_.carm(); }
@@ -113,6 +114,7 @@ class Search : private RunContext {
   std::vector<std::uint32_t> batch_added_;     // batch in which the state became a sample
   std::vector<std::uint32_t> generation_;      // bumped when a vertex's queue entries go stale
   std::vector<std::uint8_t> expand_vertices_;  // expansion also considers tree vertices (rewiring)
+  std::vector<double> expanded_cost_;          // g(v) at v's last expansion in this batch (inf: none)
   std::unordered_set<std::uint64_t> invalid_edges_;
   std::uint32_t start_id_ = 0;
   std::uint32_t goal_id_ = 1;
@@ -120,6 +122,7 @@ class Search : private RunContext {
   std::priority_queue<VertexEntry, std::vector<VertexEntry>, VertexOrder> vertex_queue_;
   std::priority_queue<EdgeEntry, std::vector<EdgeEntry>, EdgeOrder> edge_queue_;
   std::vector<std::uint32_t> neighbours_;
+  std::vector<std::uint32_t> resort_stack_;  // descendants still to requeue after a rewiring
 
   // Edges prepared ahead of their turn, edge_batch at a time (EdgeBatcher): the queue is still
   // processed one edge at a time, so results are the same at any thread count and batch size.
@@ -253,6 +256,7 @@ void Search::prune() {
 }
 
 void Search::expand(std::uint32_t v) {
+  expanded_cost_[v] = tree_.cost_to_come(v);
   const bool with_vertices = expand_vertices_[v] != 0;
   expand_vertices_[v] = 0;
   // BIT*'s V_old rule: an old vertex has already seen the old samples in earlier batches, so it
@@ -282,15 +286,49 @@ void Search::expand(std::uint32_t v) {
   }
 }
 
+void Search::requeue(std::uint32_t v) {
+  // v's cost fell: its queued entries (its vertex entry and its outgoing edges) go stale through
+  // the generation counter, and it is queued again with its fresh key g(v) + h_hat(v). It is then
+  // expanded like a new vertex, towards every neighbour: samples and, for eq. (11), vertices.
+  ++generation_[v];
+  expand_vertices_[v] = 1;
+  vertex_queue_.push(VertexEntry{tree_.cost_to_come(v) + h_hat_[v], v, generation_[v]});
+}
+
 void Search::connect(std::uint32_t parent, std::uint32_t child, double edge_cost) {
-  // UpdateAndRewire (eq. 11). The child's cost fell: it is queued again with a fresh key (its
-  // queued edges become stale through the generation counter) and may now rewire its
-  // neighbours. Its descendants only take the new costs; their queued entries keep keys that are
-  // now upper bounds, which delays them slightly but never discards them.
-  if (tree_.connect(parent, child, edge_cost)) ++counters_.rewirings;
-  ++generation_[child];
-  expand_vertices_[child] = 1;
-  vertex_queue_.push(VertexEntry{tree_.cost_to_come(child) + h_hat_[child], child, generation_[child]});
+  // UpdateAndRewire (eq. 11). The child's cost fell: it is queued again with a fresh key and may
+  // now rewire its neighbours.
+  const bool rewiring = tree_.connect(parent, child, edge_cost);
+  if (rewiring) ++counters_.rewirings;
+  requeue(child);
+  if (!rewiring || !s_.bit.resort_descendants) return;
+  // Descendant re-sorting. A rewiring lowers the cost of child's whole subtree by the same
+  // amount (StateTree::connect propagates it), so the descendants' queue entries were keyed with
+  // costs that are now too high. Both queues are cleared once their top key reaches c_best, so
+  // left alone a descendant whose true key is below c_best is dropped with its edges to this
+  // batch's samples -- for good, since an old vertex only queries the new samples of later
+  // batches (BIT*'s V_old rule) -- and one expanded earlier at its higher cost has discarded
+  // edges (key >= c_best, or g(u) + c_hat >= g(x)) that may now be useful.
+  //
+  // OMPL's BIT* (Gammell et al., the SearchQueue with a vertex queue) marks the rewired vertex
+  // unsorted and, before the queue would be finished, re-sorts it and all its descendants by
+  // depth: an unexpanded one is re-inserted with its new key, an expanded one keeps its place and
+  // has its queued outgoing edges re-keyed (it is not expanded again). Our queues are binary heaps
+  // of (key, index, generation) entries that cannot be re-keyed in place, so the equivalent is to
+  // requeue every descendant: the generation bump makes its old entries stale and its
+  // re-expansion recreates its edges with up-to-date keys. We let that expansion query
+  // everything (like the rewired child itself) rather than only what OMPL's re-keyed edges
+  // cover: a vertex whose cost fell is exactly the case eq. (11) names for rewiring candidates,
+  // and its edges to older samples that were below neither bound at its old cost are recovered.
+  // The setting resort_descendants = false reproduces the search without it.
+  resort_stack_.assign(tree_.children(child).begin(), tree_.children(child).end());
+  while (!resort_stack_.empty()) {
+    const std::uint32_t v = resort_stack_.back();
+    resort_stack_.pop_back();
+    requeue(v);
+    ++counters_.resorted_vertices;
+    for (const std::uint32_t c : tree_.children(v)) resort_stack_.push_back(c);
+  }
 }
 
 EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
@@ -323,6 +361,7 @@ void Search::process_batch() {
   batcher_.discard(counters_);
   vertex_queue_ = {};
   edge_queue_ = {};
+  expanded_cost_.assign(tree_.size(), kInf);
   for (std::uint32_t v = 0; v < tree_.size(); ++v) {
     if (!is(v, Status::kVertex)) continue;
     ++generation_[v];
@@ -345,7 +384,7 @@ void Search::process_batch() {
       vertex_queue_.pop();
       expand(top.id);
     }
-    if (edge_queue_.empty()) return;
+    if (edge_queue_.empty()) break;
     const EdgeEntry edge = edge_queue_.top();
     edge_queue_.pop();
     const std::uint32_t u = edge.source;
@@ -355,7 +394,7 @@ void Search::process_batch() {
       // Nothing left in this batch can improve the solution.
       edge_queue_ = {};
       vertex_queue_ = {};
-      return;
+      break;
     }
     if (!worth_evaluating(edge)) continue;
     // Algorithm 1, line 12: the cascade.
@@ -372,6 +411,14 @@ void Search::process_batch() {
     connect(u, v, eval.cost);
     offer_if_improved(goal_id_);  // Algorithm 1, line 14
   }
+  // The batch ran to its end (not cut by the time limit): count the vertices that could still
+  // improve the solution (g + h_hat < c_best) but were never expanded at their current cost.
+  // Descendant re-sorting keeps this at zero; without it, descendants of rewired vertices are
+  // left here. A diagnostic only: it reads the search.
+  for (std::uint32_t v = 0; v < tree_.size(); ++v)
+    if (is(v, Status::kVertex) && tree_.cost_to_come(v) + h_hat_[v] < c_best_ &&
+        expanded_cost_[v] != tree_.cost_to_come(v))
+      ++counters_.unexpanded_vertices;
 }
 
 void Search::carm_update() {

@@ -74,6 +74,10 @@ struct BatchInformedSettings {
   // thread and 8 per thread above (at one thread the look-ahead's speculative work outweighs
   // what the kernels save: BM_EdgeBatch in bench/README.md). Results are identical at any value.
   int edge_batch = 0;
+  // Descendant re-sorting after a rewiring, as OMPL's BIT* does (see Search::connect): the
+  // rewired vertex's descendants are requeued with their lowered keys and expanded again. A fix,
+  // on in every mode; false reproduces the search before it (descendants keep stale keys).
+  bool resort_descendants = true;
 
   // Throws InputError naming the setting that cannot work.
   void validate() const;

@@ -95,6 +95,10 @@ const std::vector<SettingEntry>& entries() {
               RITSTAR_FIELD(BatchInformedSettings, threads)),
       integer("edge_batch", "queued edges prepared together (SIMD cascade, Embree packets; 0: 1 at one thread, 8 per thread above); results are identical at any value",
               RITSTAR_FIELD(BatchInformedSettings, edge_batch)),
+      boolean("resort_descendants",
+              "after a rewiring, requeue the rewired vertex's descendants with their lowered keys (OMPL's BIT* "
+              "re-sorting); false: they keep their stale keys (the search before the fix)",
+              RITSTAR_FIELD(BatchInformedSettings, resort_descendants)),
       boolean("riemannian_sampling", "sample the whitened Riemannian informed set (Sec. IV-A); false: Euclidean",
               RITSTAR_FIELD(BatchInformedSettings, riemannian_sampling)),
       integer("mean_metric_points", "N_seg, points averaged into G_bar (Sec. IV-A)", RITSTAR_FIELD(BatchInformedSettings, mean_metric_points)),
