@@ -11,7 +11,9 @@ src="$(cd "$(dirname "$0")/.." && pwd)"
 mkdir -p "$out"
 for config in "$src"/experiments/configs/*.yaml; do
   name="$(basename "$config" .yaml)"
-  "$bin" bench --config "$config" --quick --no-progress "$@" --out "$out/$name" > "$out/$name.log" 2>&1
+  # The volume-mismatch experiment runs no planner and takes no settings.
+  if grep -q '^report: *volume_mismatch' "$config"; then extra=(); else extra=("$@"); fi
+  "$bin" bench --config "$config" --quick --no-progress "${extra[@]}" --out "$out/$name" > "$out/$name.log" 2>&1
 done
 "$bin" bench --envs random_world_2d,diagonal_3d,varying_3d --planners rit --trials 10 --no-progress "$@" \
   --out "$out/quickstart" > "$out/quickstart.log" 2>&1

@@ -115,6 +115,7 @@ class Search : private RunContext {
   std::vector<std::uint32_t> generation_;      // bumped when a vertex's queue entries go stale
   std::vector<std::uint8_t> expand_vertices_;  // expansion also considers tree vertices (rewiring)
   std::vector<double> expanded_cost_;          // g(v) at v's last expansion in this batch (inf: none)
+  std::vector<std::uint8_t> expanded_with_vertices_;  // that expansion also considered vertices
   std::unordered_set<std::uint64_t> invalid_edges_;
   std::uint32_t start_id_ = 0;
   std::uint32_t goal_id_ = 1;
@@ -258,6 +259,7 @@ void Search::prune() {
 void Search::expand(std::uint32_t v) {
   expanded_cost_[v] = tree_.cost_to_come(v);
   const bool with_vertices = expand_vertices_[v] != 0;
+  expanded_with_vertices_[v] = expand_vertices_[v];
   expand_vertices_[v] = 0;
   // BIT*'s V_old rule: an old vertex has already seen the old samples in earlier batches, so it
   // only queries this batch's samples.
@@ -288,10 +290,8 @@ void Search::expand(std::uint32_t v) {
 
 void Search::requeue(std::uint32_t v) {
   // v's cost fell: its queued entries (its vertex entry and its outgoing edges) go stale through
-  // the generation counter, and it is queued again with its fresh key g(v) + h_hat(v). It is then
-  // expanded like a new vertex, towards every neighbour: samples and, for eq. (11), vertices.
+  // the generation counter, and it is queued again with its fresh key g(v) + h_hat(v).
   ++generation_[v];
-  expand_vertices_[v] = 1;
   vertex_queue_.push(VertexEntry{tree_.cost_to_come(v) + h_hat_[v], v, generation_[v]});
 }
 
@@ -300,6 +300,7 @@ void Search::connect(std::uint32_t parent, std::uint32_t child, double edge_cost
   // now rewire its neighbours.
   const bool rewiring = tree_.connect(parent, child, edge_cost);
   if (rewiring) ++counters_.rewirings;
+  expand_vertices_[child] = 1;
   requeue(child);
   if (!rewiring || !s_.bit.resort_descendants) return;
   // Descendant re-sorting. A rewiring lowers the cost of child's whole subtree by the same
@@ -316,15 +317,20 @@ void Search::connect(std::uint32_t parent, std::uint32_t child, double edge_cost
   // has its queued outgoing edges re-keyed (it is not expanded again). Our queues are binary heaps
   // of (key, index, generation) entries that cannot be re-keyed in place, so the equivalent is to
   // requeue every descendant: the generation bump makes its old entries stale and its
-  // re-expansion recreates its edges with up-to-date keys. We let that expansion query
-  // everything (like the rewired child itself) rather than only what OMPL's re-keyed edges
-  // cover: a vertex whose cost fell is exactly the case eq. (11) names for rewiring candidates,
-  // and its edges to older samples that were below neither bound at its old cost are recovered.
+  // (re-)expansion recreates its edges with up-to-date keys. It queries what it queried (or would
+  // have queried) this batch -- this batch's samples for an old vertex, everything for a new one,
+  // vertices too if its expansion in this batch considered rewirings -- so the edges OMPL
+  // re-keys are exactly the ones recreated, plus those its old key had kept out of the queue.
+  // Querying every neighbour instead (old samples too, for edges discarded in earlier batches
+  // at the old cost) cost 46% more CPU time than no re-sorting for `rit` on random_world_2d
+  // (seed 60, 200 batches, 2.2x the edges considered), this form 4% (experiments/README.md), so
+  // it was not kept.
   // The setting resort_descendants = false reproduces the search without it.
   resort_stack_.assign(tree_.children(child).begin(), tree_.children(child).end());
   while (!resort_stack_.empty()) {
     const std::uint32_t v = resort_stack_.back();
     resort_stack_.pop_back();
+    expand_vertices_[v] |= expanded_with_vertices_[v];
     requeue(v);
     ++counters_.resorted_vertices;
     for (const std::uint32_t c : tree_.children(v)) resort_stack_.push_back(c);
@@ -362,6 +368,7 @@ void Search::process_batch() {
   vertex_queue_ = {};
   edge_queue_ = {};
   expanded_cost_.assign(tree_.size(), kInf);
+  expanded_with_vertices_.assign(tree_.size(), 0);
   for (std::uint32_t v = 0; v < tree_.size(); ++v) {
     if (!is(v, Status::kVertex)) continue;
     ++generation_[v];

@@ -75,8 +75,9 @@ struct BatchInformedSettings {
   // what the kernels save: BM_EdgeBatch in bench/README.md). Results are identical at any value.
   int edge_batch = 0;
   // Descendant re-sorting after a rewiring, as OMPL's BIT* does (see Search::connect): the
-  // rewired vertex's descendants are requeued with their lowered keys and expanded again. A fix,
-  // on in every mode; false reproduces the search before it (descendants keep stale keys).
+  // rewired vertex's descendants are requeued with their lowered keys and expanded again (towards
+  // what they query in this batch). A fix, on in every mode; false reproduces the search before
+  // it (descendants keep stale keys).
   bool resort_descendants = true;
 
   // Throws InputError naming the setting that cannot work.
