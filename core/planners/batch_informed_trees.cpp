@@ -112,6 +112,7 @@ class Search : private RunContext {
     return !is(e.target, Status::kDead) && e.bound_cost < tree_.cost_to_come(e.target) &&
            !invalid_edges_.count(edge_key(e.source, e.target));
   }
+  void requeue(std::uint32_t v);
   void connect(std::uint32_t parent, std::uint32_t child, double edge_cost);
   void carm_update();
   // The cost whose informed set is sampled: c_best itself in the paper's form, the transverse
@@ -167,6 +168,8 @@ class Search : private RunContext {
   std::vector<std::uint32_t> batch_added_;     // batch in which the state became a sample
   std::vector<std::uint32_t> generation_;      // bumped when a vertex's queue entries go stale
   std::vector<std::uint8_t> expand_vertices_;  // expansion also considers tree vertices (rewiring)
+  std::vector<double> expanded_cost_;          // g(v) at v's last expansion in this batch (inf: none)
+  std::vector<std::uint8_t> expanded_with_vertices_;  // that expansion also considered vertices
   std::unordered_set<std::uint64_t> invalid_edges_;
   std::uint32_t start_id_ = 0;
   std::uint32_t goal_id_ = 1;
@@ -174,6 +177,7 @@ class Search : private RunContext {
   std::priority_queue<VertexEntry, std::vector<VertexEntry>, VertexOrder> vertex_queue_;
   std::priority_queue<EdgeEntry, std::vector<EdgeEntry>, EdgeOrder> edge_queue_;
   std::vector<std::uint32_t> neighbours_;
+  std::vector<std::uint32_t> resort_stack_;  // descendants still to requeue after a rewiring
 
   // Edges prepared ahead of their turn, edge_batch at a time (EdgeBatcher): the queue is still
   // processed one edge at a time, so results are the same at any thread count and batch size.
@@ -381,7 +385,9 @@ void Search::prune() {
 }
 
 void Search::expand(std::uint32_t v) {
+  expanded_cost_[v] = tree_.cost_to_come(v);
   const bool with_vertices = expand_vertices_[v] != 0;
+  expanded_with_vertices_[v] = expand_vertices_[v];
   expand_vertices_[v] = 0;
   // BIT*'s V_old rule: an old vertex has already seen the old samples in earlier batches, so it
   // only queries this batch's samples.
@@ -429,19 +435,56 @@ void Search::expand(std::uint32_t v) {
   }
 }
 
+void Search::requeue(std::uint32_t v) {
+  // v's cost fell: its queued entries (its vertex entry and its outgoing edges) go stale through
+  // the generation counter, and it is queued again with its fresh key g(v) + h_hat(v). An idle
+  // entry of v that the queue has not reached yet (process_batch) is stale too.
+  if (v < idle_slot_.size() && idle_slot_[v] != 0 && idle_slot_[v] != kStale && !below_frontier(idle_[idle_slot_[v] - 1]))
+    idle_slot_[v] = kStale;
+  ++generation_[v];
+  vertex_queue_.push(VertexEntry{tree_.cost_to_come(v) + h_hat_[v], v, generation_[v]});
+}
+
 void Search::connect(std::uint32_t parent, std::uint32_t child, double edge_cost) {
-  // UpdateAndRewire (eq. 11). The child's cost fell: it is queued again with a fresh key (its
-  // queued edges become stale through the generation counter) and may now rewire its
-  // neighbours. Its descendants only take the new costs; their queued entries keep keys that are
-  // now upper bounds, which delays them slightly but never discards them.
-  if (tree_.connect(parent, child, edge_cost)) ++counters_.rewirings;
-  // An idle entry of the child that the queue has not reached yet is now stale (its generation).
-  if (child < idle_slot_.size() && idle_slot_[child] != 0 && idle_slot_[child] != kStale &&
-      !below_frontier(idle_[idle_slot_[child] - 1]))
-    idle_slot_[child] = kStale;
-  ++generation_[child];
+  // UpdateAndRewire (eq. 11). The child's cost fell: it is queued again with a fresh key and may
+  // now rewire its neighbours.
+  const bool rewiring = tree_.connect(parent, child, edge_cost);
+  if (rewiring) ++counters_.rewirings;
   expand_vertices_[child] = 1;
-  vertex_queue_.push(VertexEntry{tree_.cost_to_come(child) + h_hat_[child], child, generation_[child]});
+  requeue(child);
+  if (!rewiring || !s_.bit.resort_descendants) return;
+  // Descendant re-sorting. A rewiring lowers the cost of child's whole subtree by the same
+  // amount (StateTree::connect propagates it), so the descendants' queue entries were keyed with
+  // costs that are now too high. Both queues are cleared once their top key reaches c_best, so
+  // left alone a descendant whose true key is below c_best is dropped with its edges to this
+  // batch's samples -- for good, since an old vertex only queries the new samples of later
+  // batches (BIT*'s V_old rule) -- and one expanded earlier at its higher cost has discarded
+  // edges (key >= c_best, or g(u) + c_hat >= g(x)) that may now be useful.
+  //
+  // OMPL's BIT* (Gammell et al., the SearchQueue with a vertex queue) marks the rewired vertex
+  // unsorted and, before the queue would be finished, re-sorts it and all its descendants by
+  // depth: an unexpanded one is re-inserted with its new key, an expanded one keeps its place and
+  // has its queued outgoing edges re-keyed (it is not expanded again). Our queues are binary heaps
+  // of (key, index, generation) entries that cannot be re-keyed in place, so the equivalent is to
+  // requeue every descendant: the generation bump makes its old entries stale and its
+  // (re-)expansion recreates its edges with up-to-date keys. It queries what it queried (or would
+  // have queried) this batch -- this batch's samples for an old vertex, everything for a new one,
+  // vertices too if its expansion in this batch considered rewirings -- so the edges OMPL
+  // re-keys are exactly the ones recreated, plus those its old key had kept out of the queue.
+  // Querying every neighbour instead (old samples too, for edges discarded in earlier batches
+  // at the old cost) cost 46% more CPU time than no re-sorting for `rit` on random_world_2d
+  // (seed 60, 200 batches, 2.2x the edges considered), this form 4% (experiments/README.md), so
+  // it was not kept.
+  // The setting resort_descendants = false reproduces the search without it.
+  resort_stack_.assign(tree_.children(child).begin(), tree_.children(child).end());
+  while (!resort_stack_.empty()) {
+    const std::uint32_t v = resort_stack_.back();
+    resort_stack_.pop_back();
+    expand_vertices_[v] |= expanded_with_vertices_[v];
+    requeue(v);
+    ++counters_.resorted_vertices;
+    for (const std::uint32_t c : tree_.children(v)) resort_stack_.push_back(c);
+  }
 }
 
 EdgeEvaluation Search::evaluate_edge(const EdgeEntry& edge, double threshold) {
@@ -492,6 +535,8 @@ void Search::process_batch() {
   frontier_key_ = -kInf;
   frontier_id_ = 0;
   idle_open_ = true;
+  expanded_cost_.assign(tree_.size(), kInf);
+  expanded_with_vertices_.assign(tree_.size(), 0);
   for (std::uint32_t v = 0; v < tree_.size(); ++v) {
     if (!is(v, Status::kVertex)) continue;
     ++generation_[v];
@@ -534,7 +579,7 @@ void Search::process_batch() {
       vertex_queue_.pop();
       expand(top.id);
     }
-    if (edge_queue_.empty()) return;
+    if (edge_queue_.empty()) break;
     const EdgeEntry edge = edge_queue_.top();
     edge_queue_.pop();
     const std::uint32_t u = edge.source;
@@ -546,7 +591,7 @@ void Search::process_batch() {
       // Nothing left in this batch can improve the solution.
       edge_queue_ = {};
       vertex_queue_ = {};
-      return;
+      break;
     }
     if (!worth_evaluating(edge)) continue;
     // Algorithm 1, line 12: the cascade.
@@ -563,6 +608,21 @@ void Search::process_batch() {
     connect(u, v, eval.cost);
     offer_if_improved(goal_id_);  // Algorithm 1, line 14
   }
+  // The batch ran to its end (not cut by the time limit): count the vertices that could still
+  // improve the solution (g + h_hat < c_best) but were never expanded at their current cost.
+  // Descendant re-sorting keeps this at zero; without it, descendants of rewired vertices are
+  // left here. A diagnostic only: it reads the search.
+  // An idle vertex the merged queue passed (below the frontier, its entry live: not requeued
+  // since the batch began, so at its current cost) counts as expanded.
+  const auto idle_expanded = [&](std::uint32_t v) {
+    if (v >= idle_slot_.size() || idle_slot_[v] == 0 || idle_slot_[v] == kStale) return false;
+    const VertexEntry& e = idle_[idle_slot_[v] - 1];
+    return below_frontier(e) && e.generation == generation_[v];
+  };
+  for (std::uint32_t v = 0; v < tree_.size(); ++v)
+    if (is(v, Status::kVertex) && tree_.cost_to_come(v) + h_hat_[v] < c_best_ &&
+        expanded_cost_[v] != tree_.cost_to_come(v) && !idle_expanded(v))
+      ++counters_.unexpanded_vertices;
 }
 
 double Search::state_scale(std::uint32_t i) {
