@@ -27,10 +27,13 @@ struct Counters {
   std::uint64_t carm_updates = 0;
   std::uint64_t collision_points = 0;   // recorded for CARM
   std::uint64_t pruned_vertices = 0;
+  std::uint64_t refinements = 0;          // new best paths refined (refine != none, issue 12)
+  std::uint64_t handed_back_samples = 0;  // refined waypoints added to the search as samples
   double time_collision_s = 0.0;
   double time_neighbours_s = 0.0;
   double time_metric_s = 0.0;
   double time_carm_s = 0.0;
+  double time_refine_s = 0.0;  // path refinement, inside the run's budget
 };
 
 // OMPL-style progress properties, recorded whenever the best solution improves.
@@ -39,6 +42,7 @@ struct ProgressPoint {
   double best_cost = std::numeric_limits<double>::infinity();  // under the base metric
   std::uint64_t iterations = 0;                                // batches started
   std::uint64_t collision_checks = 0;
+  bool refined = false;  // the path is a refinement of the planner's (refine != none)
 };
 
 // Called with each improvement of the reported solution while a planner runs.

@@ -13,6 +13,7 @@ enum class StreamId : std::uint64_t {
   kEnvironmentGeneration = 2,
   kTesting = 3,
   kVolumeMismatch = 4,  // the Monte Carlo draws of experiments/app/volume_mismatch.cpp
+  kPathRefinement = 5,  // the random shortcuts of path refinement (core/search/path_refinement.hpp)
 };
 
 class RandomStream {

@@ -222,6 +222,9 @@ void Search::sample_batch() {
       s_.batch_size,
       [&]() -> const InformedSampler& { return c_best_ < sampler_.minimum_cost() ? fallback_sampler_ : sampler_; },
       [](const double*) {}, [&](const double* point) { add_state(point, Status::kSample); });
+  // Not the paper's (issue 12, refine != none): the refined path's new waypoints join this batch
+  // as samples, in addition to the B drawn ones, so the tree can connect through them.
+  for (std::vector<double> point(d_); take_handed_back(point.data());) add_state(point.data(), Status::kSample);
 }
 
 void Search::prune() {

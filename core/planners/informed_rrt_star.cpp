@@ -102,6 +102,10 @@ bool RrtSearch::draw_sample(double* out, bool& is_goal) {
   // OMPL's RRTstar::solve: with probability goal_bias the goal itself, but only while it is not
   // yet in the tree (a GoalState has maxSampleCount() = 1); otherwise the informed sampler,
   // which draws from the whole space until a solution exists (Gammell et al. 2018, Alg. 1-2).
+  // Not Informed RRT*'s (issue 12, refine != none): first the refined path's new waypoints, so the
+  // tree extends towards them.
+  is_goal = false;
+  if (take_handed_back(out)) return true;
   is_goal = goal_id_ == kNone && rng_.uniform01() < r_.goal_bias;
   if (is_goal) {
     std::copy(problem_.goal.data(), problem_.goal.data() + d_, out);

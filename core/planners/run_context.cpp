@@ -1,5 +1,7 @@
 #include "core/planners/run_context.hpp"
 
+#include <algorithm>
+
 namespace ritstar {
 
 RunContext::RunContext(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
@@ -13,7 +15,7 @@ RunContext::RunContext(const Problem& problem, const PlannerSettings& settings, 
               metric == RunMetric::kCollisionAdaptive ? &settings.carm : nullptr),
       evaluator_(metric_, *problem.validity, settings.motion, settings.quadrature_nodes),
       tree_(problem.dim()),
-      solutions_(problem, settings.report, on_improvement),
+      solutions_(problem, settings.report, on_improvement, settings.refine, seed),
       hit_(static_cast<std::size_t>(problem.dim()), 0.0) {}
 
 void RunContext::build_metric_cache() {
@@ -40,7 +42,30 @@ bool RunContext::offer_if_improved(std::uint32_t goal) {
   const double g_goal = tree_.cost_to_come(goal);
   if (!(g_goal < c_best_)) return false;
   c_best_ = g_goal;
-  solutions_.offer(tree_.path_to(goal), clock_.elapsed(), counters_);
+  if (!solutions_.refining()) {
+    solutions_.offer(tree_.path_to(goal), clock_.elapsed(), counters_);
+    return true;
+  }
+  Path tree_path = tree_.path_to(goal);
+  const Path refined = solutions_.offer_and_refine(tree_path, clock_, s_.time_limit_s, counters_);
+  if (!s_.refine_hand_back || refined.size() < 3) return true;
+  handed_back_.clear();
+  handed_back_next_ = 0;
+  const auto in_tree_path = [&](const double* x) {
+    for (std::size_t k = 0; k < tree_path.size(); ++k)
+      if (std::equal(x, x + d_, tree_path.at(k))) return true;
+    return false;
+  };
+  for (std::size_t i = 1; i + 1 < refined.size(); ++i)
+    if (!in_tree_path(refined.at(i))) handed_back_.insert(handed_back_.end(), refined.at(i), refined.at(i) + d_);
+  return true;
+}
+
+bool RunContext::take_handed_back(double* x) noexcept {
+  if (handed_back_next_ >= handed_back_.size()) return false;
+  std::copy_n(handed_back_.data() + handed_back_next_, d_, x);
+  handed_back_next_ += static_cast<std::size_t>(d_);
+  ++counters_.handed_back_samples;
   return true;
 }
 

@@ -43,8 +43,19 @@ class RunContext {
   // The time budget: true from the first call at or past time_limit on.
   bool time_up();
   // When the goal's cost-to-come (infinite while it is not in the tree) beats c_best: the new
-  // c_best, and the tree's path to it offered to the solution record; returns true then.
+  // c_best, and the tree's path to it offered to the solution record, which refines it unless
+  // refine = none (SolutionTracker::offer_and_refine); returns true then. c_best stays the
+  // tree's cost: the search only learns of the refined path through its handed-back waypoints.
   bool offer_if_improved(std::uint32_t goal);
+  // Path refinement's hand-back (issue 12): the interior waypoints of the last refined path that
+  // became the solution, except those that are states of the tree path it refined (a shortcut
+  // only drops waypoints), wait here until the planner takes them, one per call, as samples of
+  // its next batch (RIT*/BIT*, AIT*/EIT*/APT*) or as its next samples to extend towards
+  // (Informed RRT*). A newer refined path replaces the pending ones. None with refine = none or
+  // refine.hand_back = false. A waypoint taken is copied to x (d values) and counted in
+  // handed_back_samples; it is a valid state (refinement checks every waypoint it keeps with the
+  // exact check). Returns false when none is pending.
+  bool take_handed_back(double* x) noexcept;
   // The end of the run: the tree's vertices counted, the solution re-checked and stamped with the
   // wall time, c_best reported as the final internal cost.
   PlanResult finish();
@@ -64,6 +75,8 @@ class RunContext {
   bool stopped_ = false;
   std::vector<double> hit_;  // the first collision point of the last edge found in collision
   double c_best_ = std::numeric_limits<double>::infinity();  // internal best cost (current metric)
+  std::vector<double> handed_back_;  // refined waypoints, d per waypoint
+  std::size_t handed_back_next_ = 0;  // the first one not yet taken
 };
 
 template <class SamplerFor, class OnInvalid, class OnValid>

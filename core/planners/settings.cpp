@@ -23,6 +23,7 @@ void CommonSettings::validate() const {
   if (report.quadrature_nodes < 1 || report.quadrature_nodes > 256)
     throw InputError("report.quadrature_nodes", "must be in [1, 256]");
   if (report.subdivisions < 1) throw InputError("report.subdivisions", "must be at least 1");
+  refine.validate();
 }
 
 void BatchInformedSettings::validate() const {

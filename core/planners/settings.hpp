@@ -10,6 +10,7 @@
 #include "core/evaluation/metric_cache.hpp"
 #include "core/evaluation/path_cost.hpp"
 #include "core/model/validity.hpp"
+#include "core/search/path_refinement.hpp"
 
 namespace ritstar {
 
@@ -43,6 +44,13 @@ struct CommonSettings {
   MotionCheckSettings motion;
   // Reported costs (a posteriori, base metric).
   PathCostSettings report;
+  // Path refinement of every new best solution inside the anytime loop (issue 12; not in the
+  // paper, whose planners keep refine = none so the tables stay the paper's): core/search/
+  // path_refinement.hpp, applied by SolutionTracker::offer_and_refine, timed in time_refine_s.
+  RefineSettings refine;
+  // The refined path's new waypoints go back to the search as samples (RunContext::
+  // take_handed_back); false keeps refinement on the reported path only.
+  bool refine_hand_back = true;
 
   // Throws InputError naming the setting when a value cannot work (B = 0, sigma <= 0, ...).
   void validate() const;

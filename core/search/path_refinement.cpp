@@ -69,6 +69,11 @@ bool PathRefiner::segment_free(const double* a, const double* b, RefineStats& st
   return problem_.validity->check_motion(a, b, exact, nullptr).valid;
 }
 
+bool PathRefiner::should_stop(RefineStats& stats) const {
+  if (!stats.stopped && stop_ && stop_()) stats.stopped = true;
+  return stats.stopped;
+}
+
 double PathRefiner::span_cost(const std::vector<double>& costs, std::size_t i, std::size_t j) noexcept {
   double sum = 0.0;
   for (std::size_t k = i; k < j; ++k) sum += costs[k];
@@ -80,7 +85,7 @@ Path PathRefiner::refine(const Path& path, RandomStream& rng, RefineStats* stats
   RefineStats& s = stats != nullptr ? *stats : local;
   s.cost_before = cost_.path(path);
   Path out = path;
-  if (settings_.mode != RefineMode::kNone && path.size() >= 3) {
+  if (settings_.mode != RefineMode::kNone && path.size() >= 3 && !should_stop(s)) {
     out = shortcut(path, rng, s);
     if (settings_.mode == RefineMode::kOptimize) out = optimize(out, s);
   }
@@ -115,7 +120,7 @@ Path PathRefiner::shortcut(const Path& path, RandomStream& rng, RefineStats& sta
     std::size_t i = 0;
     while (i + 1 < n) {
       std::size_t next = i + 1;
-      for (std::size_t j = n - 1; j > i + 1; --j) {
+      for (std::size_t j = n - 1; j > i + 1 && !should_stop(stats); --j) {
         if (segment_cost(current.at(i), current.at(j)) < span_cost(costs, i, j) &&
             segment_free(current.at(i), current.at(j), stats)) {
           next = j;
@@ -136,7 +141,7 @@ Path PathRefiner::shortcut(const Path& path, RandomStream& rng, RefineStats& sta
     std::size_t i = n - 1;
     while (i > 0) {
       std::size_t next = i - 1;
-      for (std::size_t j = 0; j + 1 < i; ++j) {
+      for (std::size_t j = 0; j + 1 < i && !should_stop(stats); ++j) {
         if (segment_cost(current.at(j), current.at(i)) < span_cost(costs, j, i) &&
             segment_free(current.at(j), current.at(i), stats)) {
           next = j;
@@ -151,15 +156,20 @@ Path PathRefiner::shortcut(const Path& path, RandomStream& rng, RefineStats& sta
     current = select(current, kept);
     recost();
   }
-  // Random pairs i < j - 1.
+  // Random pairs i < j - 1: shortcut_pairs of them per round, each drawn uniformly among the
+  // pairs that skip at least one waypoint (a draw of two equal or adjacent indices is drawn
+  // again, so every round tests the number of pairs the setting names).
   const int rounds = settings_.shortcut_rounds > 0 ? settings_.shortcut_rounds : 1 + std::max(0, d_ - 3);
   for (int round = 0; round < rounds; ++round) {
     for (int attempt = 0; attempt < settings_.shortcut_pairs; ++attempt) {
       const std::size_t n = current.size();
-      if (n < 3) break;
-      std::size_t i = rng.below(n), j = rng.below(n);
-      if (i > j) std::swap(i, j);
-      if (j < i + 2) continue;
+      if (n < 3 || should_stop(stats)) break;
+      std::size_t i = 0, j = 0;
+      while (j < i + 2) {
+        i = rng.below(n);
+        j = rng.below(n);
+        if (i > j) std::swap(i, j);
+      }
       const double direct = segment_cost(current.at(i), current.at(j));
       if (!(direct < span_cost(costs, i, j)) || !segment_free(current.at(i), current.at(j), stats)) continue;
       std::vector<std::size_t> kept;
@@ -203,7 +213,7 @@ Path PathRefiner::optimize(const Path& input, RefineStats& stats) {
   // check finds touching it, and then it cannot be split.
   Path path = split_long_segments(input);
   double cost = descend(path, stats);
-  for (int level = 0; level < settings_.optimize_levels; ++level) {
+  for (int level = 0; level < settings_.optimize_levels && !should_stop(stats); ++level) {
     Path finer = split_in_halves(path, stats);
     if (finer.size() == path.size()) break;
     const double finer_cost = descend(finer, stats);
@@ -307,7 +317,7 @@ double PathRefiner::descend(Path& path, RefineStats& stats) {
 
   double total = std::accumulate(costs.begin(), costs.end(), 0.0);
   int quiet = 0;
-  for (int sweep = 0; sweep < settings_.optimize_max_sweeps && n >= 3; ++sweep) {
+  for (int sweep = 0; sweep < settings_.optimize_max_sweeps && n >= 3 && !should_stop(stats); ++sweep) {
     ++stats.sweeps;
     const double before = total;
     // The joint step.

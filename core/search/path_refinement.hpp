@@ -12,6 +12,7 @@
 // (the one path_is_valid_exact applies), so a refined path is as trustworthy as the planner's.
 // The refined cost is never above the input's: a step is only taken when it lowers the cost.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/evaluation/path_cost.hpp"
@@ -53,6 +54,7 @@ struct RefineStats {
   std::uint64_t shortcuts = 0;         // sub-paths replaced by a direct edge
   std::uint64_t moves = 0;             // waypoint moves accepted by the optimiser
   int sweeps = 0;
+  bool stopped = false;  // the stop condition ended the refinement early
 };
 
 // One refiner serves one run; the problem and metric are borrowed.
@@ -66,6 +68,10 @@ class PathRefiner {
   // The refined path for settings.mode (kNone returns the path unchanged). `path` must be valid
   // under the exact check; random draws come from `rng`.
   Path refine(const Path& path, RandomStream& rng, RefineStats* stats = nullptr);
+
+  // A condition polled between steps (the run's time budget): once it holds, the refinement
+  // returns the best path it has, which is as valid as every accepted step.
+  void set_stop(std::function<bool()> stop) { stop_ = std::move(stop); }
 
   // The two stages, usable on their own.
   Path shortcut(const Path& path, RandomStream& rng, RefineStats& stats);
@@ -84,6 +90,7 @@ class PathRefiner {
   // (a segment that grazes an obstacle can have a half the check finds touching it).
   Path split_in_halves(const Path& path, RefineStats& stats) const;
   bool path_free(const Path& path, RefineStats& stats) const;
+  bool should_stop(RefineStats& stats) const;
   // Block coordinate descent of the interior waypoints in place; returns the path's cost.
   double descend(Path& path, RefineStats& stats);
   // The gradient of the path cost with respect to interior waypoint i (costs: per segment).
@@ -96,6 +103,7 @@ class PathRefiner {
   int d_;
   std::vector<double> g_matrix_;  // G, for a constant metric's analytic gradient
   double fd_step_ = 0.0;          // central-difference step, for any other metric
+  std::function<bool()> stop_;
 };
 
 }  // namespace ritstar

@@ -42,13 +42,27 @@ MatrixX mean_metric_whitening(const Problem& problem, const CollisionAdaptiveMet
   return llt.matrixL().transpose();
 }
 
-SolutionTracker::SolutionTracker(const Problem& problem, const PathCostSettings& report,
-                                 const ImprovementCallback& callback)
-    : problem_(problem), report_(report), callback_(callback) {}
+namespace {
 
-bool SolutionTracker::offer(Path path, double elapsed_s, const Counters& counters) {
-  const MetricField& reported = problem_.report_metric != nullptr ? *problem_.report_metric : *problem_.metric;
-  const double base_cost = path_cost(reported, path, report_);
+// The objective reported costs are measured in, and that refinement minimises.
+const MetricField& reported_metric(const Problem& problem) {
+  return problem.report_metric != nullptr ? *problem.report_metric : *problem.metric;
+}
+
+}  // namespace
+
+SolutionTracker::SolutionTracker(const Problem& problem, const PathCostSettings& report,
+                                 const ImprovementCallback& callback, const RefineSettings& refine,
+                                 std::uint64_t seed)
+    : problem_(problem), report_(report), callback_(callback), refine_rng_(seed, StreamId::kPathRefinement) {
+  if (refine.mode != RefineMode::kNone)
+    refiner_ = std::make_unique<PathRefiner>(problem, reported_metric(problem), report, refine);
+}
+
+SolutionTracker::~SolutionTracker() = default;
+
+bool SolutionTracker::offer(Path path, double elapsed_s, const Counters& counters, bool refined) {
+  const double base_cost = path_cost(reported_metric(problem_), path, report_);
   if (!(base_cost < result_.final_cost)) return false;
   if (!result_.success) {
     result_.success = true;
@@ -57,10 +71,30 @@ bool SolutionTracker::offer(Path path, double elapsed_s, const Counters& counter
   }
   result_.final_cost = base_cost;
   result_.path = std::move(path);
-  const ProgressPoint point{elapsed_s, base_cost, counters.batches, counters.collision_checks};
+  const ProgressPoint point{elapsed_s, base_cost, counters.batches, counters.collision_checks, refined};
   result_.progress.push_back(point);
   if (callback_) callback_(point);
   return true;
+}
+
+Path SolutionTracker::offer_and_refine(Path path, const RunClock& clock, double time_limit_s, Counters& counters) {
+  if (refiner_ == nullptr) {
+    offer(std::move(path), clock.elapsed(), counters);
+    return {};
+  }
+  offer(path, clock.elapsed(), counters);
+  Path refined;
+  RefineStats stats;
+  {
+    ScopedTimer timer(counters.time_refine_s);
+    refiner_->set_stop([&clock, time_limit_s] { return clock.elapsed() >= time_limit_s; });
+    refined = refiner_->refine(path, refine_rng_, &stats);
+  }
+  counters.collision_checks += stats.collision_checks;
+  ++counters.refinements;
+  if (!(stats.cost_after < stats.cost_before)) return {};
+  if (!offer(refined, clock.elapsed(), counters, /*refined=*/true)) return {};
+  return refined;
 }
 
 bool path_is_valid_exact(const Problem& problem, const Path& path) {

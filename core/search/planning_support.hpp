@@ -4,11 +4,15 @@
 // clock, and the anytime solution record whose costs are recomputed under the base metric.
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <memory>
 
 #include "core/evaluation/carm.hpp"
 #include "core/evaluation/path_cost.hpp"
 #include "core/model/problem.hpp"
 #include "core/model/result.hpp"
+#include "core/model/rng.hpp"
+#include "core/search/path_refinement.hpp"
 
 namespace ritstar {
 
@@ -67,12 +71,26 @@ class ScopedTimer {
 // The anytime solution: every path a planner finds is offered; its cost is recomputed under the
 // base metric G (never G_CARM) and it replaces the reported solution only if that cost is lower,
 // so reported costs never increase. Records the progress properties and calls the callback.
+// With refinement on (RefineSettings, issue 12) each new best path is refined as well; the
+// refinement's random draws come from their own stream of the run's seed
+// (StreamId::kPathRefinement), so the planner's sampling stream is the same with it or without.
 class SolutionTracker {
  public:
-  SolutionTracker(const Problem& problem, const PathCostSettings& report, const ImprovementCallback& callback);
+  SolutionTracker(const Problem& problem, const PathCostSettings& report, const ImprovementCallback& callback,
+                  const RefineSettings& refine = {}, std::uint64_t seed = 0);
+  ~SolutionTracker();
 
   // Returns true when the path became the reported solution.
-  bool offer(Path path, double elapsed_s, const Counters& counters);
+  bool offer(Path path, double elapsed_s, const Counters& counters, bool refined = false);
+  // A new best path of the planner, inside its anytime loop: offered as it is, then (unless
+  // refine = none) refined under the reported metric -- the objective the tracker keeps the
+  // cheaper path by -- and the refined path offered too, at the time it is ready. Both points
+  // enter the progress trace; the refinement's time goes to counters.time_refine_s and its
+  // checks to counters.collision_checks, and it stops once `clock` reaches time_limit_s, so it
+  // spends the run's budget like any other step. Returns the refined path when it became the
+  // reported solution (the planner hands its waypoints back to its search), else an empty one.
+  Path offer_and_refine(Path path, const RunClock& clock, double time_limit_s, Counters& counters);
+  bool refining() const noexcept { return refiner_ != nullptr; }
   double best_cost() const noexcept { return result_.final_cost; }
 
   // Re-checks the reported path with the exact (continuous) check, stamps the wall time and hands
@@ -86,6 +104,8 @@ class SolutionTracker {
   PathCostSettings report_;
   const ImprovementCallback& callback_;
   PlanResult result_;
+  std::unique_ptr<PathRefiner> refiner_;  // null for refine = none
+  RandomStream refine_rng_;
 };
 
 // Every waypoint valid and every segment free under the exact (continuous) check.

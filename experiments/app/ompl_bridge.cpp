@@ -334,7 +334,10 @@ PlanResult OmplPlanner::solve(const Problem& problem, std::uint64_t seed, const 
   configure_ompl_once();
   RunClock clock;
   Run run(problem, settings_, seed);
-  SolutionTracker solutions(problem, settings_.report, on_improvement);
+  // With refine != none each new solution is refined as ours are (SolutionTracker::
+  // offer_and_refine), inside OMPL's run and its time budget; the refined waypoints cannot be
+  // handed back to OMPL's planners, whose sampling we do not drive.
+  SolutionTracker solutions(problem, settings_.report, on_improvement, settings_.refine, seed);
   const int d = problem.dim();
 
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(d));
@@ -415,7 +418,7 @@ PlanResult OmplPlanner::solve(const Problem& problem, std::uint64_t seed, const 
     if (!assemble_path(run, states, reported, path)) return;
     internal_cost = std::min(internal_cost, reported);
     run.counters.batches = batches();
-    solutions.offer(std::move(path), clock.elapsed(), run.counters);
+    solutions.offer_and_refine(std::move(path), clock, settings_.time_limit_s, run.counters);
   };
   // The problem definition's exact solution (start to goal); its GL-n cost when reported is NaN.
   auto offer_solution_path = [&](double reported) {

@@ -146,6 +146,36 @@ const std::vector<SettingEntry>& entries() {
              RITSTAR_FIELD(CommonSettings, motion.max_step)),
       integer("report.quadrature_nodes", "GL order of the a-posteriori path cost", RITSTAR_FIELD(CommonSettings, report.quadrature_nodes)),
       integer("report.subdivisions", "pieces per segment of the a-posteriori path cost", RITSTAR_FIELD(CommonSettings, report.subdivisions)),
+      // Path refinement (issue 12; core/search/path_refinement.hpp): not in the paper, off by default.
+      {"refine",
+       "refinement of every new best path inside the anytime loop, under the reported metric (not the paper's; "
+       "counts in the time budget): none, shortcut (greedy forward and backward, then random shortcuts, as the "
+       "authors' released code) or optimize (shortcut, then a continuous optimiser of the waypoints; the best paths)",
+       SettingsPart::kCommon, {},
+       [](const PlannerSettings& s) { return std::string(refine_mode_name(s.refine.mode)); },
+       [](PlannerSettings& s, const std::string& k, const std::string& v) {
+         if (v == "none") s.refine.mode = RefineMode::kNone;
+         else if (v == "shortcut") s.refine.mode = RefineMode::kShortcut;
+         else if (v == "optimize") s.refine.mode = RefineMode::kOptimize;
+         else throw InputError("--set " + k, "expected none, shortcut or optimize, got '" + v + "'");
+       }},
+      integer("refine.shortcut_pairs", "random shortcut pairs i < j - 1 tried per round after the greedy passes",
+              RITSTAR_FIELD(CommonSettings, refine.shortcut_pairs)),
+      integer("refine.shortcut_rounds", "rounds of random shortcuts; 0: 1 + max(0, d - 3), the authors' rule",
+              RITSTAR_FIELD(CommonSettings, refine.shortcut_rounds)),
+      number("refine.optimize_tolerance", "optimize stops when a sweep lowers the cost by less than this fraction",
+             RITSTAR_FIELD(CommonSettings, refine.optimize_tolerance)),
+      integer("refine.optimize_max_sweeps", "most waypoint sweeps of one optimize descent",
+              RITSTAR_FIELD(CommonSettings, refine.optimize_max_sweeps)),
+      integer("refine.optimize_levels", "most times optimize halves every segment and descends again",
+              RITSTAR_FIELD(CommonSettings, refine.optimize_levels)),
+      number("refine.optimize_max_segment",
+             "optimize first splits segments longer than this fraction of the bounds' diagonal; <= 0: no split",
+             RITSTAR_FIELD(CommonSettings, refine.optimize_max_segment)),
+      boolean("refine.hand_back",
+              "the refined path's new waypoints go back to the search as samples of its next batch (Informed RRT*: "
+              "its next samples)",
+              RITSTAR_FIELD(CommonSettings, refine_hand_back)),
       // Informed RRT* (core/planners/informed_rrt_star.cpp); defaults are OMPL's InformedRRTstar.
       number("rrt.goal_bias", "probability of steering to the goal (OMPL goal_bias)", RITSTAR_FIELD(InformedRrtSettings, goal_bias)),
       number("rrt.range", "maximum extension; 0: 0.2 x the maximum extent (OMPL range)", RITSTAR_FIELD(InformedRrtSettings, range)),

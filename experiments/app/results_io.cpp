@@ -50,7 +50,9 @@ const std::vector<std::string>& trial_columns() {
       "samples", "samples_rejected", "vertices", "edges_considered", "rejected_l1", "rejected_l2", "rejected_l3",
       "rejected_collision", "collision_checks", "neighbour_queries", "rewirings", "carm_updates",
       "collision_points", "pruned_vertices", "time_collision_s", "time_neighbours_s", "time_metric_s",
-      "time_carm_s", "c_final_internal", "path_valid_exact", "path_waypoints", "threads"};
+      "time_carm_s", "c_final_internal", "path_valid_exact", "path_waypoints", "threads",
+      // Path refinement (issue 12): new best paths refined, refined waypoints handed back, time.
+      "refinements", "handed_back_samples", "time_refine_s"};
   return columns;
 }
 
@@ -71,7 +73,8 @@ std::vector<std::string> trial_row(const TrialRecord& r) {
           std::to_string(c.collision_points), std::to_string(c.pruned_vertices), format_number(c.time_collision_s),
           format_number(c.time_neighbours_s), format_number(c.time_metric_s), format_number(c.time_carm_s),
           format_number(p.final_internal_cost), p.path_valid_exact ? "1" : "0", std::to_string(p.path.size()),
-          std::to_string(r.threads)};
+          std::to_string(r.threads), std::to_string(c.refinements), std::to_string(c.handed_back_samples),
+          format_number(c.time_refine_s)};
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
@@ -100,13 +103,15 @@ std::string trials_csv(const std::vector<TrialRecord>& records) {
   return out;
 }
 
-std::string progress_header() { return "env,planner,trial,t_s,best_cost,iterations,collision_checks\n"; }
+// refined: 1 where the point is the refinement of the planner's path (refine != none).
+std::string progress_header() { return "env,planner,trial,t_s,best_cost,iterations,collision_checks,refined\n"; }
 
 std::string progress_rows(const TrialRecord& r) {
   std::ostringstream out;
   for (const auto& p : r.result.progress) {
     out << r.env << "," << r.planner << "," << r.trial << "," << format_number(p.time_s) << ","
-        << format_number(p.best_cost) << "," << p.iterations << "," << p.collision_checks << "\n";
+        << format_number(p.best_cost) << "," << p.iterations << "," << p.collision_checks << "," << (p.refined ? 1 : 0)
+        << "\n";
   }
   return out.str();
 }

@@ -74,6 +74,9 @@ void BidirectionalGraph::sample_batch() {
   draw_valid_samples(
       batch, [&]() -> const InformedSampler& { return sampler_; }, on_invalid,
       [&](const double* point) { add_state(point, StateStatus::kSample); });
+  // Not AIT*'s/EIT*'s (issue 12, refine != none): the refined path's new waypoints join this
+  // batch as samples, in addition to the drawn ones.
+  for (std::vector<double> point(d_); take_handed_back(point.data());) add_state(point.data(), StateStatus::kSample);
 }
 
 void BidirectionalGraph::prune() {

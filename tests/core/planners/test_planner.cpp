@@ -10,6 +10,8 @@
 #include <queue>
 
 #include "core/evaluation/path_cost.hpp"
+#include "core/search/planning_support.hpp"
+#include "core/search/snapshot_recorder.hpp"
 #include "tests/support/box_problems.hpp"
 #include "tests/support/planner_registry.hpp"
 
@@ -243,6 +245,108 @@ TEST_P(EveryPlanner, SameResultsAtOneAndTwoThreadsInsideARun) {
   }
 }
 
+// --- Path refinement (issue 12; core/search/path_refinement.hpp), wired into every planner's
+// anytime loop through RunContext::offer_if_improved.
+
+// The planner's defaults with refinement `mode` and a batch budget (no wall-clock limit unless
+// one is given).
+PlannerSettings refined_settings(const std::string& planner, RefineMode mode, int batches, double time_limit_s = 1e9) {
+  PlannerSettings settings = planner_entry(planner).defaults;
+  settings.refine.mode = mode;
+  settings.max_batches = batches;
+  settings.time_limit_s = time_limit_s;
+  return settings;
+}
+
+PlanResult solve(const std::string& planner, const PlannerSettings& settings, const Problem& problem, std::uint64_t seed) {
+  return make_planner(planner_entry(planner), settings)->solve(problem, seed);
+}
+
+// Both modes close on the visibility-graph optimum of the few-box scene within 1%, where the
+// planners alone are given 200 batches for 2% (ConvergesToTheVisibilityGraphOptimumAmongBoxes):
+// with seed 61 the shortcut got there by batch 17 (ait), 21 (rit), 23 (eit), 44 (informed_rrt)
+// or 45 (bit, rit_no_carm), the optimiser by batch 1 or 2, hence 50 and 10 batches. The path passes the exact
+// check and its cost is the base metric's a-posteriori cost. The trace is non-increasing and
+// holds refined points, each below the point before it.
+TEST_P(EveryPlanner, RefinementReachesTheOptimumWithinOnePercentAndShowsInTheTrace) {
+  const auto boxes = few_boxes();
+  auto p = make_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2), boxes);
+  const double optimum = visibility_graph_optimum(p->problem.start, p->problem.goal, boxes);
+  for (const RefineMode mode : {RefineMode::kShortcut, RefineMode::kOptimize}) {
+    SCOPED_TRACE(std::string("refine ") + refine_mode_name(mode));
+    const int batches = mode == RefineMode::kShortcut ? 50 : 10;
+    const PlanResult r = solve(GetParam(), refined_settings(GetParam(), mode, batches), p->problem, 61);
+    ASSERT_TRUE(r.success);
+    EXPECT_TRUE(r.path_valid_exact);
+    EXPECT_TRUE(path_is_valid_exact(p->problem, r.path));
+    // Independently of Embree, up to its single-precision geometry: the optimiser presses
+    // waypoints into the corners until the exact check refuses, which is within ~1e-7 of them.
+    for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
+      for (const auto& b : boxes) EXPECT_FALSE(segment_enters_box(r.path.at(i), r.path.at(i + 1), b, 1e-6));
+    EXPECT_NEAR(r.final_cost, path_cost(*p->problem.metric, r.path), 1e-12);
+    EXPECT_GE(r.final_cost, optimum * (1.0 - 1e-9));
+    EXPECT_LE(r.final_cost, optimum * 1.01) << "optimum " << optimum;
+    EXPECT_GT(r.counters.refinements, 0u);
+    EXPECT_GT(r.counters.time_refine_s, 0.0);
+    bool any_refined = false;
+    for (std::size_t i = 0; i < r.progress.size(); ++i) {
+      if (i > 0) {
+        EXPECT_LE(r.progress[i].best_cost, r.progress[i - 1].best_cost);
+      }
+      if (!r.progress[i].refined) continue;
+      any_refined = true;
+      ASSERT_GT(i, 0u) << "a refined point follows the planner's own";
+      EXPECT_LT(r.progress[i].best_cost, r.progress[i - 1].best_cost);
+    }
+    EXPECT_TRUE(any_refined);
+    EXPECT_EQ(r.progress.back().best_cost, r.final_cost);
+  }
+}
+
+// Refinement spends the run's budget: an optimiser that would never stop on its own (no
+// tolerance, unbounded sweeps and levels) is stopped by the time limit, and its time is counted.
+TEST_P(EveryPlanner, RefinementStopsAtTheTimeLimit) {
+  const auto boxes = few_boxes();
+  auto p = make_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2), boxes);
+  const double limit = 0.3;
+  PlannerSettings settings = refined_settings(GetParam(), RefineMode::kOptimize, 1000000, limit);
+  settings.refine.optimize_tolerance = 0.0;
+  settings.refine.optimize_max_sweeps = 1000000000;
+  settings.refine.optimize_levels = 1000;
+  const PlanResult r = solve(GetParam(), settings, p->problem, 3);
+  ASSERT_TRUE(r.success);
+  EXPECT_TRUE(r.path_valid_exact);
+  EXPECT_GT(r.counters.time_refine_s, 0.0);
+  EXPECT_LE(r.counters.time_refine_s, r.wall_s);
+  // The slack covers the last step in flight and the final exact check on a loaded machine.
+  EXPECT_LT(r.wall_s, limit + 0.25);
+}
+
+// Refinement draws from its own stream of the seed: a run with it is bit-identical for a seed,
+// also at two threads inside the run (RIT*/BIT*), under an anisotropic metric (the optimiser's
+// analytic gradient).
+TEST_P(EveryPlanner, RefinedRunsAreBitIdenticalForASeedAndAtAnyThreadCount) {
+  const auto boxes = few_boxes();
+  MatrixX g(2, 2);
+  g << 1.5, 0.0, 0.0, 0.8;
+  auto p = make_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), g, boxes);
+  for (const RefineMode mode : {RefineMode::kShortcut, RefineMode::kOptimize}) {
+    SCOPED_TRACE(std::string("refine ") + refine_mode_name(mode));
+    PlannerSettings settings = refined_settings(GetParam(), mode, 12);
+    const PlanResult one = solve(GetParam(), settings, p->problem, 9);
+    ASSERT_TRUE(one.success);
+    EXPECT_GT(one.counters.refinements, 0u);
+    const PlanResult again = solve(GetParam(), settings, p->problem, 9);
+    expect_same_run(one, again);
+    EXPECT_EQ(one.counters.handed_back_samples, again.counters.handed_back_samples);
+    if (planner_entry(GetParam()).family != PlannerFamily::kBatchInformed) continue;
+    settings.bit.threads = 2;
+    const PlanResult two = solve(GetParam(), settings, p->problem, 9);
+    expect_same_run(one, two);
+    EXPECT_EQ(one.counters.handed_back_samples, two.counters.handed_back_samples);
+  }
+}
+
 // Every planner of ours. OMPL's planners (the ompl_* validation references) have their own
 // tests in tests/experiments/app/test_ompl_bridge.cpp: they run at OMPL's speed, minutes for this suite.
 std::vector<std::string> planner_names() {
@@ -253,6 +357,54 @@ std::vector<std::string> planner_names() {
 
 INSTANTIATE_TEST_SUITE_P(Planners, EveryPlanner, ::testing::ValuesIn(planner_names()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+// The refined waypoints go back to the search: with refine.hand_back every interior waypoint of
+// a refined solution is, one batch later, a state of RIT*'s tree (those the optimiser moved were
+// added as samples); without it the moved ones never are. A run is the same up to batch b
+// whatever its batch budget, so a run of b batches ends with the refined path of batch b.
+TEST(Refinement, RitStarTakesTheRefinedWaypointsAsSamplesOfItsNextBatch) {
+  const auto boxes = few_boxes();
+  auto p = make_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2), boxes);
+  const auto in_store = [](const SearchSnapshot& snapshot, const double* x) {
+    for (std::size_t i = 0; i + 1 < snapshot.states.size(); i += 2)
+      if (snapshot.states[i] == x[0] && snapshot.states[i + 1] == x[1]) return true;
+    return false;
+  };
+  std::size_t missing_without = 0;
+  for (const bool hand_back : {true, false}) {
+    SCOPED_TRACE(hand_back ? "refine.hand_back = true" : "refine.hand_back = false");
+    PlannerSettings settings = refined_settings("rit", RefineMode::kOptimize, 20);
+    settings.refine_hand_back = hand_back;
+    // The first batch b whose last improvement is a refined path.
+    const PlanResult full = solve("rit", settings, p->problem, 4);
+    std::uint64_t b = 0;
+    for (std::size_t i = 0; i < full.progress.size() && b == 0; ++i) {
+      const bool last_of_batch = i + 1 == full.progress.size() || full.progress[i + 1].iterations != full.progress[i].iterations;
+      if (last_of_batch && full.progress[i].refined) b = full.progress[i].iterations;
+    }
+    ASSERT_GT(b, 0u);
+    ASSERT_LT(b, 20u);
+    settings.max_batches = static_cast<int>(b);
+    const PlanResult at_b = solve("rit", settings, p->problem, 4);
+    ASSERT_TRUE(at_b.progress.back().refined);
+    SnapshotRecorder recorder(1, 2);
+    settings.max_batches = static_cast<int>(b) + 1;
+    settings.snapshots = &recorder;
+    const PlanResult next = solve("rit", settings, p->problem, 4);
+    const SearchSnapshot& last = recorder.snapshots().back();
+    ASSERT_EQ(last.batch, b + 1);
+    std::size_t missing = 0;
+    for (std::size_t i = 1; i + 1 < at_b.path.size(); ++i) missing += !in_store(last, at_b.path.at(i));
+    if (hand_back) {
+      EXPECT_GT(next.counters.handed_back_samples, 0u);
+      EXPECT_EQ(missing, 0u) << "of " << at_b.path.size() - 2 << " interior waypoints";
+    } else {
+      EXPECT_EQ(next.counters.handed_back_samples, 0u);
+      missing_without = missing;
+    }
+  }
+  EXPECT_GT(missing_without, 0u) << "the optimiser moved waypoints off the tree's states";
+}
 
 }  // namespace
 }  // namespace ritstar

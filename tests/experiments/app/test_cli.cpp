@@ -74,7 +74,8 @@ TEST_F(Cli, ListShowsEnvironmentsPlannersAndDefaults) {
   const Outcome o = run("list");
   ASSERT_EQ(o.exit_code, 0) << o.err;
   for (const char* text : {"random_world_2d", "diagonal_3d", "varying_3d", "rit", "batch_size", "= 100", "carm.sigma",
-                           "carm.update_every", "quadrature_nodes", "cache_resolution"})
+                           "carm.update_every", "quadrature_nodes", "cache_resolution", "refine.optimize_levels",
+                           "refine.shortcut_pairs", "refine.optimize_tolerance", "refine.hand_back"})
     EXPECT_NE(o.out.find(text), std::string::npos) << text;
 }
 
@@ -128,6 +129,13 @@ TEST_F(Cli, BadSettingsEnvironmentsAndPlanners) {
   expect_rejected("bench --envs random_world_2d --planners rit --trials 0", "--trials");
   expect_rejected("bench --envs random_world_2d --planners rit --trials 1 --frobnicate 3", "--frobnicate");
   expect_rejected("plan --env random_world_2d --set metric.beta=2 --set metric.warp=1", "metric.warp");
+  // Path refinement (issue 12): the mode and its parameters, for every planner.
+  expect_rejected("bench --envs random_world_2d --planners rit --trials 1 --set refine=fast", "refine");
+  expect_rejected("plan --env random_world_2d --planner informed_rrt --set refine=Optimize", "refine");
+  expect_rejected("bench --envs random_world_2d --planners ait --trials 1 --set refine.shortcut_pairs=-1",
+                  "refine.shortcut_pairs");
+  expect_rejected("plan --env random_world_2d --set refine=optimize --set refine.optimize_tolerance=-1",
+                  "refine.optimize_tolerance");
 }
 
 TEST_F(Cli, PlanWritesPathAndTrace) {
