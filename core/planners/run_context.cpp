@@ -56,8 +56,14 @@ bool RunContext::offer_if_improved(std::uint32_t goal) {
       if (std::equal(x, x + d_, tree_path.at(k))) return true;
     return false;
   };
+  std::vector<std::size_t> fresh;
   for (std::size_t i = 1; i + 1 < refined.size(); ++i)
-    if (!in_tree_path(refined.at(i))) handed_back_.insert(handed_back_.end(), refined.at(i), refined.at(i) + d_);
+    if (!in_tree_path(refined.at(i))) fresh.push_back(i);
+  // At most refine.hand_back_max of them, every k-th along the path.
+  const auto most = static_cast<std::size_t>(s_.refine_hand_back_max);
+  const std::size_t stride = most == 0 || fresh.size() <= most ? 1 : (fresh.size() + most - 1) / most;
+  for (std::size_t k = 0; k < fresh.size(); k += stride)
+    handed_back_.insert(handed_back_.end(), refined.at(fresh[k]), refined.at(fresh[k]) + d_);
   return true;
 }
 

@@ -52,7 +52,7 @@ class RunContext {
   // only drops waypoints), wait here until the planner takes them, one per call, as samples of
   // its next batch (RIT*/BIT*, AIT*/EIT*/APT*) or as its next samples to extend towards
   // (Informed RRT*). A newer refined path replaces the pending ones. None with refine = none or
-  // refine.hand_back = false. A waypoint taken is copied to x (d values) and counted in
+  // refine.hand_back = false; at most refine.hand_back_max, evenly spaced along the path. A waypoint taken is copied to x (d values) and counted in
   // handed_back_samples; it is a valid state (refinement checks every waypoint it keeps with the
   // exact check). Returns false when none is pending.
   bool take_handed_back(double* x) noexcept;

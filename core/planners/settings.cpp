@@ -24,6 +24,8 @@ void CommonSettings::validate() const {
     throw InputError("report.quadrature_nodes", "must be in [1, 256]");
   if (report.subdivisions < 1) throw InputError("report.subdivisions", "must be at least 1");
   refine.validate();
+  if (refine_hand_back_max < 0)
+    throw InputError("refine.hand_back_max", "must be 0 (all) or more, got " + std::to_string(refine_hand_back_max));
 }
 
 void BatchInformedSettings::validate() const {

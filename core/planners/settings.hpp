@@ -51,6 +51,9 @@ struct CommonSettings {
   // The refined path's new waypoints go back to the search as samples (RunContext::
   // take_handed_back); false keeps refinement on the reported path only.
   bool refine_hand_back = true;
+  // At most this many of a refined path's new waypoints are handed back, evenly spaced along it
+  // (0: all): the optimiser's paths have hundreds, which would swamp a batch of B = 100.
+  int refine_hand_back_max = 100;
 
   // Throws InputError naming the setting when a value cannot work (B = 0, sigma <= 0, ...).
   void validate() const;

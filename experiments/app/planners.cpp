@@ -176,6 +176,8 @@ const std::vector<SettingEntry>& entries() {
               "the refined path's new waypoints go back to the search as samples of its next batch (Informed RRT*: "
               "its next samples)",
               RITSTAR_FIELD(CommonSettings, refine_hand_back)),
+      integer("refine.hand_back_max", "most waypoints of one refined path handed back, evenly spaced along it (0: all)",
+              RITSTAR_FIELD(CommonSettings, refine_hand_back_max)),
       // Informed RRT* (core/planners/informed_rrt_star.cpp); defaults are OMPL's InformedRRTstar.
       number("rrt.goal_bias", "probability of steering to the goal (OMPL goal_bias)", RITSTAR_FIELD(InformedRrtSettings, goal_bias)),
       number("rrt.range", "maximum extension; 0: 0.2 x the maximum extent (OMPL range)", RITSTAR_FIELD(InformedRrtSettings, range)),

@@ -375,6 +375,7 @@ TEST(Refinement, RitStarTakesTheRefinedWaypointsAsSamplesOfItsNextBatch) {
     SCOPED_TRACE(hand_back ? "refine.hand_back = true" : "refine.hand_back = false");
     PlannerSettings settings = refined_settings("rit", RefineMode::kOptimize, 20);
     settings.refine_hand_back = hand_back;
+    settings.refine_hand_back_max = 0;  // all of them
     // The first batch b whose last improvement is a refined path.
     const PlanResult full = solve("rit", settings, p->problem, 4);
     std::uint64_t b = 0;
@@ -404,6 +405,20 @@ TEST(Refinement, RitStarTakesTheRefinedWaypointsAsSamplesOfItsNextBatch) {
     }
   }
   EXPECT_GT(missing_without, 0u) << "the optimiser moved waypoints off the tree's states";
+}
+
+// refine.hand_back_max caps the waypoints one refined path hands back.
+TEST(Refinement, AtMostHandBackMaxWaypointsPerRefinedPath) {
+  const auto boxes = few_boxes();
+  auto p = make_problem(vec({0, 0}), vec({1, 1}), vec({0.1, 0.5}), vec({0.9, 0.5}), MatrixX::Identity(2, 2), boxes);
+  PlannerSettings settings = refined_settings("rit", RefineMode::kOptimize, 6);
+  settings.refine_hand_back_max = 0;
+  const PlanResult all = solve("rit", settings, p->problem, 4);
+  settings.refine_hand_back_max = 5;
+  const PlanResult capped = solve("rit", settings, p->problem, 4);
+  ASSERT_GT(all.counters.handed_back_samples, 5u * 5u) << "more than the cap in the 5 batches that take them";
+  EXPECT_GT(capped.counters.handed_back_samples, 0u);
+  EXPECT_LE(capped.counters.handed_back_samples, 5u * 5u);
 }
 
 }  // namespace
