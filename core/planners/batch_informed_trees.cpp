@@ -118,7 +118,14 @@ class Search : private RunContext {
   // The cost whose informed set is sampled: c_best itself in the paper's form, the transverse
   // diameter of the whitened set that contains the base metric's informed set in the admissible
   // form (AdmissibleInformedBound).
-  double sampled_cost() const { return admissible_bound_ ? admissible_bound_->sampled_cost(c_best_) : c_best_; }
+  // With refinement (refine != none) the best base cost can be a refined path's, below the
+  // tree's: only points that could beat it are worth sampling, so the admissible form builds its
+  // set for that cost when the reported metric is the planning metric (otherwise for the tree's).
+  double sampled_cost() const {
+    if (!admissible_bound_) return c_best_;
+    const double best_base = problem_.report_metric == nullptr ? std::min(c_best_, solutions_.best_cost()) : c_best_;
+    return admissible_bound_->sampled_cost(best_base);
+  }
   const InformedSampler& active_sampler(double cost) const {
     return cost < sampler_.minimum_cost() ? fallback_sampler_ : sampler_;
   }
@@ -354,6 +361,9 @@ void Search::sample_batch() {
   draw_valid_samples(
       s_.batch_size, cost, [&]() -> const InformedSampler& { return active_sampler(cost); }, [](const double*) {},
       [&](const double* point) { add_state(point, Status::kSample); });
+  // Not the paper's (issue 12, refine != none): the refined path's new waypoints join this batch
+  // as samples, in addition to the B drawn ones, so the tree can connect through them.
+  for (std::vector<double> point(d_); take_handed_back(point.data());) add_state(point.data(), Status::kSample);
 }
 
 void Search::prune() {
