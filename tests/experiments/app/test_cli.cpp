@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <vector>
 #include <chrono>
 #include <thread>
 
@@ -488,22 +489,34 @@ TEST_F(Cli, ReportDrawsManipulatorFrames) {
   EXPECT_EQ(std::count(fk.out.begin(), fk.out.end(), '\n') % (std::count(path.begin(), path.end(), '\n') - 1), 1);
 }
 
-// trials.csv carries the planner's thread count (last column); with two thread counts the report
-// draws the speed-up curve.
+// trials.csv carries the planner's thread count (the `threads` column); with two thread counts
+// the report draws the speed-up curve.
 TEST_F(Cli, ThreadsColumnAndScalingPlot) {
   const std::string out = (dir_ / "b").string();
   ASSERT_EQ(run("bench --envs random_world_2d --planners bit --trials 4 --max-batches 3 --no-progress --out " + out).exit_code, 0);
   std::stringstream in(slurp(out + "/trials.csv"));
   std::string header, row, text;
   std::getline(in, header);
-  ASSERT_TRUE(header.ends_with(",threads")) << header;
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream items(line);
+    for (std::string field; std::getline(items, field, ',');) fields.push_back(field);
+    return fields;
+  };
+  const std::vector<std::string> columns = split(header);
+  const auto column = std::find(columns.begin(), columns.end(), "threads");
+  ASSERT_NE(column, columns.end()) << header;
+  const auto k = static_cast<std::size_t>(column - columns.begin());
   text = header + "\n";
   // The planners run on one thread today; relabel half the trials as 2-thread runs to exercise
   // the plot (the numbers are not a measurement).
   for (int i = 0; std::getline(in, row); ++i) {
-    ASSERT_TRUE(row.ends_with(",1")) << row;
-    if (i % 2) row.back() = '2';
-    text += row + "\n";
+    std::vector<std::string> fields = split(row);
+    ASSERT_GT(fields.size(), k) << row;
+    ASSERT_EQ(fields[k], "1") << row;
+    if (i % 2) fields[k] = "2";
+    for (std::size_t f = 0; f < fields.size(); ++f) text += (f ? "," : "") + fields[f];
+    text += "\n";
   }
   std::ofstream(out + "/trials.csv") << text;
   const Outcome report = run("report " + out);
