@@ -24,7 +24,9 @@ VectorX vec(std::initializer_list<double> v) {
   return out;
 }
 
-std::vector<Rect> two_walls() { return {{0.3, 0.0, 0.4, 0.6}, {0.6, 0.4, 0.7, 1.0}}; }
+std::vector<Rect> two_walls() {
+  return {{0.3, 0.0, 0.4, 0.6}, {0.6, 0.4, 0.7, 1.0}};
+}
 
 PlanResult plan(const std::string& name, const Problem& problem, InformedSetForm form, int batches, int threads = 1,
                 bool frequent_carm = false) {

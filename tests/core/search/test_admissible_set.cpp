@@ -37,15 +37,16 @@ double whitened_sum(const MatrixX& w, const Scene& s, const VectorX& x) {
 }
 
 struct Containment {
-  int informed = 0;        // Monte Carlo points certainly in I_R(c) (relaxed geodesics bound d_R above)
-  int outside_paper = 0;   // of those, outside the paper's E(c)
-  int outside_bound = 0;   // of those, outside E(sampled_cost(c)): must be none
+  int informed = 0;       // Monte Carlo points certainly in I_R(c) (relaxed geodesics bound d_R above)
+  int outside_paper = 0;  // of those, outside the paper's E(c)
+  int outside_bound = 0;  // of those, outside E(sampled_cost(c)): must be none
 };
 
 // c = factor * (relaxed d_R(x_s, x_g)), the cost of a path that exists. A relaxed polyline's length
 // bounds d_R from above, so a point whose relaxed sum is below c lies in I_R(c) for sure.
 Containment measure(const MetricField& metric, const Scene& s, double factor, int draws) {
-  const MatrixX w = mean_metric_whitening(Problem{"t", s.bounds, s.start, s.goal, &metric, nullptr, nullptr}, nullptr, 10);
+  const MatrixX w =
+      mean_metric_whitening(Problem{"t", s.bounds, s.start, s.goal, &metric, nullptr, nullptr}, nullptr, 10);
   const AdmissibleInformedBound bound(metric, s.bounds, s.start, s.goal, w);
   const GeodesicSolver geodesics(metric, 8, 4);
   const double c = factor * geodesics.distance(s.start.data(), s.goal.data());
@@ -128,7 +129,8 @@ TEST(AdmissibleInformedBound, IterationTightensTheBoxFactor) {
   s.start = Eigen::Vector2d(0.5, 0.5);
   s.goal = Eigen::Vector2d(1.5, 0.5);
   const RadialConformalMetric metric(MatrixX::Identity(2, 2), Eigen::Vector2d(5.0, 5.0), 2.0);
-  const MatrixX w = mean_metric_whitening(Problem{"t", s.bounds, s.start, s.goal, &metric, nullptr, nullptr}, nullptr, 10);
+  const MatrixX w =
+      mean_metric_whitening(Problem{"t", s.bounds, s.start, s.goal, &metric, nullptr, nullptr}, nullptr, 10);
   const AdmissibleInformedBound bound(metric, s.bounds, s.start, s.goal, w);
   const double c_min = whitened_sum(w, s, s.start);
   double previous_ratio = bound.box_factor() * (1.0 + AdmissibleInformedBound::kQuadratureSlack);
