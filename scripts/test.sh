@@ -25,7 +25,8 @@ cmake --build build-sanitize -j"$jobs"
 # RIT* and BIT*, runs again here. So do the reference-optimum tests, but not the planners' runs
 # against the reference (whole planner runs of hundreds of batches, already covered above) nor the
 # Monte Carlo containment checks of the admissible informed set on the slower fields (one, on the
-# general field, stays).
+# general field, stays), nor the two descendant re-sorting tests that run whole campaigns of
+# planner runs (the one that checks the search with the fix off stays).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j"$jobs" \
-  -E "^Planners/EveryPlanner[.].*/(informed_rrt|ait|eit|apt|rit_euclidean_sampling|rit_no_cascade|rit_no_carm)( |\$)|Ompl|ConfigsQuick|^Planners/TowardsTheReference[.]|^ReferenceOptimum[.](UnderAFullSpdMetric|BoundsThePlanners)|^AdmissibleInformedBound[.]ContainsTheInformedSetOfA(Conformal|Diagonal)Field"
+  -E "^Planners/EveryPlanner[.].*/(informed_rrt|ait|eit|apt|rit_euclidean_sampling|rit_no_cascade|rit_no_carm)( |\$)|Ompl|ConfigsQuick|^Planners/TowardsTheReference[.]|^ReferenceOptimum[.](UnderAFullSpdMetric|BoundsThePlanners)|^AdmissibleInformedBound[.]ContainsTheInformedSetOfA(Conformal|Diagonal)Field|^DescendantResorting[.](NoVertexBelowTheBestCostIsLeftUnexpanded|SameResultsAtAnyThreadCount)$"
