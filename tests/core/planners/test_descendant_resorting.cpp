@@ -8,6 +8,7 @@
 #include "core/evaluation/path_cost.hpp"
 #include "experiments/app/planners.hpp"
 #include "experiments/scenes/environment.hpp"
+#include "tests/support/same_run.hpp"
 
 namespace ritstar {
 namespace {
@@ -97,16 +98,7 @@ TEST(DescendantResorting, SameResultsAtAnyThreadCount) {
     for (const char* threads : {"2", "3"}) {
       SCOPED_TRACE(threads);
       const PlanResult many = run(planner, "diagonal_3d", 60, {{"threads", threads}});
-      EXPECT_EQ(many.final_cost, one.final_cost);
-      EXPECT_EQ(many.path.waypoints, one.path.waypoints);
-      EXPECT_EQ(many.counters.edges_considered, one.counters.edges_considered);
-      EXPECT_EQ(many.counters.rewirings, one.counters.rewirings);
-      EXPECT_EQ(many.counters.resorted_vertices, one.counters.resorted_vertices);
-      EXPECT_EQ(many.counters.neighbour_queries, one.counters.neighbour_queries);
-      EXPECT_EQ(many.counters.vertices, one.counters.vertices);
-      ASSERT_EQ(many.progress.size(), one.progress.size());
-      for (std::size_t i = 0; i < one.progress.size(); ++i)
-        EXPECT_EQ(many.progress[i].best_cost, one.progress[i].best_cost);
+      test_support::expect_same_run(many, one);
     }
   }
 }

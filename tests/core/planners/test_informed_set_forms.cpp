@@ -9,12 +9,14 @@
 
 #include "tests/support/box_problems.hpp"
 #include "tests/support/planner_registry.hpp"
+#include "tests/support/same_run.hpp"
 
 namespace ritstar {
 namespace {
 
 using test_support::make_box_problem;
 using test_support::planner_entry;
+using test_support::expect_same_run;
 using test_support::Rect;
 
 VectorX vec(std::initializer_list<double> v) {
@@ -37,18 +39,6 @@ PlanResult plan(const std::string& name, const Problem& problem, InformedSetForm
   settings.bit.threads = threads;
   if (frequent_carm) settings.carm.update_every = 3;
   return test_support::make_planner(planner_entry(name), settings)->solve(problem, 60);
-}
-
-void expect_same_run(const PlanResult& a, const PlanResult& b) {
-  ASSERT_EQ(a.success, b.success);
-  EXPECT_EQ(a.final_cost, b.final_cost);
-  EXPECT_EQ(a.final_internal_cost, b.final_internal_cost);
-  EXPECT_EQ(a.path.waypoints, b.path.waypoints);
-  EXPECT_EQ(a.counters.samples, b.counters.samples);
-  EXPECT_EQ(a.counters.edges_considered, b.counters.edges_considered);
-  EXPECT_EQ(a.counters.rejected_l1, b.counters.rejected_l1);
-  EXPECT_EQ(a.counters.rewirings, b.counters.rewirings);
-  EXPECT_EQ(a.counters.vertices, b.counters.vertices);
 }
 
 // Constant G, no CARM: E(c) is I_R(c) and every cost is G's, so both forms are one search.
