@@ -7,10 +7,6 @@
 
 namespace ritstar {
 
-const char* informed_set_form_name(InformedSetForm form) noexcept {
-  return form == InformedSetForm::kAdmissible ? "admissible" : "paper";
-}
-
 void CommonSettings::validate() const {
   if (batch_size < 1) throw InputError("batch_size", "must be at least 1, got " + std::to_string(batch_size));
   if (max_batches < 1) throw InputError("max_batches", "must be at least 1, got " + std::to_string(max_batches));

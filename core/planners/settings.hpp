@@ -71,7 +71,6 @@ struct CommonSettings {
 //    the edge queue by s-weighted keys, so it can only reorder the search. For a constant G
 //    without CARM both forms are the same search, bit for bit.
 enum class InformedSetForm { kPaper, kAdmissible };
-const char* informed_set_form_name(InformedSetForm form) noexcept;
 
 // RIT* and BIT* (core/planners/batch_informed_trees.cpp): the Riemannian replacements of
 // Sec. IV-A/B and Remark 1 (RIT*'s defaults; BIT* and the ablations switch them off) and the

@@ -5,6 +5,8 @@
 #include <functional>
 #include <sstream>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "experiments/app/ompl_bridge.hpp"
 
@@ -70,6 +72,32 @@ SettingEntry integer(std::string key, std::string description, Field<Access> fie
           }};
 }
 
+// An enumerated setting: its names in the order the error message lists them ("expected a, b or
+// c"); the first name of a value is the one written into results.
+template <class Access, class Enum>
+SettingEntry choice(std::string key, std::string description, Field<Access> field,
+                    std::vector<std::pair<const char*, Enum>> names) {
+  std::string expected;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    expected += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + std::string(names[i].first);
+  return {std::move(key), std::move(description), field.part, {},
+          [a = field.access, names](const PlannerSettings& s) {
+            const Enum value = a(const_cast<PlannerSettings&>(s));
+            for (const auto& [name, v] : names)
+              if (v == value) return std::string(name);
+            return std::string("?");
+          },
+          [a = field.access, names, expected](PlannerSettings& s, const std::string& k, const std::string& v) {
+            for (const auto& [name, value] : names) {
+              if (v == name) {
+                a(s) = value;
+                return;
+              }
+            }
+            throw InputError("--set " + k, "expected " + expected + ", got '" + v + "'");
+          }};
+}
+
 template <class Access>
 SettingEntry boolean(std::string key, std::string description, Field<Access> field) {
   return {std::move(key), std::move(description), field.part, {},
@@ -102,32 +130,24 @@ const std::vector<SettingEntry>& entries() {
       boolean("riemannian_sampling", "sample the whitened Riemannian informed set (Sec. IV-A); false: Euclidean",
               RITSTAR_FIELD(BatchInformedSettings, riemannian_sampling)),
       integer("mean_metric_points", "N_seg, points averaged into G_bar (Sec. IV-A)", RITSTAR_FIELD(BatchInformedSettings, mean_metric_points)),
-      {"informed_set",
-       "paper (Sec. IV-A as written: whitened set, costs and pruning under G_CARM) or admissible (a set that provably "
-       "contains the base metric's informed set, base costs everywhere, CARM only orders the queue)",
-       SettingsPart::kBatchInformed, {},
-       [](const PlannerSettings& s) { return std::string(informed_set_form_name(s.bit.informed_set)); },
-       [](PlannerSettings& s, const std::string& k, const std::string& v) {
-         if (v == "paper") s.bit.informed_set = InformedSetForm::kPaper;
-         else if (v == "admissible") s.bit.informed_set = InformedSetForm::kAdmissible;
-         else throw InputError("--set " + k, "expected paper or admissible, got '" + v + "'");
-       }},
+      choice("informed_set",
+             "paper (Sec. IV-A as written: whitened set, costs and pruning under G_CARM) or admissible (a set that "
+             "provably contains the base metric's informed set, base costs everywhere, CARM only orders the queue)",
+             RITSTAR_FIELD(BatchInformedSettings, informed_set),
+             std::vector<std::pair<const char*, InformedSetForm>>{{"paper", InformedSetForm::kPaper},
+                                                                  {"admissible", InformedSetForm::kAdmissible}}),
       boolean("riemannian_neighbours", "neighbours in whitened coordinates with eq. (8) (Sec. IV-B)",
               RITSTAR_FIELD(BatchInformedSettings, riemannian_neighbours)),
       number("radius_factor", "multiplies the connection radius of eq. (8)", RITSTAR_FIELD(CommonSettings, radius_factor)),
       boolean("riemannian_heuristic", "Remark 1 heuristic; false: sqrt(lambda_min)||.|| always",
               RITSTAR_FIELD(BatchInformedSettings, riemannian_heuristic)),
       boolean("cascade", "L1/L2 screening before L3 (Sec. IV-C)", RITSTAR_FIELD(CommonSettings, cascade)),
-      {"cascade_deflation",
-       "eta_e of the L1/L2 thresholds: directional (bounds along Delta, diagonal fields with entry bounds) or "
-       "eigenvalues (the paper's sqrt(lambda_max/lambda_min)); same paths and costs, different edge counters",
-       SettingsPart::kCommon, {},
-       [](const PlannerSettings& s) { return std::string(cascade_deflation_name(s.cascade_deflation)); },
-       [](PlannerSettings& s, const std::string& k, const std::string& v) {
-         if (v == "directional") s.cascade_deflation = CascadeDeflation::kDirectional;
-         else if (v == "eigenvalues") s.cascade_deflation = CascadeDeflation::kEigenvalues;
-         else throw InputError("--set " + k, "expected directional or eigenvalues, got '" + v + "'");
-       }},
+      choice("cascade_deflation",
+             "eta_e of the L1/L2 thresholds: directional (bounds along Delta, diagonal fields with entry bounds) or "
+             "eigenvalues (the paper's sqrt(lambda_max/lambda_min)); same paths and costs, different edge counters",
+             RITSTAR_FIELD(CommonSettings, cascade_deflation),
+             std::vector<std::pair<const char*, CascadeDeflation>>{{"directional", CascadeDeflation::kDirectional},
+                                                                   {"eigenvalues", CascadeDeflation::kEigenvalues}}),
       integer("quadrature_nodes", "n of the GL-n edge cost, eq. (9)", RITSTAR_FIELD(CommonSettings, quadrature_nodes)),
       integer("cache_resolution", "res, grid points per axis of the metric cache", RITSTAR_FIELD(CommonSettings, cache_resolution)),
       boolean("carm.enabled", "collision-adaptive metric refinement (Sec. IV-E)", RITSTAR_FIELD(CommonSettings, carm.enabled)),
@@ -135,25 +155,16 @@ const std::vector<SettingEntry>& entries() {
       number("carm.alpha", "inflation strength alpha, eq. (14)", RITSTAR_FIELD(CommonSettings, carm.alpha)),
       integer("carm.update_every", "K_c, batches between CARM updates", RITSTAR_FIELD(CommonSettings, carm.update_every)),
       number("carm.freeze_tolerance", "eps_0 of the freeze rule (Corollary 1)", RITSTAR_FIELD(CommonSettings, carm.freeze_tolerance)),
-      {"carm.scale", "s(x) at L3: auto (interpolated where the cache grid spacing <= sigma, else exact), interpolated, exact",
-       SettingsPart::kCommon, {},
-       [](const PlannerSettings& s) { return std::string(carm_scale_mode_name(s.carm.scale)); },
-       [](PlannerSettings& s, const std::string& k, const std::string& v) {
-         if (v == "auto") s.carm.scale = CarmScaleMode::kAutomatic;
-         else if (v == "interpolated") s.carm.scale = CarmScaleMode::kInterpolated;
-         else if (v == "exact") s.carm.scale = CarmScaleMode::kExact;
-         else throw InputError("--set " + k, "expected auto, interpolated or exact, got '" + v + "'");
-       }},
-      {"collision.mode", "continuous (exact segment query) or discrete (Table III's n_c and l_max)",
-       SettingsPart::kCommon, {},
-       [](const PlannerSettings& s) {
-         return std::string(s.motion.mode == CollisionMode::kContinuous ? "continuous" : "discrete");
-       },
-       [](PlannerSettings& s, const std::string& k, const std::string& v) {
-         if (v == "continuous") s.motion.mode = CollisionMode::kContinuous;
-         else if (v == "discrete") s.motion.mode = CollisionMode::kDiscrete;
-         else throw InputError("--set " + k, "expected continuous or discrete, got '" + v + "'");
-       }},
+      choice("carm.scale",
+             "s(x) at L3: auto (interpolated where the cache grid spacing <= sigma, else exact), interpolated, exact",
+             RITSTAR_FIELD(CommonSettings, carm.scale),
+             std::vector<std::pair<const char*, CarmScaleMode>>{{"auto", CarmScaleMode::kAutomatic},
+                                                                {"interpolated", CarmScaleMode::kInterpolated},
+                                                                {"exact", CarmScaleMode::kExact}}),
+      choice("collision.mode", "continuous (exact segment query) or discrete (Table III's n_c and l_max)",
+             RITSTAR_FIELD(CommonSettings, motion.mode),
+             std::vector<std::pair<const char*, CollisionMode>>{{"continuous", CollisionMode::kContinuous},
+                                                                {"discrete", CollisionMode::kDiscrete}}),
       integer("collision.checks_per_edge", "n_c, states checked per edge in discrete mode (Table III)",
               RITSTAR_FIELD(CommonSettings, motion.checks_per_edge)),
       number("collision.max_step", "l_max, largest spacing of checked states in discrete mode (Table III)",
@@ -161,18 +172,15 @@ const std::vector<SettingEntry>& entries() {
       integer("report.quadrature_nodes", "GL order of the a-posteriori path cost", RITSTAR_FIELD(CommonSettings, report.quadrature_nodes)),
       integer("report.subdivisions", "pieces per segment of the a-posteriori path cost", RITSTAR_FIELD(CommonSettings, report.subdivisions)),
       // Path refinement (issue 12; core/search/path_refinement.hpp): not in the paper, off by default.
-      {"refine",
-       "refinement of every new best path inside the anytime loop, under the reported metric (not the paper's; "
-       "counts in the time budget): none, shortcut (greedy forward and backward, then random shortcuts, as the "
-       "authors' released code) or optimize (shortcut, then a continuous optimiser of the waypoints; the best paths)",
-       SettingsPart::kCommon, {},
-       [](const PlannerSettings& s) { return std::string(refine_mode_name(s.refine.mode)); },
-       [](PlannerSettings& s, const std::string& k, const std::string& v) {
-         if (v == "none") s.refine.mode = RefineMode::kNone;
-         else if (v == "shortcut") s.refine.mode = RefineMode::kShortcut;
-         else if (v == "optimize") s.refine.mode = RefineMode::kOptimize;
-         else throw InputError("--set " + k, "expected none, shortcut or optimize, got '" + v + "'");
-       }},
+      choice("refine",
+             "refinement of every new best path inside the anytime loop, under the reported metric (not the paper's; "
+             "counts in the time budget): none, shortcut (greedy forward and backward, then random shortcuts, as the "
+             "authors' released code) or optimize (shortcut, then a continuous optimiser of the waypoints; the best "
+             "paths)",
+             RITSTAR_FIELD(CommonSettings, refine.mode),
+             std::vector<std::pair<const char*, RefineMode>>{{"none", RefineMode::kNone},
+                                                             {"shortcut", RefineMode::kShortcut},
+                                                             {"optimize", RefineMode::kOptimize}}),
       integer("refine.shortcut_pairs", "random shortcut pairs i < j - 1 tried per round after the greedy passes",
               RITSTAR_FIELD(CommonSettings, refine.shortcut_pairs)),
       integer("refine.shortcut_rounds", "rounds of random shortcuts; 0: 1 + max(0, d - 3), the authors' rule",

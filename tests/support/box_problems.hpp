@@ -2,6 +2,7 @@
 // Hand-built point-robot problems for the planner tests: a box of bounds, rectangles extruded
 // into prisms (so the same scene serves 2-D and 3-D), and a constant or radial metric. The
 // problem owns its metric and checker, so a test can hold it in one unique_ptr.
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <utility>
@@ -27,6 +28,14 @@ struct BoxProblem {
   Problem problem;
   std::vector<Rect> rects;
 };
+
+// A vector from its entries, for writing bounds, starts and goals inline.
+inline VectorX vec(std::initializer_list<double> values) {
+  VectorX v(static_cast<int>(values.size()));
+  int i = 0;
+  for (double x : values) v[i++] = x;
+  return v;
+}
 
 // beta > 0: G(x) = g (1 + beta ||x - c||^2) about the centre c of the bounds (Sec. IV-A);
 // otherwise the constant g. Throws what validate_problem throws for a bad problem.

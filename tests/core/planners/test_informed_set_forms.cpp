@@ -19,12 +19,7 @@ using test_support::planner_entry;
 using test_support::expect_same_run;
 using test_support::Rect;
 
-VectorX vec(std::initializer_list<double> v) {
-  VectorX out(static_cast<int>(v.size()));
-  int i = 0;
-  for (double x : v) out[i++] = x;
-  return out;
-}
+using test_support::vec;
 
 std::vector<Rect> two_walls() {
   return {{0.3, 0.0, 0.4, 0.6}, {0.6, 0.4, 0.7, 1.0}};

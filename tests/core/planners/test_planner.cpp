@@ -34,12 +34,7 @@ std::unique_ptr<BoxProblem> make_problem(const VectorX& lower, const VectorX& up
   return test_support::make_box_problem(lower, upper, start, goal, g, boxes, beta);
 }
 
-VectorX vec(std::initializer_list<double> values) {
-  VectorX v(static_cast<int>(values.size()));
-  int i = 0;
-  for (double x : values) v[i++] = x;
-  return v;
-}
+using test_support::vec;
 
 std::vector<Box2> few_boxes() {
   return {{0.30, 0.15, 0.40, 0.85}, {0.60, 0.00, 0.70, 0.45}, {0.60, 0.55, 0.70, 1.00}};
