@@ -29,6 +29,28 @@ EdgeEvaluator::EdgeEvaluator(const EffectiveMetric& metric, const ValidityChecke
   cache_ = &metric.cache();
 }
 
+void EdgeEvaluator::set_bound_segments(int segments) noexcept {
+  bound_segments_ = std::clamp(segments, 0, MetricCache::kMaxBoundSegments);
+  bound_weight_ = 0.0;
+  segment_weight_.fill(0.0);
+  const int pieces = std::max(bound_segments_, 1);
+  for (std::size_t k = 0; k < rule_.nodes.size(); ++k) {
+    bound_weight_ += rule_.weights[k];
+    // The piece a node lies in; a node on a boundary may go to either (both boxes hold it).
+    const int piece = std::min(pieces - 1, static_cast<int>(rule_.nodes[k] * pieces));
+    segment_weight_[static_cast<std::size_t>(piece)] += rule_.weights[k];
+  }
+}
+
+double EdgeEvaluator::segment_bound(const double* u, const double* v) const noexcept {
+  double lower[MetricCache::kMaxBoundSegments];
+  if (bound_segments_ < 2 || cache_ == nullptr || !cache_->segment_integrand_lower(u, v, bound_segments_, lower))
+    return -std::numeric_limits<double>::infinity();
+  double bound = 0.0;
+  for (int j = 0; j < bound_segments_; ++j) bound += segment_weight_[static_cast<std::size_t>(j)] * lower[j];
+  return bound * (1.0 - 1e-12);
+}
+
 double EdgeEvaluator::exact_cost(const double* u, const double* v, Counters& counters) const noexcept {
   return l3_cost(u, v, std::numeric_limits<double>::infinity(), counters).cost;
 }
@@ -151,6 +173,7 @@ void EdgeEvaluator::prepare_costs(const double* const* u, const double* const* v
   constexpr std::size_t kStride = kBlock;
   double start[kMaxDim * kBlock], mid[kMaxDim * kBlock], end[kMaxDim * kBlock], delta[kMaxDim * kBlock];
   double q_start[kBlock], q_mid[kBlock], q_end[kBlock], eta[kBlock], l1[kBlock], l2[kBlock];
+  double integrand_lower[kBlock] = {};
   kernels::CascadeOutcome outcome[kBlock];
   for (int begin = 0; begin < count; begin += kBlock) {
     const int n = std::min(kBlock, count - begin);
@@ -165,7 +188,7 @@ void EdgeEvaluator::prepare_costs(const double* const* u, const double* const* v
         delta[at] = b[k] - a[k];        // prepare_cost's arithmetic, operand for operand
         mid[at] = 0.5 * (a[k] + b[k]);
       }
-      eta[i] = cache_->deflation(a, b);
+      eta[i] = cache_->deflation(a, b, bound_segments_ > 0 ? &integrand_lower[i] : nullptr);
     }
     const auto m = static_cast<std::size_t>(n);
     cache_->quadratic_forms(mid, delta, kStride, m, q_mid);
@@ -181,10 +204,20 @@ void EdgeEvaluator::prepare_costs(const double* const* u, const double* const* v
       e.threshold = thresholds[begin + i];
       e.cascade = true;
       e.metric_seconds = share;
+      // prepare_cost's sequence: the certified bound first (its L1/L2 values are then unused).
+      if (bound_segments_ > 0 && integrand_lower[i] > 0.0) {
+        e.l1_certified = bound_weight_ * integrand_lower[i] * (1.0 - 1e-12);
+        if (e.l1_certified >= e.threshold) continue;
+        if (bound_segments_ >= 2) {
+          e.l1_certified = std::max(e.l1_certified, segment_bound(u[begin + i], v[begin + i]));
+          if (e.l1_certified >= e.threshold) continue;
+        }
+      }
       e.l1_bound = l1[i] / eta[i];  // eq. (9')
       if (outcome[i] == kernels::CascadeOutcome::kRejectedL1) continue;
       e.l2_bound = l2[i] / eta[i];  // eq. (10)
       if (outcome[i] == kernels::CascadeOutcome::kRejectedL2) continue;
+
       Counters timing;  // only its time fields are read
       finish_cost(u[begin + i], v[begin + i], e.threshold, timing, e);
     }
@@ -220,10 +253,21 @@ void EdgeEvaluator::prepare_cost(const double* u, const double* v, double thresh
       delta[i] = v[i] - u[i];
       mid[i] = 0.5 * (u[i] + v[i]);
     }
-    const double eta = cache_->deflation(u, v);
+    double integrand_lower = 0.0;
+    const double eta = cache_->deflation(u, v, bound_segments_ > 0 ? &integrand_lower : nullptr);
     double q_start = 0.0, q_mid = 0.0, q_end = 0.0;
     bool rejected = false;
-    if (cache_->scale_is_exact()) {
+    if (bound_segments_ > 0 && integrand_lower > 0.0) {
+      out.l1_certified = bound_weight_ * integrand_lower * (1.0 - 1e-12);
+      rejected = out.l1_certified >= threshold;
+      if (!rejected && bound_segments_ >= 2) {
+        out.l1_certified = std::max(out.l1_certified, segment_bound(u, v));
+        rejected = out.l1_certified >= threshold;
+      }
+    }
+    if (rejected) {
+      // The certified bound decided: L1/L2's estimates are not needed.
+    } else if (cache_->scale_is_exact()) {
       // s >= 1: the unscaled midpoint value already bounds L1 from below, so an edge it rejects
       // is rejected at L1 without summing eq. (13). Otherwise the three scales come from one pass.
       const double q_mid_unscaled = cache_->unscaled_quadratic_form(mid, delta);
@@ -273,8 +317,9 @@ EdgeEvaluation EdgeEvaluator::decide(const PreparedEdge& prepared, double thresh
   counters.time_collision_s += prepared.collision_seconds;
   EdgeEvaluation result;
   if (prepared.cascade) {
-    if (prepared.l1_bound >= threshold) {
+    if (prepared.l1_certified >= threshold || prepared.l1_bound >= threshold) {
       ++counters.rejected_l1;
+      if (!(prepared.l1_bound >= threshold)) ++counters.rejected_by_bound;
       result.outcome = EdgeOutcome::kRejectedL1;
       return result;
     }

@@ -38,6 +38,9 @@ struct PreparedEdge {
   // was not reached keeps -inf (it is never consulted at t <= threshold).
   double l1_bound = -std::numeric_limits<double>::infinity();
   double l2_bound = -std::numeric_limits<double>::infinity();
+  // The certified lower bound of the L3 cost tested with L1 (the larger of the whole edge's and
+  // the pieces', EdgeEvaluator::set_bound_segments): -inf when not computed.
+  double l1_certified = -std::numeric_limits<double>::infinity();
   bool l3_known = false;
   double cost = -std::numeric_limits<double>::infinity();
   bool cost_is_lower_bound = false;
@@ -98,6 +101,23 @@ class EdgeEvaluator {
   void prepare_costs(const double* const* u, const double* const* v, const double* thresholds, int count,
                      bool use_cascade, PreparedEdge* out) const noexcept;
 
+  // Certified bounds in the cascade (issue 13; not in the paper, whose L1/L2 use only the deflated
+  // estimates of eq. (9') and (10)). With a directional cache (MetricCache::deflation: diagonal
+  // fields with entry bounds, the manipulators), every L3 integrand value of an edge is at least
+  // the bound b = sqrt(sum_i L_i Delta_i^2) that eta_e divides by, so the GL-n cost, a weighted
+  // mean of integrand values with weights summing to one, is at least b: an edge is rejected
+  // with L1 when b >= threshold. That test rejects every edge the paper's L1 and L2 reject (they
+  // never exceed b) and none that L3 would keep, and it costs nothing (b comes with eta_e). With
+  // k >= 2 the edge is cut into k pieces, each bounded over its own box (one diag(M(q)) each,
+  // MetricCache::segment_integrand_lower), and the cost is bounded by sum_j W_j b_j with W_j the
+  // GL weights of the nodes in piece j, tested next when the whole edge's bound does not reject
+  // (before L1's estimates: under an exact CARM scale those need the KDE sums of eq. (13) at
+  // three points, which cost more than k diag(M(q))). Both keep a relative margin of 1e-12 for
+  // rounding. Rejections by either count as L1 rejections (and in Counters::rejected_by_bound). 0: the paper's cascade. Paths and costs are the same at every value;
+  // the level an edge is rejected at, the counters and the time are not.
+  void set_bound_segments(int segments) noexcept;
+  int bound_segments() const noexcept { return bound_segments_; }
+
   const MotionCheckSettings& motion_settings() const noexcept { return motion_; }
 
  private:
@@ -121,6 +141,11 @@ class EdgeEvaluator {
   const CollisionAdaptiveMetric* carm_ = nullptr;
   const MetricCache* cache_ = nullptr;
   int dim_;
+  int bound_segments_ = 0;
+  double bound_weight_ = 0.0;  // the sum of the GL weights, in node order
+  std::array<double, MetricCache::kMaxBoundSegments> segment_weight_{};  // W_j of set_bound_segments
+  // The certified bound of the pieces (k >= 2), scaled by 1 - 1e-12; -inf when there is none.
+  double segment_bound(const double* u, const double* v) const noexcept;
 };
 
 }  // namespace ritstar

@@ -258,7 +258,26 @@ void MetricCache::walk_cells(const double* u, const double* v, const Visit& visi
   }
 }
 
-double MetricCache::deflation(const double* u, const double* v) const noexcept {
+void MetricCache::crossed_entry_bounds(const double* u, const double* v, double* lower, double* upper,
+                                       double& scale_lower) const noexcept {
+  for (int i = 0; i < dim_; ++i) {
+    lower[i] = std::numeric_limits<double>::infinity();
+    upper[i] = 0.0;
+  }
+  scale_lower = std::numeric_limits<double>::infinity();
+  walk_cells(u, v, [&](std::size_t index) {
+    const double* entry_lower = cell_entry_lower_.data() + index * static_cast<std::size_t>(dim_);
+    const double* entry_upper = cell_entry_upper_.data() + index * static_cast<std::size_t>(dim_);
+    for (int i = 0; i < dim_; ++i) {
+      lower[i] = std::min(lower[i], entry_lower[i]);
+      upper[i] = std::max(upper[i], entry_upper[i]);
+    }
+    scale_lower = std::min(scale_lower, carm_ != nullptr ? carm_->cell_scale_lower()[index] : 1.0);
+  });
+}
+
+double MetricCache::deflation(const double* u, const double* v, double* integrand_lower) const noexcept {
+  if (integrand_lower != nullptr) *integrand_lower = 0.0;
   if (directional_) {
     // Sec. IV-C's argument along Delta (CascadeDeflation::kDirectional): L_i and U_i bound
     // s G_ii over every cell crossed, hence every integrand value of the edge and every cached
@@ -268,20 +287,8 @@ double MetricCache::deflation(const double* u, const double* v) const noexcept {
     // cached estimates interpolate node values at the cells' corners, outside that box.
     constexpr int kMaxDim = 32;
     double lower[kMaxDim], upper[kMaxDim];
-    for (int i = 0; i < dim_; ++i) {
-      lower[i] = std::numeric_limits<double>::infinity();
-      upper[i] = 0.0;
-    }
-    double scale_lower = std::numeric_limits<double>::infinity();
-    walk_cells(u, v, [&](std::size_t index) {
-      const double* entry_lower = cell_entry_lower_.data() + index * static_cast<std::size_t>(dim_);
-      const double* entry_upper = cell_entry_upper_.data() + index * static_cast<std::size_t>(dim_);
-      for (int i = 0; i < dim_; ++i) {
-        lower[i] = std::min(lower[i], entry_lower[i]);
-        upper[i] = std::max(upper[i], entry_upper[i]);
-      }
-      scale_lower = std::min(scale_lower, carm_ != nullptr ? carm_->cell_scale_lower()[index] : 1.0);
-    });
+    double scale_lower;
+    crossed_entry_bounds(u, v, lower, upper, scale_lower);
     double box_lo[kMaxDim], box_hi[kMaxDim], box_lower[kMaxDim], box_upper[kMaxDim];
     for (int i = 0; i < dim_; ++i) {
       box_lo[i] = std::min(u[i], v[i]);
@@ -300,6 +307,7 @@ double MetricCache::deflation(const double* u, const double* v) const noexcept {
       low += lower[i] * scaled * scaled;
       high += upper[i] * scaled * scaled;
     }
+    if (integrand_lower != nullptr && low > 0.0) *integrand_lower = std::sqrt(low) * longest;
     if (!(low > 0.0) || !(high > 0.0)) return std::numeric_limits<double>::infinity();
     return std::sqrt(high / low);
   }
@@ -311,6 +319,48 @@ double MetricCache::deflation(const double* u, const double* v) const noexcept {
   });
   if (!(b_min > 0.0)) return std::numeric_limits<double>::infinity();
   return std::sqrt(b_max / b_min);
+}
+
+}  // namespace ritstar
+
+namespace ritstar {
+
+bool MetricCache::segment_integrand_lower(const double* u, const double* v, int segments, double* out) const noexcept {
+  if (!directional_ || segments < 1 || segments > kMaxBoundSegments) return false;
+  constexpr int kMaxDim = 32;
+  double lower[kMaxDim], upper[kMaxDim];
+  double scale_lower;
+  crossed_entry_bounds(u, v, lower, upper, scale_lower);
+  double longest = 0.0;
+  for (int i = 0; i < dim_; ++i) longest = std::max(longest, std::abs(v[i] - u[i]));
+  if (!(longest > 0.0)) {
+    for (int j = 0; j < segments; ++j) out[j] = 0.0;
+    return true;
+  }
+  double lo[kMaxDim], hi[kMaxDim], piece_lower[kMaxDim], piece_upper[kMaxDim];
+  for (int j = 0; j < segments; ++j) {
+    const double t0 = static_cast<double>(j) / segments;
+    const double t1 = static_cast<double>(j + 1) / segments;
+    for (int i = 0; i < dim_; ++i) {
+      const double delta = v[i] - u[i];
+      const double a = u[i] + t0 * delta;
+      const double b = u[i] + t1 * delta;
+      // Widened by a hair, so that a quadrature node u + t Delta of the piece, rounded, still
+      // lies in the box the bound covers.
+      const double pad = 1e-12 * (std::abs(delta) + std::abs(u[i]) + std::abs(v[i]));
+      lo[i] = std::min(a, b) - pad;
+      hi[i] = std::max(a, b) + pad;
+    }
+    double low = 0.0;
+    const bool boxed = base_->diagonal_entry_bounds(lo, hi, piece_lower, piece_upper);
+    for (int i = 0; i < dim_; ++i) {
+      const double entry = boxed ? std::max(lower[i], scale_lower * piece_lower[i]) : lower[i];
+      const double scaled = (v[i] - u[i]) / longest;
+      low += entry * scaled * scaled;
+    }
+    out[j] = low > 0.0 ? std::sqrt(low) * longest : 0.0;
+  }
+  return true;
 }
 
 }  // namespace ritstar

@@ -65,7 +65,21 @@ class MetricCache {
   // of every other; otherwise B is the eigenvalue bound times s, the paper's
   // sqrt(lambda_max / lambda_min), unless directional() (CascadeDeflation above). Either way
   // eta_e^{-1} c_hat <= c_R(u, v) (Sec. IV-C).
-  double deflation(const double* u, const double* v) const noexcept;
+  // With integrand_lower non-null, a directional cache also writes a certified lower bound of
+  // every integrand value sqrt(Delta^T s G Delta) of the edge, the sqrt(sum_i L_i Delta_i^2) that
+  // eta_e already divides by (0 where there is none: other caches). Because every cached estimate
+  // is at most sqrt(sum_i U_i Delta_i^2), eta_e^{-1} c_hat never exceeds it: a cascade stage that
+  // rejects by it rejects at least every edge L1/L2 reject, and never one L3 would accept.
+  double deflation(const double* u, const double* v, double* integrand_lower = nullptr) const noexcept;
+
+  // The same certified lower bound for each of `segments` equal pieces of the edge (piece j runs
+  // from u + (j/k) Delta to u + ((j+1)/k) Delta), with the entry bounds taken over the piece's own
+  // bounding box as well as the cells the edge crosses: much tighter than the whole edge's box
+  // for a long edge in high dimension (Tiago's 14-D edges, issue 13), at one
+  // diagonal_entry_bounds call (one diag(M(q))) per piece. Directional caches only: returns
+  // false (writing nothing) otherwise. At most kMaxBoundSegments pieces.
+  static constexpr int kMaxBoundSegments = 16;
+  bool segment_integrand_lower(const double* u, const double* v, int segments, double* out) const noexcept;
 
   bool conformal() const noexcept { return conformal_; }
   // True when deflation() bounds along Delta (CascadeDeflation::kDirectional took effect).
@@ -79,6 +93,10 @@ class MetricCache {
   // Calls visit(cell index) for every cell the segment u-v crosses.
   template <class Visit>
   void walk_cells(const double* u, const double* v, const Visit& visit) const noexcept;
+  // Directional: lower[i] <= s G_ii <= upper[i] over the cells u-v crosses, and the cells' lowest
+  // CARM scale (1 without CARM).
+  void crossed_entry_bounds(const double* u, const double* v, double* lower, double* upper,
+                            double& scale_lower) const noexcept;
 
   int dim_ = 0;
   bool diagonal_ = false;

@@ -20,6 +20,9 @@ struct Counters {
   std::uint64_t rejected_l1 = 0;
   std::uint64_t rejected_l2 = 0;
   std::uint64_t rejected_l3 = 0;        // by the exact GL-n cost
+  // Of rejected_l1: decided by the certified integrand bounds of the cascade
+  // (cascade_bound_segments; core/evaluation/edge_evaluator.hpp) before L1's estimate.
+  std::uint64_t rejected_by_bound = 0;
   std::uint64_t rejected_collision = 0; // collision-checked at L3 and found in collision
   std::uint64_t collision_checks = 0;   // state and motion queries
   std::uint64_t neighbour_queries = 0;

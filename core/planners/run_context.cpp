@@ -16,7 +16,9 @@ RunContext::RunContext(const Problem& problem, const PlannerSettings& settings, 
       evaluator_(metric_, *problem.validity, settings.motion, settings.quadrature_nodes),
       tree_(problem.dim()),
       solutions_(problem, settings.report, on_improvement, settings.refine, seed),
-      hit_(static_cast<std::size_t>(problem.dim()), 0.0) {}
+      hit_(static_cast<std::size_t>(problem.dim()), 0.0) {
+  evaluator_.set_bound_segments(settings.cascade_bound_segments);
+}
 
 void RunContext::build_metric_cache() {
   ScopedTimer timer(counters_.time_metric_s);

@@ -13,6 +13,8 @@ void CommonSettings::validate() const {
   if (!(time_limit_s > 0.0)) throw InputError("time_limit", "must be positive");
   if (!(radius_factor > 0.0) || !std::isfinite(radius_factor)) throw InputError("radius_factor", "must be positive");
   if (quadrature_nodes < 1 || quadrature_nodes > 256) throw InputError("quadrature_nodes", "must be in [1, 256]");
+  if (cascade_bound_segments < 0 || cascade_bound_segments > 16)
+    throw InputError("cascade_bound_segments", "must be in [0, 16]");
   if (cache_resolution < 2) throw InputError("cache_resolution", "must be at least 2");
   if (!(carm.sigma > 0.0) || !std::isfinite(carm.sigma)) throw InputError("carm.sigma", "must be positive");
   if (!(carm.alpha >= 0.0) || !std::isfinite(carm.alpha)) throw InputError("carm.alpha", "must be non-negative");

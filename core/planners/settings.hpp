@@ -36,6 +36,12 @@ struct CommonSettings {
   // eta_e of the L1/L2 thresholds (core/evaluation/metric_cache.hpp explains the choice); paths and costs
   // are the same either way, the edge counters and times are not.
   CascadeDeflation cascade_deflation = CascadeDeflation::kDirectional;
+  // Certified lower bounds of the L3 cost in the cascade (issue 13, not in the paper): 0 the
+  // paper's L1/L2 alone; 1 also the whole edge's integrand bound with L1 (free: it comes with
+  // eta_e); k >= 2 also the bound over k pieces next (one diag(M(q)) per piece). Only caches
+  // with directional deflation have these bounds (the manipulators' diag(M(q))); elsewhere the
+  // setting changes nothing. Same paths and costs at every value (EdgeEvaluator::set_bound_segments).
+  int cascade_bound_segments = 4;
   int quadrature_nodes = 10;  // n of GL-n
   int cache_resolution = 32;  // res, grid points per axis of the metric cache
   // Sec. IV-E.

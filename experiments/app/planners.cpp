@@ -148,6 +148,10 @@ const std::vector<SettingEntry>& entries() {
              RITSTAR_FIELD(CommonSettings, cascade_deflation),
              std::vector<std::pair<const char*, CascadeDeflation>>{{"directional", CascadeDeflation::kDirectional},
                                                                    {"eigenvalues", CascadeDeflation::kEigenvalues}}),
+      integer("cascade_bound_segments",
+              "certified L3 cost bounds in the cascade (not in the paper): 0 the paper's L1/L2 only, 1 the edge's "
+              "integrand bound with L1, k >= 2 also over k pieces; manipulators only; same paths and costs",
+              RITSTAR_FIELD(CommonSettings, cascade_bound_segments)),
       integer("quadrature_nodes", "n of the GL-n edge cost, eq. (9)", RITSTAR_FIELD(CommonSettings, quadrature_nodes)),
       integer("cache_resolution", "res, grid points per axis of the metric cache", RITSTAR_FIELD(CommonSettings, cache_resolution)),
       boolean("carm.enabled", "collision-adaptive metric refinement (Sec. IV-E)", RITSTAR_FIELD(CommonSettings, carm.enabled)),

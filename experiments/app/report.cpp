@@ -386,6 +386,8 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
                                    paper));
     layouts.push_back(build_layout("Cascade: share of candidate edges", groups,
                                    {{"rejected L1", "", false, rate("rejected_l1")},
+                                    // the part of L1 decided by the certified bounds (issue 13)
+                                    {"L1 by bound", "", false, rate("rejected_by_bound")},
                                     {"rejected L2", "", false, rate("rejected_l2")},
                                     {"rejected L3 cost", "", false, rate("rejected_l3")},
                                     {"in collision", "", false, rate("rejected_collision")}},

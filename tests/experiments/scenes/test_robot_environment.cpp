@@ -17,6 +17,7 @@
 #include "geometry/inertia_metric.hpp"
 #include "geometry/manipulator_checker.hpp"
 #include "geometry/robot_kinematics.hpp"
+#include "kernels/gauss_legendre.hpp"
 #include "kernels/quadrature.hpp"
 #include "tests/support/robot_scenes.hpp"
 
@@ -174,6 +175,64 @@ TEST_P(ManipulatorEnvironment, CascadeDeflationsStayBelowTheExactCost) {
   EXPECT_LT(sum_directional, sum_eigenvalues);
   std::cout << GetParam().name << ": mean eta directional " << sum_directional / edges << ", eigenvalues "
             << sum_eigenvalues / edges << "\n";
+}
+
+// The cascade's certified bounds (EdgeEvaluator::set_bound_segments) on diag(M(q)) at the
+// scene's res = 3: the whole edge's integrand bound is at least L1's and L2's deflated estimates
+// (so it rejects every edge they reject), each piece's bound is at most every integrand value of
+// the L3 quadrature nodes in that piece, and the weighted sum of the pieces' bounds stays below
+// the exact L3 cost, for short and long random edges.
+TEST_P(ManipulatorEnvironment, CertifiedCascadeBoundsStayBelowTheIntegrand) {
+  auto env = load_builtin_environment(GetParam().name);
+  const Problem& p = env->problem;
+  const int d = p.dim();
+  MetricCache cache;
+  cache.build(*p.metric, nullptr, p.bounds, 3, CascadeDeflation::kDirectional);
+  ASSERT_TRUE(cache.directional());
+  EdgeEvaluator evaluator(*p.metric, *p.validity, MotionCheckSettings{}, 10);
+  const kernels::QuadratureRule rule = kernels::gauss_legendre_rule(10);
+  RandomStream rng(15, StreamId::kTesting);
+  Counters counters;
+  double tightest_gain = 0.0;
+  for (int e = 0; e < 60; ++e) {
+    VectorX u(d), v(d);
+    const double reach = e % 2 == 0 ? 0.3 : 1.5;
+    for (int i = 0; i < d; ++i) {
+      u[i] = rng.uniform(p.bounds.lower[i], p.bounds.upper[i]);
+      v[i] = std::clamp(u[i] + rng.uniform(-reach, reach), p.bounds.lower[i], p.bounds.upper[i]);
+    }
+    const VectorX delta = v - u, mid = 0.5 * (u + v);
+    const double exact = evaluator.exact_cost(u.data(), v.data(), counters);
+    double whole = 0.0;
+    const double eta = cache.deflation(u.data(), v.data(), &whole);
+    ASSERT_GT(whole, 0.0);
+    const double l1 = kernels::midpoint_estimate(cache.quadratic_form(mid.data(), delta.data()));
+    const double l2 = kernels::simpson_estimate(cache.quadratic_form(u.data(), delta.data()),
+                                                cache.quadratic_form(mid.data(), delta.data()),
+                                                cache.quadratic_form(v.data(), delta.data()));
+    EXPECT_LE(l1 / eta, whole * (1 + 1e-12)) << "edge " << e;
+    EXPECT_LE(l2 / eta, whole * (1 + 1e-12)) << "edge " << e;
+    EXPECT_LE(whole, exact) << "edge " << e;
+    for (int pieces : {1, 2, 4, 8}) {
+      double lower[MetricCache::kMaxBoundSegments];
+      ASSERT_TRUE(cache.segment_integrand_lower(u.data(), v.data(), pieces, lower));
+      double bound = 0.0;
+      for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
+        const double t = rule.nodes[k];
+        const int piece = std::min(pieces - 1, static_cast<int>(t * pieces));
+        const VectorX x = u + t * delta;
+        const double integrand = std::sqrt(p.metric->quadratic_form(x.data(), delta.data()));
+        EXPECT_LE(lower[piece], integrand) << "edge " << e << " pieces " << pieces << " node " << k;
+        bound += rule.weights[k] * lower[piece];
+      }
+      EXPECT_LE(bound, exact) << "edge " << e << " pieces " << pieces;
+      if (pieces == 8) tightest_gain += bound / whole;
+    }
+  }
+  // The pieces' bound is the sharper one on average (why the setting exists).
+  EXPECT_GT(tightest_gain / 60, 1.0);
+  std::cout << GetParam().name << ": mean ratio of the 8-piece bound to the whole edge's " << tightest_gain / 60
+            << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, ManipulatorEnvironment, ::testing::ValuesIn(kManipulatorScenes),
