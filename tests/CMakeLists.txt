@@ -71,6 +71,8 @@ ritstar_add_test(core/planners/test_batch_informed_trees.cpp LINK ritstar_app)
 # as the app runs them (the scene's planner defaults resolved by the app's settings table).
 ritstar_add_test(core/planners/test_reference_optimum.cpp LINK ritstar_app COST 500)
 ritstar_add_test(core/planners/test_informed_set_forms.cpp LINK ritstar_planners ritstar_geometry)
+# The k-nearest connection rule on every batch planner (hand-built box scenes).
+ritstar_add_test(core/planners/test_k_nearest_connection.cpp LINK ritstar_planners ritstar_geometry COST 50)
 # Descendant re-sorting: the built-in scenes' batch-limited runs, against main's numbers.
 ritstar_add_test(core/planners/test_descendant_resorting.cpp LINK ritstar_app COST 100)
 ritstar_add_test(core/planners/test_informed_rrt_star.cpp LINK ritstar_planners ritstar_scenes)

@@ -65,6 +65,7 @@ class Search : private RunContext {
                    settings.bit.informed_set == InformedSetForm::kAdmissible ? RunMetric::kCollisionOrdering
                                                                               : RunMetric::kCollisionAdaptive),
         admissible_(settings.bit.informed_set == InformedSetForm::kAdmissible),
+        k_nearest_(settings.bit.connection == NeighbourConnection::kKNearest),
         fallback_sampler_(problem.bounds, problem.start, problem.goal),
         workers_(settings.bit.threads),
         batcher_(evaluator_, workers_, settings.bit.edge_batch, settings.cascade) {}
@@ -77,6 +78,8 @@ class Search : private RunContext {
   std::uint32_t add_state(const double* x, Status status);
   void update_neighbours();
   void query_new_samples();
+  void query_neighbours(std::uint32_t i);
+  std::size_t live_states() const noexcept;
   double current_radius() const;
   void sample_batch();
   void prune();
@@ -144,6 +147,7 @@ class Search : private RunContext {
   bool is(std::uint32_t i, Status s) const noexcept { return tree_.status(i) == s; }
 
   const bool admissible_;  // InformedSetForm::kAdmissible
+  const bool k_nearest_;   // NeighbourConnection::kKNearest: k_ nearest instead of the radius_ ball
   std::optional<AdmissibleInformedBound> admissible_bound_;
   std::vector<double> scale_;             // state_scale() values
   std::vector<int> scale_update_;         // the CARM update scale_[i] belongs to (-1: none yet)
@@ -162,6 +166,7 @@ class Search : private RunContext {
   static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> near_, near_begin_, near_slot_;
   std::vector<std::uint32_t> rev_head_, rev_next_, rev_sample_, touched_;
+  std::vector<std::uint8_t> listed_;  // k-nearest expansions: the states neighbours_ holds already
 
   HeuristicGeometry geometry_;
   MatrixX neighbour_whitening_;
@@ -198,6 +203,7 @@ class Search : private RunContext {
   double c_pruned_ = kInf;       // c_best at the last prune
   bool metric_changed_ = false;  // CARM changed the metric since the last prune
   double radius_ = kInf;
+  std::size_t k_ = 0;  // the batch's k (k-nearest form)
   std::uint32_t batch_ = 0;
   std::uint64_t pops_ = 0;
   // The batch's idle vertices (process_batch): their entries, idle_slot_[v] = 1 + v's position
@@ -305,6 +311,21 @@ void Search::query_new_samples() {
   // is symmetric bit for bit ((q_a - p_a)^2 = (p_a - q_a)^2, summed in the same axis order), and
   // expand() only pushes each neighbour into a queue with a total order, so neither the order
   // of a neighbourhood nor which side queried changes the search.
+  //
+  // The k-nearest form (connection = k_nearest) keeps this one query per new sample. Its
+  // relation is not symmetric (a vertex can be among a new sample's k nearest while the sample
+  // is not among the vertex's), so the rule has to say from whose side it is read; here it is the
+  // new samples': an old vertex's neighbours in a batch are the new samples that list it among
+  // their k nearest. That is k-nearest PRM*'s rule, each new sample joined to its k nearest
+  // (Karaman & Frazzoli 2011), and costs B queries a batch. OMPL's BIT* reads it from the
+  // expanded vertex's side instead (its k nearest among samples and vertices, the new samples
+  // among them for an old vertex), which costs a query per vertex and batch and leaves out the
+  // old vertices a new sample lists but that do not list it. A state expanded with everything
+  // (a new sample, a rewired or newly connected vertex) lists its own k nearest and also the new
+  // samples that list it (expand), so within a batch the graph is the symmetric closure of the
+  // k-nearest relation over the pairs with a new sample: the rewiring of an old vertex keeps the
+  // edges its new neighbours found. The lists read backwards therefore hold every state a new
+  // sample lists, not only the vertices.
   ScopedTimer timer(counters_.time_neighbours_s);
   const std::uint32_t count = tree_.size();
   for (const std::uint32_t v : touched_) rev_head_[v] = kNone;
@@ -318,19 +339,36 @@ void Search::query_new_samples() {
   rev_sample_.clear();
   for (std::uint32_t s = 0; s < count; ++s) {
     if (!is(s, Status::kSample) || batch_added_[s] != batch_) continue;
-    index_.radius_search_unordered(whitened_.data() + static_cast<std::size_t>(s) * d_, radius_, neighbours_);
+    query_neighbours(s);
     near_.insert(near_.end(), neighbours_.begin(), neighbours_.end());
     near_begin_.push_back(static_cast<std::uint32_t>(near_.size()));
     near_slot_[s] = static_cast<std::uint32_t>(near_begin_.size() - 1);
     touched_.push_back(s);
     for (const std::uint32_t w : neighbours_) {
-      if (!is(w, Status::kVertex)) continue;
+      if (k_nearest_ ? w == s : !is(w, Status::kVertex)) continue;
       if (rev_head_[w] == kNone) touched_.push_back(w);
       rev_next_.push_back(rev_head_[w]);
       rev_sample_.push_back(s);
       rev_head_[w] = static_cast<std::uint32_t>(rev_sample_.size() - 1);
     }
   }
+}
+
+void Search::query_neighbours(std::uint32_t i) {
+  // Sec. IV-B's neighbourhood of state i in the neighbour search's coordinates, i included: the
+  // open ball of radius_ (eq. 8), or the k_ nearest live states by (distance, id).
+  const double* query = whitened_.data() + static_cast<std::size_t>(i) * d_;
+  if (k_nearest_)
+    index_.knn_search(query, k_, neighbours_);
+  else
+    index_.radius_search_unordered(query, radius_, neighbours_);
+  counters_.neighbours_listed += neighbours_.size();
+}
+
+std::size_t Search::live_states() const noexcept {
+  std::size_t live = 0;
+  for (std::uint32_t i = 0; i < tree_.size(); ++i) live += !is(i, Status::kDead);
+  return live;
 }
 
 double Search::current_radius() const {
@@ -341,8 +379,7 @@ double Search::current_radius() const {
   // ablation) it is the Euclidean informed set's volume, so the radius still matches the density
   // of the samples. The factor det(W) converts to the neighbour search's coordinates: with
   // Euclidean neighbours (W = sqrt(lambda_min) I) this is BIT*'s radius in the units of the costs.
-  std::size_t live = 0;
-  for (std::uint32_t i = 0; i < tree_.size(); ++i) live += !is(i, Status::kDead);
+  const std::size_t live = live_states();
   const double cost = sampled_cost();
   const InformedSampler& sampler = active_sampler(cost);
   const double sampled_volume = sampler.informed_measure(cost) / sampler.whitening_determinant();
@@ -413,7 +450,17 @@ void Search::expand(std::uint32_t v) {
     neighbours_.assign(near_.begin() + near_begin_[k], near_.begin() + near_begin_[k + 1]);
   } else {
     ScopedTimer timer(counters_.time_neighbours_s);
-    index_.radius_search_unordered(whitened_.data() + static_cast<std::size_t>(v) * d_, radius_, neighbours_);
+    query_neighbours(v);
+  }
+  if (everything && k_nearest_) {
+    // The k-nearest form's symmetric closure (query_new_samples): the new samples that list v
+    // join its own k nearest, each state once.
+    listed_.resize(tree_.size(), 0);
+    for (const std::uint32_t w : neighbours_) listed_[w] = 1;
+    const std::size_t own = neighbours_.size();
+    for (std::uint32_t p = v < rev_head_.size() ? rev_head_[v] : kNone; p != kNone; p = rev_next_[p])
+      if (!listed_[rev_sample_[p]]) neighbours_.push_back(rev_sample_[p]);
+    for (std::size_t j = 0; j < own; ++j) listed_[neighbours_[j]] = 0;
   }
   ++counters_.neighbour_queries;  // neighbourhoods looked up, by a query or from the batch's results
   const double g_v = tree_.cost_to_come(v);
@@ -697,7 +744,11 @@ PlanResult Search::run() {
     if (c_best_ < c_pruned_ || metric_changed_) prune();  // line 5
     sample_batch();                                        // line 3
     update_neighbours();
-    radius_ = current_radius();  // line 6, eq. (8)
+    // Line 6: eq. (8)'s radius, or its k-nearest form's k (NeighbourConnection).
+    if (k_nearest_)
+      k_ = connection_k(d_, live_states(), s_.bit.k_factor * s_.radius_factor);
+    else
+      radius_ = current_radius();
     query_new_samples();
     process_batch();             // lines 7-15
     count_idle_expansions();

@@ -33,6 +33,7 @@ void BatchInformedSettings::validate() const {
   if (threads < 0) throw InputError("threads", "must be 0 (all cores) or positive, got " + std::to_string(threads));
   if (edge_batch < 0 || edge_batch > 4096)
     throw InputError("edge_batch", "must be in [0, 4096] (0: automatic), got " + std::to_string(edge_batch));
+  if (!(k_factor > 0.0) || !std::isfinite(k_factor)) throw InputError("k_factor", "must be positive");
 }
 
 void InformedRrtSettings::validate() const {
@@ -63,6 +64,9 @@ void AptSettings::validate(int max_batch_size) const {
   if (!(charge_steepness > 0.0) || !std::isfinite(charge_steepness))
     throw InputError("apt.charge_steepness", "must be positive");
   if (force_passes < 1 || force_passes > 16) throw InputError("apt.force_passes", "must be in [1, 16]");
+  if (connection == NeighbourConnection::kKNearest && elliptical_neighbours)
+    throw InputError("apt.connection",
+                     "k_nearest needs apt.elliptical_neighbours = false: the elliptical module stretches the r-disc");
 }
 
 void PlannerSettings::validate(PlannerFamily family) const {

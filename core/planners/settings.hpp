@@ -72,6 +72,18 @@ struct CommonSettings {
 //    without CARM both forms are the same search, bit for bit.
 enum class InformedSetForm { kPaper, kAdmissible };
 
+// The connection rule of a batch planner's graph (issue 13, "Neighbours in 14-D").
+//  kRadius: the r-disc of eq. (8) (Sec. IV-B), the paper's and every RIT*/BIT*/APT* default.
+//  kKNearest: the k-nearest form of the same rule, from the same random-geometric-graph bound as
+//    BIT*'s k-nearest variant (Gammell et al.) and OMPL's BIT*, AIT* and EIT*:
+//    k = ceil(f e (1 + 1/d) log n), n the live states of the batch. A query lists the k nearest
+//    states in the neighbour search's coordinates, itself included (as OMPL's nearestK does),
+//    by (distance, id). Eq. (8) puts about 100 states in RIT*'s ball in 14-D; k is about 30 there.
+// Where each planner reads it: connection and k_factor (RIT*/BIT*, BatchInformedSettings),
+// apt.connection (APT*); AIT* and EIT* keep OMPL's own switch, ait.use_k_nearest and
+// eit.use_k_nearest, whose default is already the k-nearest graph.
+enum class NeighbourConnection { kRadius, kKNearest };
+
 // RIT* and BIT* (core/planners/batch_informed_trees.cpp): the Riemannian replacements of
 // Sec. IV-A/B and Remark 1 (RIT*'s defaults; BIT* and the ablations switch them off) and the
 // in-run parallelism.
@@ -85,6 +97,18 @@ struct BatchInformedSettings {
   // Sec. IV-B: neighbours in whitened coordinates with the radius of eq. (8); false: Euclidean
   // coordinates scaled by sqrt(lambda_min), with the Euclidean informed measure.
   bool riemannian_neighbours = true;
+  // Sec. IV-B's connection rule (NeighbourConnection), in the same coordinates either way: RIT*'s
+  // whitened ones (a k-nearest query ranks by the whitened distance ||W_nn (a - b)||, as the
+  // r-disc compares it), BIT*'s sqrt(lambda_min)-scaled Euclidean ones (the same ranking as the
+  // plain distance). k = ceil(k_factor radius_factor e (1 + 1/d) log n), n the live states (the
+  // samples and vertices in the informed set after pruning, start and goal included: the n of
+  // eq. (8) here and OMPL's BIT* count); radius_factor multiplies both forms' constant, as
+  // ait/eit.rewire_factor x radius_factor does in AIT*'s and EIT*'s graph, and k_factor is the
+  // k-nearest form's own (the role of OMPL BIT*'s rewireFactor; it does nothing under kRadius).
+  // Batch by batch, BIT*'s V_old rule reads the k-nearest relation from the new samples' side
+  // (Search::query_new_samples explains it).
+  NeighbourConnection connection = NeighbourConnection::kRadius;
+  double k_factor = 1.0;
   // Remark 1: exact sqrt(D^T G D) for a constant base metric, sqrt(lambda_min)||D|| otherwise;
   // false: always sqrt(lambda_min)||D||.
   bool riemannian_heuristic = true;
@@ -175,6 +199,12 @@ struct AptSettings {
   double min_charge = 0.1;       // TotalForce minCharges_
   double charge_steepness = 6.0;  // TotalForce tanh decay, tanh(6 (m~ - 0.5))
   int force_passes = 3;          // RandomGeometricGraph: one force update plus at most two more
+  // kRadius: EIT*'s r-disc RGG, the authors' (their neighbourhoods deform it). kKNearest: EIT*'s
+  // k-nearest RGG (eit.use_k_nearest's graph: k = ceil(eit.rewire_factor radius_factor (e + e/d)
+  // log n), n the samples without start and goal, OMPL's EIT* count), made symmetric by its
+  // closure; the elliptical module stretches an r-ball, which that graph has not, so it must be
+  // off (elliptical_neighbours = false), while the adaptive batches stay.
+  NeighbourConnection connection = NeighbourConnection::kRadius;
 
   // Throws InputError naming the apt.* setting that cannot work; the adaptive batches lie in
   // [min_batch_size, max_batch_size], the shared batch_size.

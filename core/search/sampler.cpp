@@ -26,6 +26,13 @@ double connection_radius(int d, double measure, std::size_t n, double factor) no
   return factor * gamma * std::pow(std::log(count) / count, 1.0 / dd);
 }
 
+std::size_t connection_k(int d, std::size_t n, double factor) noexcept {
+  const double count = static_cast<double>(n < 2 ? 2 : n);
+  const double k_rgg = std::numbers::e * (1.0 + 1.0 / d);
+  const double k = std::ceil(factor * k_rgg * std::log(count));
+  return k < 1.0 ? 1 : static_cast<std::size_t>(k);
+}
+
 InformedSampler::InformedSampler(const Bounds& bounds, const VectorX& start, const VectorX& goal)
     : bounds_(bounds), start_(start), goal_(goal), dim_(bounds.dim()) {
   set_whitening(MatrixX::Identity(dim_, dim_));

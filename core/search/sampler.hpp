@@ -59,5 +59,10 @@ double prolate_hyperspheroid_volume(int d, double c_best, double c_min) noexcept
 // The connection radius of eq. (8): factor * 2 (1 + 1/d)^{1/d} (measure / zeta_d)^{1/d}
 // (log n / n)^{1/d}.
 double connection_radius(int d, double measure, std::size_t n, double factor) noexcept;
+// The k-nearest form of the same connection rule: ceil(factor k_RGG log n) with
+// k_RGG = e (1 + 1/d), the random-geometric-graph bound of BIT*'s k-nearest variant (and OMPL's
+// BIT*/AIT*/EIT*); n below 2 counts as 2, and k is at least 1. The count includes the queried
+// state itself, as the planners' queries list it.
+std::size_t connection_k(int d, std::size_t n, double factor) noexcept;
 
 }  // namespace ritstar

@@ -138,7 +138,16 @@ const std::vector<SettingEntry>& entries() {
                                                                   {"admissible", InformedSetForm::kAdmissible}}),
       boolean("riemannian_neighbours", "neighbours in whitened coordinates with eq. (8) (Sec. IV-B)",
               RITSTAR_FIELD(BatchInformedSettings, riemannian_neighbours)),
-      number("radius_factor", "multiplies the connection radius of eq. (8)", RITSTAR_FIELD(CommonSettings, radius_factor)),
+      number("radius_factor", "multiplies the connection radius of eq. (8) (and k in the k-nearest form)",
+             RITSTAR_FIELD(CommonSettings, radius_factor)),
+      choice("connection",
+             "RIT*/BIT*'s connection rule: radius (the r-disc of eq. (8), the paper's) or k_nearest (the k nearest "
+             "states, k = ceil(k_factor radius_factor e (1 + 1/d) log n))",
+             RITSTAR_FIELD(BatchInformedSettings, connection),
+             std::vector<std::pair<const char*, NeighbourConnection>>{{"radius", NeighbourConnection::kRadius},
+                                                                      {"k_nearest", NeighbourConnection::kKNearest}}),
+      number("k_factor", "f of k = ceil(f radius_factor e (1 + 1/d) log n) under connection = k_nearest",
+             RITSTAR_FIELD(BatchInformedSettings, k_factor)),
       boolean("riemannian_heuristic", "Remark 1 heuristic; false: sqrt(lambda_min)||.|| always",
               RITSTAR_FIELD(BatchInformedSettings, riemannian_heuristic)),
       boolean("cascade", "L1/L2 screening before L3 (Sec. IV-C)", RITSTAR_FIELD(CommonSettings, cascade)),
@@ -230,8 +239,9 @@ const std::vector<SettingEntry>& entries() {
               RITSTAR_FIELD(AitSettings, use_graph_pruning)),
       boolean("ait.repair_reverse_search", "LPA* repair of the reverse search on invalid edges (OMPL)",
               RITSTAR_FIELD(AitSettings, repair_reverse_search)),
-      // APT* reads EIT*'s settings but fixes the r-disc RGG (apt_settings in apt_star.cpp: its
-      // elliptical neighbourhoods deform the r-disc), so this one is not among its settings.
+      // APT* reads EIT*'s settings but sets the RGG's form from apt.connection (apt_settings in
+      // apt_star.cpp: its elliptical neighbourhoods deform the r-disc), so this one is not among
+      // its settings.
       fixed_by(boolean("eit.use_k_nearest", "k-nearest RGG, k = ceil(f (e + e/d) log n); false: r-disc (OMPL use_k_nearest)",
                        RITSTAR_FIELD(EitSettings, use_k_nearest)),
                {PlannerFamily::kApt}),
@@ -241,7 +251,13 @@ const std::vector<SettingEntry>& entries() {
       integer("eit.initial_sparse_checks", "sparse collision checks per reverse edge at level 0, n <- 2n + 1 (OMPL)",
               RITSTAR_FIELD(EitSettings, initial_sparse_checks)),
       // APT* (core/planners/informed_trees/apt_star.cpp); defaults are the authors' (APTstar, aptstar/*). APT* also takes
-      // the eit.* settings above but eit.use_k_nearest.
+      // the eit.* settings above but eit.use_k_nearest, which apt.connection sets.
+      choice("apt.connection",
+             "radius (EIT*'s r-disc RGG, the authors') or k_nearest (EIT*'s k-nearest RGG; needs "
+             "apt.elliptical_neighbours=false)",
+             RITSTAR_FIELD(AptSettings, connection),
+             std::vector<std::pair<const char*, NeighbourConnection>>{{"radius", NeighbourConnection::kRadius},
+                                                                      {"k_nearest", NeighbourConnection::kKNearest}}),
       boolean("apt.adaptive_batch_size", "batch size from the informed set's hypervolume, in [m_min, B]",
               RITSTAR_FIELD(AptSettings, adaptive_batch_size)),
       integer("apt.min_batch_size", "m_min, the smallest adaptive batch", RITSTAR_FIELD(AptSettings, min_batch_size)),

@@ -222,8 +222,9 @@ class AptExtension final : public RggExtension {
 PlannerSettings apt_settings(PlannerSettings s) {
   // APT* is a baseline on EIT*'s graph: Euclidean informed set, neighbours and heuristic scaled
   // by sqrt(lambda_min) (Sec. V-A), no CARM. Its neighbourhoods deform the r-disc ("elliptical
-  // r-nearest neighbours"), so the RGG is EIT*'s r-disc model, never k-nearest.
-  s.eit.use_k_nearest = false;
+  // r-nearest neighbours"), so the RGG is EIT*'s r-disc model, unless apt.connection asks for
+  // EIT*'s k-nearest one (without the elliptical module, AptSettings::validate).
+  s.eit.use_k_nearest = s.apt.connection == NeighbourConnection::kKNearest;
   s.carm.enabled = false;
   s.apt.validate(s.batch_size);
   return s;

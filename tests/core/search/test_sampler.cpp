@@ -110,6 +110,22 @@ TEST(ConnectionRadius, MatchesHandComputationOfEquation8) {
   EXPECT_LT(connection_radius(3, 0.75, 5000, 1.0), connection_radius(3, 0.75, 250, 1.0));
 }
 
+TEST(ConnectionK, MatchesHandComputationOfTheRggBound) {
+  // k = ceil(f e (1 + 1/d) log n), by hand:
+  //   d = 2, n = 102, f = 1: 4.0774227426 x 4.6249728 = 18.858 -> 19 (a first batch of 100 in 2-D);
+  //   d = 14, n = 10^4, f = 1: 2.9124383 x 9.2103404 = 26.825 -> 27 (eq. (8) lists ~100 there);
+  //   d = 6, n = 20000, f = 1.5: 1.5 x 3.1713265 x 9.9034875 = 47.111 -> 48.
+  EXPECT_EQ(connection_k(2, 102, 1.0), 19u);
+  EXPECT_EQ(connection_k(14, 10000, 1.0), 27u);
+  EXPECT_EQ(connection_k(6, 20000, 1.5), 48u);
+  // n below 2 counts as 2 (log 2 = 0.693: 2.83 -> 3), and k is at least 1.
+  EXPECT_EQ(connection_k(2, 0, 1.0), 3u);
+  EXPECT_EQ(connection_k(2, 1, 1.0), 3u);
+  EXPECT_EQ(connection_k(2, 1000, 1e-9), 1u);
+  // k grows with n, like log n.
+  EXPECT_LT(connection_k(14, 1000, 1.0), connection_k(14, 100000, 1.0));
+}
+
 // ----------------------------------------------------------------------------------------------
 // InformedSampler
 // ----------------------------------------------------------------------------------------------

@@ -95,6 +95,38 @@ TEST(Settings, ABadValueIsRefusedEvenWhereThePlannerIgnoresIt) {
   EXPECT_EQ(ok.ait.rewire_factor, find_planner("ait").defaults.ait.rewire_factor);
 }
 
+// The connection rule (NeighbourConnection): the r-disc by default, k_nearest by key, written into
+// the results of the planners that read it, a bad value refused.
+TEST(Settings, ConnectionRuleIsASettingOfEveryBatchPlanner) {
+  const auto value = [](const PlannerSpec& spec, const PlannerSettings& s, const std::string& key) {
+    for (const auto& [k, v] : settings_to_key_values(s, spec.family))
+      if (k == key) return v;
+    return std::string("<missing>");
+  };
+  const auto env = load_builtin_environment("random_world_2d");
+  for (const std::string name : {"rit", "bit", "rit_no_carm"}) {
+    const PlannerSpec& spec = find_planner(name);
+    EXPECT_EQ(spec.defaults.bit.connection, NeighbourConnection::kRadius) << name;
+    EXPECT_EQ(value(spec, spec.defaults, "connection"), "radius") << name;
+    EXPECT_EQ(value(spec, spec.defaults, "k_factor"), "1") << name;
+    const PlannerSettings s = resolve_settings(spec, *env, {{"connection", "k_nearest"}, {"k_factor", "1.5"}});
+    EXPECT_EQ(s.bit.connection, NeighbourConnection::kKNearest);
+    EXPECT_EQ(value(spec, s, "connection"), "k_nearest");
+    EXPECT_EQ(value(spec, s, "k_factor"), "1.5");
+  }
+  const PlannerSpec& apt = find_planner("apt");
+  EXPECT_EQ(value(apt, apt.defaults, "apt.connection"), "radius");
+  EXPECT_EQ(value(apt, apt.defaults, "connection"), "<missing>");  // RIT*/BIT*'s key
+  const PlannerSettings k = resolve_settings(apt, *env, {{"apt.connection", "k_nearest"}, {"apt.elliptical_neighbours", "false"}});
+  EXPECT_EQ(value(apt, k, "apt.connection"), "k_nearest");
+  EXPECT_THROW(resolve_settings(apt, *env, {{"apt.connection", "k_nearest"}}), InputError);
+  // AIT*/EIT* keep OMPL's switch (k-nearest by default).
+  EXPECT_EQ(value(find_planner("ait"), find_planner("ait").defaults, "ait.use_k_nearest"), "true");
+  EXPECT_EQ(value(find_planner("eit"), find_planner("eit").defaults, "eit.use_k_nearest"), "true");
+  EXPECT_THROW(resolve_settings(find_planner("rit"), *env, {{"connection", "knn"}}), InputError);
+  EXPECT_THROW(resolve_settings(find_planner("ait"), *env, {{"k_factor", "0"}}), InputError);
+}
+
 TEST(AptStar, IsRegisteredWithItsPublishedDefaults) {
   const PlannerSpec& spec = find_planner("apt");
   EXPECT_EQ(spec.family, PlannerFamily::kApt);
