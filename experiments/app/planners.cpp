@@ -114,6 +114,11 @@ SettingEntry fixed_by(SettingEntry entry, std::vector<PlannerFamily> families) {
   return entry;
 }
 
+// The names of NeighbourConnection, which RIT*/BIT* (connection) and APT* (apt.connection) share.
+std::vector<std::pair<const char*, NeighbourConnection>> connection_names() {
+  return {{"radius", NeighbourConnection::kRadius}, {"k_nearest", NeighbourConnection::kKNearest}};
+}
+
 const std::vector<SettingEntry>& entries() {
   static const std::vector<SettingEntry> table = {
       integer("batch_size", "B, valid samples per batch (Algorithm 1)", RITSTAR_FIELD(CommonSettings, batch_size)),
@@ -143,9 +148,7 @@ const std::vector<SettingEntry>& entries() {
       choice("connection",
              "RIT*/BIT*'s connection rule: radius (the r-disc of eq. (8), the paper's) or k_nearest (the k nearest "
              "states, k = ceil(k_factor radius_factor e (1 + 1/d) log n))",
-             RITSTAR_FIELD(BatchInformedSettings, connection),
-             std::vector<std::pair<const char*, NeighbourConnection>>{{"radius", NeighbourConnection::kRadius},
-                                                                      {"k_nearest", NeighbourConnection::kKNearest}}),
+             RITSTAR_FIELD(BatchInformedSettings, connection), connection_names()),
       number("k_factor", "f of k = ceil(f radius_factor e (1 + 1/d) log n) under connection = k_nearest",
              RITSTAR_FIELD(BatchInformedSettings, k_factor)),
       boolean("riemannian_heuristic", "Remark 1 heuristic; false: sqrt(lambda_min)||.|| always",
@@ -255,9 +258,7 @@ const std::vector<SettingEntry>& entries() {
       choice("apt.connection",
              "radius (EIT*'s r-disc RGG, the authors') or k_nearest (EIT*'s k-nearest RGG; needs "
              "apt.elliptical_neighbours=false)",
-             RITSTAR_FIELD(AptSettings, connection),
-             std::vector<std::pair<const char*, NeighbourConnection>>{{"radius", NeighbourConnection::kRadius},
-                                                                      {"k_nearest", NeighbourConnection::kKNearest}}),
+             RITSTAR_FIELD(AptSettings, connection), connection_names()),
       boolean("apt.adaptive_batch_size", "batch size from the informed set's hypervolume, in [m_min, B]",
               RITSTAR_FIELD(AptSettings, adaptive_batch_size)),
       integer("apt.min_batch_size", "m_min, the smallest adaptive batch", RITSTAR_FIELD(AptSettings, min_batch_size)),
