@@ -317,10 +317,10 @@ void Search::query_new_samples() {
   // is not among the vertex's), so the rule has to say from whose side it is read; here it is the
   // new samples': an old vertex's neighbours in a batch are the new samples that list it among
   // their k nearest. That is k-nearest PRM*'s rule, each new sample joined to its k nearest
-  // (Karaman & Frazzoli 2011), and costs B queries a batch. OMPL's BIT* reads it from the
+  // (Karaman & Frazzoli 2011), and costs a query per new sample. OMPL's BIT* reads it from the
   // expanded vertex's side instead (its k nearest among samples and vertices, the new samples
-  // among them for an old vertex), which costs a query per vertex and batch and leaves out the
-  // old vertices a new sample lists but that do not list it. A state expanded with everything
+  // among them for an old vertex), which costs a query per vertex and batch, and a new sample is
+  // then reached only from the old vertices that list it. A state expanded with everything
   // (a new sample, a rewired or newly connected vertex) lists its own k nearest and also the new
   // samples that list it (expand), so within a batch the graph is the symmetric closure of the
   // k-nearest relation over the pairs with a new sample: the rewiring of an old vertex keeps the
