@@ -29,9 +29,9 @@ struct Counters {
   // batch although g + h_hat < c_best.
   std::uint64_t resorted_vertices = 0;
   std::uint64_t unexpanded_vertices = 0;
-  // RIT*/BIT* diagnostic of the connection rule (not written to trials.csv either): the states
-  // the neighbour queries listed, each query's own list with the queried state (the r-disc's
-  // ball, or min(k, live states) in the k-nearest form), summed.
+  // RIT*/BIT*'s count of the connection rule's work (0 for the other planners): the states the
+  // neighbour queries listed, each query's own list with the queried state (the r-disc's ball,
+  // or min(k, live states) in the k-nearest form), summed.
   std::uint64_t neighbours_listed = 0;
   std::uint64_t carm_updates = 0;
   std::uint64_t collision_points = 0;   // recorded for CARM

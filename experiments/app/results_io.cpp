@@ -52,7 +52,9 @@ const std::vector<std::string>& trial_columns() {
       "collision_points", "pruned_vertices", "time_collision_s", "time_neighbours_s", "time_metric_s",
       "time_carm_s", "c_final_internal", "path_valid_exact", "path_waypoints", "threads",
       // Path refinement (issue 12): new best paths refined, refined waypoints handed back, time.
-      "refinements", "handed_back_samples", "time_refine_s"};
+      "refinements", "handed_back_samples", "time_refine_s",
+      // The connection rule (issue 13): the states RIT*/BIT*'s neighbour queries listed (0 elsewhere).
+      "neighbours_listed"};
   return columns;
 }
 
@@ -74,7 +76,7 @@ std::vector<std::string> trial_row(const TrialRecord& r) {
           format_number(c.time_neighbours_s), format_number(c.time_metric_s), format_number(c.time_carm_s),
           format_number(p.final_internal_cost), p.path_valid_exact ? "1" : "0", std::to_string(p.path.size()),
           std::to_string(r.threads), std::to_string(c.refinements), std::to_string(c.handed_back_samples),
-          format_number(c.time_refine_s)};
+          format_number(c.time_refine_s), std::to_string(c.neighbours_listed)};
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
