@@ -54,7 +54,9 @@ const std::vector<std::string>& trial_columns() {
       // Path refinement (issue 12): new best paths refined, refined waypoints handed back, time.
       "refinements", "handed_back_samples", "time_refine_s",
       // Cascade rejections decided by the certified bounds (cascade_bound_segments, issue 13).
-      "rejected_by_bound"};
+      "rejected_by_bound",
+      // The connection rule (issue 13): the states RIT*/BIT*'s neighbour queries listed (0 elsewhere).
+      "neighbours_listed"};
   return columns;
 }
 
@@ -76,7 +78,7 @@ std::vector<std::string> trial_row(const TrialRecord& r) {
           format_number(c.time_neighbours_s), format_number(c.time_metric_s), format_number(c.time_carm_s),
           format_number(p.final_internal_cost), p.path_valid_exact ? "1" : "0", std::to_string(p.path.size()),
           std::to_string(r.threads), std::to_string(c.refinements), std::to_string(c.handed_back_samples),
-          format_number(c.time_refine_s), std::to_string(c.rejected_by_bound)};
+          format_number(c.time_refine_s), std::to_string(c.rejected_by_bound), std::to_string(c.neighbours_listed)};
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
