@@ -1,5 +1,7 @@
 #include "experiments/app/campaign.hpp"
 
+#include <optional>
+
 #include "core/model/error.hpp"
 #include "experiments/scenes/key_value.hpp"
 #include "experiments/scenes/yaml_document.hpp"
@@ -17,6 +19,9 @@ std::vector<std::string> string_list(const YamlNode& node) {
   for (std::size_t i = 0; i < node.size(); ++i) out.push_back(node.at(i).as_string());
   return out;
 }
+
+// The keys of a campaign's protocol and quick blocks, which read_budget reads.
+const std::vector<std::string> kBudgetKeys = {"trials", "seed", "max_batches", "time_limit", "set"};
 
 void read_budget(const YamlNode& node, CampaignSpec& spec) {
   for (const std::string& key : node.keys()) {
@@ -38,29 +43,56 @@ void read_budget(const YamlNode& node, CampaignSpec& spec) {
       spec.time_limit_s = t;
     } else if (key == "set") {
       for (const auto& s : string_list(node[key])) spec.set.push_back(s);
-    } else {
-      throw InputError(node.where() + "." + key, "unknown key (known: trials, seed, max_batches, time_limit, set)");
+    }
+  }
+}
+
+// paper: {ENV: {LABEL: {COLUMN: value}}}, each key one of the campaign's environments, variant
+// labels and the report's paper columns (paper_columns).
+void read_paper(const YamlNode& node, CampaignSpec& spec) {
+  node.require_known_keys(spec.envs);
+  std::vector<std::string> labels;
+  for (const Variant& v : spec.variants) labels.push_back(v.label);
+  for (const std::string& env : node.keys()) {
+    const YamlNode per_env = node[env];
+    per_env.require_known_keys(labels);
+    for (const std::string& planner : per_env.keys()) {
+      const YamlNode per_planner = per_env[planner];
+      per_planner.require_known_keys(paper_columns());
+      for (const std::string& column : per_planner.keys())
+        spec.paper.push_back({env, planner, column, per_planner[column].as_double()});
     }
   }
 }
 
 }  // namespace
 
+const std::vector<std::string>& paper_columns() {
+  static const std::vector<std::string> columns = {"t_init_min",     "t_init_median", "c_init_median", "c_final_median",
+                                                   "c_final_mean",   "success",       "wall_median"};
+  return columns;
+}
+
 void load_config_file(const std::string& path, bool quick, const ConfigHeader& header,
                       const std::function<void(const YamlNode&)>& read_budget_block,
+                      const std::vector<std::string>& budget_keys,
                       const std::function<bool(const std::string&, const YamlNode&)>& read_key,
-                      const std::string& known_keys) {
+                      const std::vector<std::string>& own_keys) {
   const YamlNode root = YamlNode::load_file(path);
+  std::vector<std::string> known = {"name", "description", "report", "protocol", "quick"};
+  known.insert(known.end(), own_keys.begin(), own_keys.end());
+  root.require_known_keys(known);
   for (const std::string& key : root.keys()) {
     const YamlNode node = root[key];
     if (key == "name") header.name = node.as_string();
     else if (key == "description") header.description = node.as_string();
     else if (key == "report") header.report = node.as_string();
-    else if (key == "protocol") read_budget_block(node);
-    else if (key == "quick") {
-      if (quick) read_budget_block(node);
+    else if (key == "protocol" || key == "quick") {
+      // The quick block is checked without --quick too: a misspelt key is found on the first run.
+      node.require_known_keys(budget_keys);
+      if (key == "protocol" || quick) read_budget_block(node);
     } else if (!read_key(key, node)) {
-      throw InputError(node.where(), "unknown key (known: " + known_keys + ")");
+      throw InputError(node.where(), "unknown key '" + key + "'");
     }
   }
 }
@@ -69,7 +101,8 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick) {
   CampaignSpec spec;
   spec.config_file = path;
   spec.quick = quick;
-  const auto read_key = [&spec](const std::string& key, const YamlNode& node) {
+  std::optional<YamlNode> paper;
+  const auto read_key = [&spec, &paper](const std::string& key, const YamlNode& node) {
     if (key == "envs") spec.envs = string_list(node);
     else if (key == "planners") {
       for (const auto& p : string_list(node)) spec.variants.push_back({p, p, {}});
@@ -77,9 +110,7 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick) {
       if (!node.is_sequence()) throw InputError(node.where(), "expected a list of {label, planner, set}");
       for (std::size_t i = 0; i < node.size(); ++i) {
         const YamlNode v = node.at(i);
-        for (const std::string& k : v.keys())
-          if (k != "label" && k != "planner" && k != "set" && k != "cost_metric")
-            throw InputError(v.where() + "." + k, "unknown key (known: label, planner, set, cost_metric)");
+        v.require_known_keys({"label", "planner", "set", "cost_metric"});
         Variant variant;
         variant.planner = v["planner"].as_string();
         variant.label = v.has("label") ? v["label"].as_string() : variant.planner;
@@ -92,11 +123,7 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick) {
         spec.variants.push_back(std::move(variant));
       }
     } else if (key == "paper") {
-      // paper: {ENV: {PLANNER: {COLUMN: value}}}
-      for (const std::string& env : node.keys())
-        for (const std::string& planner : node[env].keys())
-          for (const std::string& column : node[env][planner].keys())
-            spec.paper.push_back({env, planner, column, node[env][planner][column].as_double()});
+      paper = node;  // read once envs and variants are known, whatever the keys' order
     } else {
       return false;
     }
@@ -104,10 +131,11 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick) {
   };
   load_config_file(
       path, quick, {spec.name, spec.description, spec.report},
-      [&spec](const YamlNode& budget) { read_budget(budget, spec); }, read_key,
-      "name, description, report, envs, planners, variants, protocol, quick, paper");
+      [&spec](const YamlNode& budget) { read_budget(budget, spec); }, kBudgetKeys, read_key,
+      {"envs", "planners", "variants", "paper"});
   if (spec.envs.empty()) throw InputError(path + ": envs", "name at least one environment");
   if (spec.variants.empty()) throw InputError(path + ": planners", "name at least one planner or variant");
+  if (paper) read_paper(*paper, spec);
   for (std::size_t i = 0; i < spec.variants.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (spec.variants[i].label == spec.variants[j].label)

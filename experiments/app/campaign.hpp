@@ -26,7 +26,7 @@ struct Variant {
 };
 
 struct PaperNumber {
-  std::string env, planner, column;  // column: t_init_min, t_init_median, c_init_median, c_final_median, ...
+  std::string env, planner, column;  // column: one of paper_columns()
   double value = 0.0;
 };
 
@@ -52,10 +52,10 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick);
 
 // The part every config file (experiments/configs/*.yaml) shares, campaigns and the
 // volume-mismatch study alike: name, description and report, a `protocol:` block and a `quick:`
-// one whose entries replace the protocol's with --quick. read_budget_block reads one such block;
-// read_key reads every other top-level key and returns false for one it does not know, which is
-// refused with the list `known_keys`. Keys are read in the file's order. Throws InputError naming
-// the file and the key.
+// one whose entries replace the protocol's with --quick. Both blocks may hold `budget_keys` only
+// (the quick block is checked without --quick too); read_budget_block reads one such block.
+// read_key reads every other top-level key, one of `own_keys`. Keys are read in the file's order.
+// Throws InputError naming the file, the key and its line (with the closest known key).
 struct ConfigHeader {  // where the shared keys are stored
   std::string& name;
   std::string& description;
@@ -63,8 +63,13 @@ struct ConfigHeader {  // where the shared keys are stored
 };
 void load_config_file(const std::string& path, bool quick, const ConfigHeader& header,
                       const std::function<void(const YamlNode&)>& read_budget_block,
+                      const std::vector<std::string>& budget_keys,
                       const std::function<bool(const std::string&, const YamlNode&)>& read_key,
-                      const std::string& known_keys);
+                      const std::vector<std::string>& own_keys);
+
+// The columns a campaign's `paper:` numbers may name: the keys of the report's columns
+// (experiments/app/report.cpp) that carry a paper value.
+const std::vector<std::string>& paper_columns();
 
 struct Shard {
   int index = 1;  // 1-based

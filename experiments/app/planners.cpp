@@ -305,7 +305,11 @@ void apply_setting(PlannerSettings& settings, const std::string& key, const std:
       return;
     }
   }
-  throw InputError("--set " + key, "unknown setting (see `ritstar list`)");
+  std::vector<std::string> keys;
+  for (const auto& e : entries()) keys.push_back(e.key);
+  const auto closest = closest_known(key, keys);
+  throw InputError("--set " + key, "unknown setting '" + key + "'" + (closest ? "; did you mean '" + *closest + "'?" : "") +
+                                       " (see `ritstar list`)");
 }
 
 KeyValues settings_to_key_values(const PlannerSettings& settings, PlannerFamily family) {
@@ -334,11 +338,14 @@ KeyValues metric_overrides(const KeyValues& overrides) {
 
 PlannerSettings resolve_settings(const PlannerSpec& planner, const Environment& env, const KeyValues& overrides) {
   PlannerSettings settings = planner.defaults;
-  for (const auto& [k, v] : env.planner_settings) {
+  for (std::size_t i = 0; i < env.planner_settings.size(); ++i) {
+    const auto& [k, v] = env.planner_settings[i];
     try {
       apply_setting(settings, k, v);
     } catch (const InputError& e) {
-      throw InputError(env.file + ": planner." + k, e.problem());
+      // The key's place in the scene file (with its line), not the --set the table names.
+      throw InputError(i < env.planner_setting_places.size() ? env.planner_setting_places[i] : env.file + ": planner." + k,
+                       e.problem());
     }
   }
   for (const auto& [k, v] : overrides) {

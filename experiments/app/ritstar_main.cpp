@@ -167,7 +167,17 @@ class Arguments {
         if (!handle(flag, std::string())) throw InputError(flag, "unknown option for `ritstar " + command + "` (see --help)");
         continue;
       }
-      if (i + 1 >= items_.size()) throw InputError(flag, "needs a value");
+      if (i + 1 >= items_.size()) {
+        // The last flag has no value: ask the handler whether it knows the flag at all (it is
+        // handed an empty value, and the run ends here either way), so that an unknown option is
+        // named as such rather than as one that needs a value.
+        bool known = true;
+        try {
+          known = handle(flag, std::string());
+        } catch (const InputError&) {
+        }
+        throw InputError(flag, known ? "needs a value" : "unknown option for `ritstar " + command + "` (see --help)");
+      }
       if (!handle(flag, items_[++i])) throw InputError(flag, "unknown option for `ritstar " + command + "` (see --help)");
     }
   }

@@ -177,6 +177,9 @@ std::uint64_t count_in(const YamlNode& node, std::uint64_t lo, std::uint64_t hi)
   return static_cast<std::uint64_t>(v);
 }
 
+// The keys of the study's protocol and quick blocks, which read_budget reads.
+const std::vector<std::string> kBudgetKeys = {"samples", "sampler_samples", "segments", "quadrature_nodes", "max_iterations", "seed"};
+
 void read_budget(const YamlNode& node, VolumeMismatchConfig& config) {
   for (const std::string& key : node.keys()) {
     const YamlNode v = node[key];
@@ -186,9 +189,6 @@ void read_budget(const YamlNode& node, VolumeMismatchConfig& config) {
     else if (key == "quadrature_nodes") config.quadrature_nodes = static_cast<int>(count_in(v, 1, 256));
     else if (key == "max_iterations") config.max_iterations = static_cast<int>(count_in(v, 1, 100000));
     else if (key == "seed") config.seed = count_in(v, 0, std::numeric_limits<long>::max());
-    else
-      throw InputError(node.where() + "." + key,
-                       "unknown key (known: samples, sampler_samples, segments, quadrature_nodes, max_iterations, seed)");
   }
 }
 
@@ -218,7 +218,7 @@ VolumeMismatchConfig load_volume_mismatch_config(const std::string& path, bool q
       // paper: {BETA: median mismatch in %}
       for (const std::string& beta : node.keys()) {
         const std::optional<double> b = read_number(beta);
-        if (!b) throw InputError(node.where() + "." + beta, "keys must be beta values");
+        if (!b) throw InputError(node[beta].where(), "key '" + beta + "' is not a beta value (the keys are betas)");
         config.paper.emplace_back(*b, node[beta].as_double());
       }
     } else {
@@ -228,10 +228,13 @@ VolumeMismatchConfig load_volume_mismatch_config(const std::string& path, bool q
   };
   load_config_file(
       path, quick, {config.name, config.description, report},
-      [&config](const YamlNode& budget) { read_budget(budget, config); }, read_key,
-      "name, description, report, env, betas, cost_factors, protocol, quick, paper");
+      [&config](const YamlNode& budget) { read_budget(budget, config); }, kBudgetKeys, read_key,
+      {"env", "betas", "cost_factors", "paper"});
   if (config.betas.empty()) throw InputError(path + ": betas", "name at least one beta");
   if (config.cost_factors.empty()) throw InputError(path + ": cost_factors", "name at least one cost factor");
+  for (const auto& [beta, value] : config.paper)
+    if (std::find(config.betas.begin(), config.betas.end(), beta) == config.betas.end())
+      throw InputError(path + ": paper", "beta " + format_number(beta) + " is not one of betas");
   return config;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "core/model/error.hpp"
@@ -46,69 +47,145 @@ std::vector<double> coordinates(const YamlNode& node, int dim) {
   return node.as_doubles(static_cast<std::size_t>(dim), "coordinates");
 }
 
-MatrixX base_matrix(const YamlNode& metric, int dim, const KeyValues& overrides) {
-  std::vector<double> diagonal;
-  bool have_diagonal = false;
+bool contains(const std::vector<std::string>& list, const std::string& item) {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+std::string joined(const std::vector<std::string>& list) {
+  std::string out;
+  for (const auto& item : list) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+// A point-robot metric type: the keys of its `metric:` section and the `--set metric.*` overrides
+// that change it. Sec. IV-A's radial field G(x) = G0 (1 + beta ||x - x_c||^2) takes a base G0
+// (diagonal or matrix, identity when neither), its centre and beta; a constant metric is G0 alone.
+struct MetricType {
+  std::string name;
+  std::vector<std::string> keys;
+  std::vector<std::string> overrides;
+};
+
+const std::vector<MetricType>& metric_types() {
+  static const std::vector<MetricType> types = {
+      {"identity", {"type"}, {"metric.type"}},
+      {"diagonal", {"type", "diagonal"}, {"metric.type", "metric.diagonal"}},
+      {"matrix", {"type", "matrix"}, {"metric.type"}},
+      {"radial", {"type", "diagonal", "matrix", "center", "beta"}, {"metric.type", "metric.diagonal", "metric.center", "metric.beta"}},
+  };
+  return types;
+}
+
+const MetricType& find_metric_type(const std::string& where, const std::string& name) {
+  std::vector<std::string> names;
+  for (const MetricType& t : metric_types()) {
+    if (t.name == name) return t;
+    names.push_back(t.name);
+  }
+  throw InputError(where, unknown_name("metric type", name, names));
+}
+
+// The entries of `key` (a diagonal, a centre) from --set when given there, else from the file's
+// metric section; `where` is set to the place they came from, for later messages.
+std::optional<std::vector<double>> metric_list(const std::optional<YamlNode>& metric, const std::string& key, int dim,
+                                               const KeyValues& overrides, std::string& where) {
   for (const auto& [k, v] : overrides) {
-    if (k == "metric.diagonal") {
-      diagonal = parse_number_list("--set " + k, v);
-      have_diagonal = true;
-    }
+    if (k != "metric." + key) continue;
+    where = "--set " + k;
+    std::vector<double> values = parse_number_list(where, v);
+    if (static_cast<int>(values.size()) != dim)
+      throw InputError(where, "needs " + std::to_string(dim) + " entries (one per dimension), got " + std::to_string(values.size()));
+    return values;
   }
-  if (!have_diagonal && metric.has("diagonal")) {
-    diagonal = coordinates(metric["diagonal"], dim);
-    have_diagonal = true;
-  }
-  if (have_diagonal) {
-    if (static_cast<int>(diagonal.size()) != dim) throw InputError(metric.where() + ".diagonal", "needs one entry per dimension");
-    for (double w : diagonal)
-      if (!(w > 0.0)) throw InputError(metric.where() + ".diagonal", "entries must be positive (the metric must be SPD)");
-    return to_vector(diagonal).asDiagonal();
-  }
-  if (metric.has("matrix")) {
-    const YamlNode rows = metric["matrix"];
-    if (!rows.is_sequence() || static_cast<int>(rows.size()) != dim)
-      throw InputError(rows.where(), "expected " + std::to_string(dim) + " rows");
-    MatrixX m(dim, dim);
-    for (int i = 0; i < dim; ++i) {
-      const std::vector<double> row = coordinates(rows.at(static_cast<std::size_t>(i)), dim);
-      for (int j = 0; j < dim; ++j) m(i, j) = row[static_cast<std::size_t>(j)];
-    }
-    return m;
-  }
-  return MatrixX::Identity(dim, dim);
+  if (!metric || !metric->has(key)) return std::nullopt;
+  where = (*metric)[key].where();
+  return coordinates((*metric)[key], dim);
 }
 
 std::unique_ptr<MetricField> make_metric(const YamlNode& scene, int dim, const KeyValues& overrides) {
-  if (!scene.has("metric")) return std::make_unique<ConstantMetric>(MatrixX::Identity(dim, dim));
-  const YamlNode metric = scene["metric"];
-  std::string type = metric.has("type") ? metric["type"].as_string() : "identity";
-  for (const auto& [k, v] : overrides) {
-    if (k == "metric.type") type = v;
-    else if (k != "metric.beta" && k != "metric.diagonal" && k != "metric.center")
-      throw InputError("--set " + k, "unknown metric setting (known: metric.type, metric.diagonal, metric.beta, metric.center)");
-  }
-  try {
-    if (type == "identity") return std::make_unique<ConstantMetric>(MatrixX::Identity(dim, dim));
-    if (type == "diagonal" || type == "matrix") return std::make_unique<ConstantMetric>(base_matrix(metric, dim, overrides));
-    if (type == "radial") {
-      // Sec. IV-A: G(x) = G0 (1 + beta ||x - x_c||^2).
-      double beta = metric.has("beta") ? metric["beta"].as_double() : 1.0;
-      std::vector<double> centre(static_cast<std::size_t>(dim), 0.0);
-      if (metric.has("center")) centre = coordinates(metric["center"], dim);
-      for (const auto& [k, v] : overrides) {
-        if (k == "metric.beta") beta = parse_setting_number(k, v);
-        if (k == "metric.center") centre = parse_number_list("--set " + k, v);
-      }
-      if (static_cast<int>(centre.size()) != dim) throw InputError("metric.center", "needs one coordinate per dimension");
-      return std::make_unique<RadialConformalMetric>(base_matrix(metric, dim, overrides), to_vector(centre), beta);
+  // The file's section is checked against the type it names; the overrides against the type the
+  // run uses (a --set metric.type replaces the kind, and the file's fields of another kind go).
+  std::optional<YamlNode> metric;
+  std::string type = "identity";
+  std::string type_where = scene.source() + ": metric.type";
+  if (scene.has("metric")) {
+    metric = scene["metric"];
+    std::vector<std::string> every_key;
+    for (const MetricType& t : metric_types())
+      for (const std::string& k : t.keys)
+        if (!contains(every_key, k)) every_key.push_back(k);
+    metric->require_known_keys(every_key);
+    if (metric->has("type")) {
+      type = (*metric)["type"].as_string();
+      type_where = (*metric)["type"].where();
     }
+    const MetricType& file_type = find_metric_type(type_where, type);
+    for (const std::string& k : metric->keys())
+      if (!contains(file_type.keys, k))
+        throw InputError((*metric)[k].where(), "does not apply to " + std::string(type == "identity" ? "an " : "a ") + type +
+                                                   " metric (its keys: " + joined(file_type.keys) +
+                                                   (metric->has("type") ? "" : "; the type defaults to identity") + ")");
+    if (metric->has("diagonal") && metric->has("matrix"))
+      throw InputError(metric->where(), "give the base metric as diagonal or as matrix, not both");
+  }
+  std::vector<std::string> every_override;
+  for (const MetricType& t : metric_types())
+    for (const std::string& k : t.overrides)
+      if (!contains(every_override, k)) every_override.push_back(k);
+  for (const auto& [k, v] : overrides) {
+    if (!contains(every_override, k)) throw InputError("--set " + k, unknown_name("metric setting", k, every_override));
+    if (k == "metric.type") {
+      type = v;
+      type_where = "--set " + k;
+    }
+  }
+  const MetricType& run_type = find_metric_type(type_where, type);
+  for (const auto& [k, v] : overrides)
+    if (!contains(run_type.overrides, k))
+      throw InputError("--set " + k, "does not apply to the scene's " + type + " metric (it takes: " + joined(run_type.overrides) + ")");
+
+  // G0: a diagonal, a matrix, or the identity.
+  std::string base_where = type_where;
+  MatrixX base = MatrixX::Identity(dim, dim);
+  const bool takes_diagonal = contains(run_type.keys, "diagonal");
+  const bool takes_matrix = contains(run_type.keys, "matrix");
+  const auto diagonal = takes_diagonal ? metric_list(metric, "diagonal", dim, overrides, base_where) : std::nullopt;
+  if (diagonal) {
+    for (double w : *diagonal)
+      if (!(w > 0.0)) throw InputError(base_where, "entries must be positive (the metric must be SPD)");
+    base = to_vector(*diagonal).asDiagonal();
+  } else if (takes_matrix && metric && metric->has("matrix")) {
+    const YamlNode rows = (*metric)["matrix"];
+    base_where = rows.where();
+    if (!rows.is_sequence() || static_cast<int>(rows.size()) != dim)
+      throw InputError(base_where, "expected " + std::to_string(dim) + " rows");
+    for (int i = 0; i < dim; ++i) {
+      const std::vector<double> row = coordinates(rows.at(static_cast<std::size_t>(i)), dim);
+      for (int j = 0; j < dim; ++j) base(i, j) = row[static_cast<std::size_t>(j)];
+    }
+  } else if (type == "diagonal" || type == "matrix") {
+    throw InputError(metric ? metric->where() : type_where, "a " + type + " metric needs its `" + type + ":` entries");
+  }
+  std::string centre_where = type_where, beta_where = type_where;
+  try {
+    if (type != "radial") return std::make_unique<ConstantMetric>(base);
+    std::vector<double> centre(static_cast<std::size_t>(dim), 0.0);
+    if (auto c = metric_list(metric, "center", dim, overrides, centre_where)) centre = *c;
+    double beta = 1.0;
+    if (metric && metric->has("beta")) {
+      beta_where = (*metric)["beta"].where();
+      beta = (*metric)["beta"].as_double();
+    }
+    for (const auto& [k, v] : overrides)
+      if (k == "metric.beta") beta = parse_setting_number(k, v), beta_where = "--set " + k;
+    return std::make_unique<RadialConformalMetric>(base, to_vector(centre), beta);
   } catch (const InputError& e) {
-    // The metric classes name only "metric.<field>": say which file it came from.
-    if (e.input().rfind("metric", 0) == 0) throw InputError(scene.where() + ": " + e.input(), e.problem());
+    // The metric classes name only "metric" or "metric.<field>": say which node or --set it came from.
+    if (e.input() == "metric") throw InputError(base_where, e.problem());
+    if (e.input() == "metric.center") throw InputError(centre_where, e.problem());
+    if (e.input() == "metric.beta") throw InputError(beta_where, e.problem());
     throw;
   }
-  throw InputError(metric.where() + ".type", "unknown metric type '" + type + "' (known: identity, diagonal, matrix, radial)");
 }
 
 // The scene's `obstacles:` list into the Embree scene. Boxes have dim coordinates (2-D rectangles
@@ -119,8 +196,11 @@ void add_obstacles(const YamlNode& scene, const std::string& path, int dim, Embr
     if (!obstacles.is_sequence()) throw InputError(obstacles.where(), "expected a list of obstacles");
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       const YamlNode item = obstacles.at(i);
+      item.require_known_keys({"box", "mesh"});
+      if (item.size() != 1) throw InputError(item.where(), "an obstacle is either `box: {min, max}` or `mesh: {file, scale, translate}`");
       if (item.has("box")) {
         const YamlNode box = item["box"];
+        box.require_known_keys({"min", "max"});
         BoxObstacle b{coordinates(box["min"], dim), coordinates(box["max"], dim)};
         for (int k = 0; k < dim; ++k)
           if (!(b.upper[static_cast<std::size_t>(k)] > b.lower[static_cast<std::size_t>(k)]))
@@ -132,6 +212,7 @@ void add_obstacles(const YamlNode& scene, const std::string& path, int dim, Embr
         env.boxes.push_back(std::move(b));
       } else if (item.has("mesh")) {
         const YamlNode mesh = item["mesh"];
+        mesh.require_known_keys({"file", "scale", "translate"});
         fs::path file = mesh["file"].as_string();
         if (file.is_relative()) file = fs::path(path).parent_path() / file;
         TriangleMesh triangles = load_mesh(file.string());
@@ -154,7 +235,13 @@ void add_obstacles(const YamlNode& scene, const std::string& path, int dim, Embr
 void read_planner_defaults(const YamlNode& scene, Environment& env) {
   if (!scene.has("planner")) return;
   const YamlNode planner = scene["planner"];
-  for (const std::string& key : planner.keys()) env.planner_settings.emplace_back(key, planner[key].as_string());
+  // Its keys are the settings table's (experiments/app/planners.cpp), checked when a run
+  // resolves them; the place of each goes with it for that message.
+  if (!planner.is_map()) throw InputError(planner.where(), "expected a mapping of settings to values");
+  for (const std::string& key : planner.keys()) {
+    env.planner_settings.emplace_back(key, planner[key].as_string());
+    env.planner_setting_places.push_back(planner[key].where());
+  }
 }
 
 }  // namespace
@@ -166,8 +253,17 @@ std::unique_ptr<Environment> load_scene_file(const std::string& path, const KeyV
   env->name = scene.has("name") ? scene["name"].as_string() : fs::path(path).stem().string();
   env->description = scene.has("description") ? scene["description"].as_string() : "";
   env->metric_overrides = metric_overrides;
+  // The top-level keys of both kinds of scene, so a misspelt one is named with its closest match,
+  // then those the kind does not read.
+  scene.require_known_keys({"name", "description", "bounds", "start", "goal", "metric", "planner", "obstacles", "robot"});
 
   if (scene.has("robot")) {
+    for (const char* key : {"bounds", "metric"})
+      if (scene.has(key))
+        throw InputError(scene[key].where(), std::string("does not apply to a robot scene (") +
+                                                 (key == std::string("bounds") ? "the joint limits come from the URDF"
+                                                                               : "the robot's metric is robot.metric") +
+                                                 ")");
     // A manipulator: joint-space bounds from the URDF, obstacles in world coordinates.
     auto embree = std::make_unique<EmbreeScene>();
     add_obstacles(scene, path, 3, *embree, *env);
@@ -179,6 +275,7 @@ std::unique_ptr<Environment> load_scene_file(const std::string& path, const KeyV
   }
 
   const YamlNode bounds = scene["bounds"];
+  bounds.require_known_keys({"lower", "upper"});
   const std::vector<double> lower = bounds["lower"].as_doubles();
   const int dim = static_cast<int>(lower.size());
   if (dim != 2 && dim != 3) throw InputError(bounds.where(), "point-robot scenes are 2-D or 3-D, got " + std::to_string(dim) + " coordinates");

@@ -34,6 +34,7 @@ struct Environment {
   std::unique_ptr<ValidityChecker> validity;
   Problem problem;
   KeyValues planner_settings;  // the file's `planner:` defaults (e.g. Table III's collision mode)
+  std::vector<std::string> planner_setting_places;  // "file: planner.key (line N)" of each, for messages
   KeyValues metric_overrides;  // applied `--set metric.*` values
 };
 

@@ -31,6 +31,15 @@ bool parse_bool(const std::string& where, const std::string& text);
 // by commas, got '...'") naming the whole text.
 std::vector<double> parse_number_list(const std::string& where, const std::string& text);
 
+// For a name that is not one of `known` (a key, a setting): the known name within a small edit
+// distance of it (optimal string alignment: insertions, deletions, substitutions and swaps of
+// neighbours, at most one per three characters of the name and at most 3), the closest first.
+std::optional<std::string> closest_known(const std::string& name, const std::vector<std::string>& known);
+// "; did you mean 'x'?" with closest_known, else " (known: a, b, c)". Appended to "unknown key 'name'".
+std::string suggest_known(const std::string& name, const std::vector<std::string>& known);
+// "unknown <what> 'name'" followed by suggest_known.
+std::string unknown_name(const std::string& what, const std::string& name, const std::vector<std::string>& known);
+
 // The same rules for `--set key=text`: they throw InputError("--set key", ...).
 double parse_setting_number(const std::string& key, const std::string& text);
 long parse_setting_integer(const std::string& key, const std::string& text);

@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 Eigen::Isometry3d read_pose(const YamlNode& node) {
+  node.require_known_keys({"xyz", "rpy"});
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   if (node.has("xyz")) {
     const auto p = node["xyz"].as_doubles(3, "numbers");
@@ -40,6 +41,8 @@ Eigen::Isometry3d read_pose(const YamlNode& node) {
 void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyValues& metric_overrides,
                       std::unique_ptr<EmbreeScene> obstacles, Environment& env) {
   const YamlNode robot = scene["robot"];
+  robot.require_known_keys(
+      {"urdf", "base", "fixed_joints", "armature", "metric", "collision_margin", "joints", "ignore_self_collision"});
   fs::path urdf = robot["urdf"].as_string();
   if (urdf.is_relative()) urdf = fs::path(path).parent_path() / urdf;
   auto model = std::make_shared<RobotModel>(load_urdf_file(urdf.string()));
@@ -48,6 +51,10 @@ void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyV
   if (robot.has("base")) options.base = read_pose(robot["base"]);
   if (robot.has("fixed_joints")) {
     const YamlNode fixed = robot["fixed_joints"];
+    // Its keys are the URDF's joint names.
+    std::vector<std::string> joint_names;
+    for (const RobotJoint& joint : model->joints) joint_names.push_back(joint.name);
+    fixed.require_known_keys(joint_names);
     for (const std::string& name : fixed.keys()) options.fixed_joints.emplace_back(name, fixed[name].as_double());
   }
   if (robot.has("collision_margin")) {
@@ -60,14 +67,20 @@ void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyV
     armature = a.is_sequence() ? a.as_doubles() : std::vector<double>{a.as_double()};
   }
   std::string kind = robot.has("metric") ? robot["metric"].as_string() : "diag";
+  std::string kind_where = robot.has("metric") ? robot["metric"].where() : path + ": robot.metric";
+  const std::vector<std::string> override_keys = {"metric.type", "metric.armature"};
   for (const auto& [k, v] : metric_overrides) {
-    if (k == "metric.type") kind = v;
+    if (k == "metric.type") kind = v, kind_where = "--set " + k;
     else if (k == "metric.armature") armature = parse_number_list("--set " + k, v);
-    else throw InputError("--set " + k, "unknown setting for a robot scene (known: metric.type=diag|full|identity, metric.armature)");
+    else throw InputError("--set " + k, unknown_name("robot-scene setting", k, override_keys));
   }
   // identity: G = I, no inertia prior (the CARM-without-prior study of Sec. V-E).
   if (kind != "diag" && kind != "full" && kind != "identity")
-    throw InputError(path + ": robot.metric", "unknown metric '" + kind + "' (known: diag, full, identity)");
+    throw InputError(kind_where, unknown_name("metric", kind, {"diag", "full", "identity"}));
+  // The armature enters only the inertia metric.
+  for (const auto& [k, v] : metric_overrides)
+    if (k == "metric.armature" && kind == "identity")
+      throw InputError("--set " + k, "does not apply to the identity metric (it changes the inertia metric diag or full)");
 
   // The DOF count is known only once the fixed joints are merged: build once to learn it, then
   // broadcast a single armature value to every joint.

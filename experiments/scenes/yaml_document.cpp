@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+
 #include "core/model/error.hpp"
 #include "experiments/scenes/key_value.hpp"
 #include "experiments/scenes/text_file.hpp"
@@ -35,9 +37,14 @@ YamlNode YamlNode::load_file(const std::string& path) {
   return parse(read_text_file(path), path);
 }
 
+std::string YamlNode::section() const {
+  return key_path_.empty() ? impl_->source : impl_->source + ": " + key_path_;
+}
+
+const std::string& YamlNode::source() const noexcept { return impl_->source; }
+
 std::string YamlNode::where() const {
-  std::string text = impl_->source;
-  if (!key_path_.empty()) text += ": " + key_path_;
+  std::string text = section();
   const auto mark = impl_->node.Mark();
   if (mark.line >= 0) text += " (line " + std::to_string(mark.line + 1) + ")";
   return text;
@@ -74,6 +81,17 @@ std::vector<std::string> YamlNode::keys() const {
   if (!impl_->node.IsMap()) return out;
   for (const auto& item : impl_->node) out.push_back(item.first.as<std::string>());
   return out;
+}
+
+void YamlNode::require_known_keys(const std::vector<std::string>& known) const {
+  if (!impl_->node.IsMap()) throw InputError(where(), "expected a mapping of keys to values");
+  for (const auto& item : impl_->node) {
+    const std::string key = item.first.IsScalar() ? item.first.Scalar() : std::string("?");
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    std::string problem = "unknown key '" + key + "'";
+    if (item.first.Mark().line >= 0) problem += " (line " + std::to_string(item.first.Mark().line + 1) + ")";
+    throw InputError(section(), problem + suggest_known(key, known));
+  }
 }
 
 std::string YamlNode::as_string() const {

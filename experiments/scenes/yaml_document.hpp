@@ -27,6 +27,11 @@ class YamlNode {
   YamlNode at(std::size_t index) const;
   std::size_t size() const;
   std::vector<std::string> keys() const;
+  // Strict sections: every section reader names the keys it reads, next to the code that reads
+  // them, so a misspelt key is refused instead of silently ignored. Throws InputError("file:
+  // key.path", "unknown key 'k' (line N); did you mean 'x'?") for the first key not in `known`
+  // (the line of the key itself), and "expected a mapping" when the node is not a map.
+  void require_known_keys(const std::vector<std::string>& known) const;
 
   std::string as_string() const;
   // The rules of experiments/scenes/key_value.hpp, with where() in the message.
@@ -39,6 +44,10 @@ class YamlNode {
 
   // "file: key.path (line N)" for messages.
   std::string where() const;
+  // "file: key.path" (no line): the section a message is about when the line is that of a key.
+  std::string section() const;
+  // The file (or source name) the document came from.
+  const std::string& source() const noexcept;
   const std::string& path() const noexcept { return key_path_; }
 
  private:
