@@ -68,8 +68,8 @@ void read_paper(const YamlNode& node, CampaignSpec& spec) {
 }  // namespace
 
 const std::vector<std::string>& paper_columns() {
-  static const std::vector<std::string> columns = {"t_init_min",     "t_init_median", "c_init_median", "c_final_median",
-                                                   "c_final_mean",   "success",       "wall_median"};
+  static const std::vector<std::string> columns = {"t_init_min",   "t_init_median", "c_init_median", "c_final_median",
+                                                   "c_final_mean", "success",       "wall_median"};
   return columns;
 }
 
@@ -129,10 +129,9 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick) {
     }
     return true;
   };
-  load_config_file(
-      path, quick, {spec.name, spec.description, spec.report},
-      [&spec](const YamlNode& budget) { read_budget(budget, spec); }, kBudgetKeys, read_key,
-      {"envs", "planners", "variants", "paper"});
+  load_config_file(path, quick, {spec.name, spec.description, spec.report},
+                   [&spec](const YamlNode& budget) { read_budget(budget, spec); }, kBudgetKeys, read_key,
+                   {"envs", "planners", "variants", "paper"});
   if (spec.envs.empty()) throw InputError(path + ": envs", "name at least one environment");
   if (spec.variants.empty()) throw InputError(path + ": planners", "name at least one planner or variant");
   if (paper) read_paper(*paper, spec);

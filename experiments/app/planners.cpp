@@ -308,8 +308,8 @@ void apply_setting(PlannerSettings& settings, const std::string& key, const std:
   std::vector<std::string> keys;
   for (const auto& e : entries()) keys.push_back(e.key);
   const auto closest = closest_known(key, keys);
-  throw InputError("--set " + key, "unknown setting '" + key + "'" + (closest ? "; did you mean '" + *closest + "'?" : "") +
-                                       " (see `ritstar list`)");
+  throw InputError("--set " + key, "unknown setting '" + key + "'" +
+                                       (closest ? "; did you mean '" + *closest + "'?" : "") + " (see `ritstar list`)");
 }
 
 KeyValues settings_to_key_values(const PlannerSettings& settings, PlannerFamily family) {
@@ -344,8 +344,9 @@ PlannerSettings resolve_settings(const PlannerSpec& planner, const Environment& 
       apply_setting(settings, k, v);
     } catch (const InputError& e) {
       // The key's place in the scene file (with its line), not the --set the table names.
-      throw InputError(i < env.planner_setting_places.size() ? env.planner_setting_places[i] : env.file + ": planner." + k,
-                       e.problem());
+      throw InputError(
+          i < env.planner_setting_places.size() ? env.planner_setting_places[i] : env.file + ": planner." + k,
+          e.problem());
     }
   }
   for (const auto& [k, v] : overrides) {

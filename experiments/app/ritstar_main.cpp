@@ -230,8 +230,10 @@ int command_list() {
     }
     std::fflush(stdout);
   }
-  std::cout << "\nThe rit_* planners are the ablations of Table V: rit with one setting changed (any setting can also\n"
-               "be changed with --set). Scene metric overrides: metric.beta, metric.diagonal, metric.center, metric.type.\n";
+  std::cout
+      << "\nThe rit_* planners are the ablations of Table V: rit with one setting changed (any setting can also\n"
+         "be changed with --set). Scene metric overrides: metric.beta, metric.diagonal, metric.center, metric.type\n"
+         "(point scenes, each where the metric type takes it); metric.type, metric.armature (robot scenes).\n";
   return 0;
 }
 

@@ -178,7 +178,8 @@ std::uint64_t count_in(const YamlNode& node, std::uint64_t lo, std::uint64_t hi)
 }
 
 // The keys of the study's protocol and quick blocks, which read_budget reads.
-const std::vector<std::string> kBudgetKeys = {"samples", "sampler_samples", "segments", "quadrature_nodes", "max_iterations", "seed"};
+const std::vector<std::string> kBudgetKeys = {"samples",          "sampler_samples", "segments",
+                                              "quadrature_nodes", "max_iterations",  "seed"};
 
 void read_budget(const YamlNode& node, VolumeMismatchConfig& config) {
   for (const std::string& key : node.keys()) {
@@ -226,10 +227,9 @@ VolumeMismatchConfig load_volume_mismatch_config(const std::string& path, bool q
     }
     return true;
   };
-  load_config_file(
-      path, quick, {config.name, config.description, report},
-      [&config](const YamlNode& budget) { read_budget(budget, config); }, kBudgetKeys, read_key,
-      {"env", "betas", "cost_factors", "paper"});
+  load_config_file(path, quick, {config.name, config.description, report},
+                   [&config](const YamlNode& budget) { read_budget(budget, config); }, kBudgetKeys, read_key,
+                   {"env", "betas", "cost_factors", "paper"});
   if (config.betas.empty()) throw InputError(path + ": betas", "name at least one beta");
   if (config.cost_factors.empty()) throw InputError(path + ": cost_factors", "name at least one cost factor");
   for (const auto& [beta, value] : config.paper)

@@ -71,7 +71,9 @@ const std::vector<MetricType>& metric_types() {
       {"identity", {"type"}, {"metric.type"}},
       {"diagonal", {"type", "diagonal"}, {"metric.type", "metric.diagonal"}},
       {"matrix", {"type", "matrix"}, {"metric.type"}},
-      {"radial", {"type", "diagonal", "matrix", "center", "beta"}, {"metric.type", "metric.diagonal", "metric.center", "metric.beta"}},
+      {"radial",
+       {"type", "diagonal", "matrix", "center", "beta"},
+       {"metric.type", "metric.diagonal", "metric.center", "metric.beta"}},
   };
   return types;
 }
@@ -94,7 +96,8 @@ std::optional<std::vector<double>> metric_list(const std::optional<YamlNode>& me
     where = "--set " + k;
     std::vector<double> values = parse_number_list(where, v);
     if (static_cast<int>(values.size()) != dim)
-      throw InputError(where, "needs " + std::to_string(dim) + " entries (one per dimension), got " + std::to_string(values.size()));
+      throw InputError(
+          where, "needs " + std::to_string(dim) + " entries (one per dimension), got " + std::to_string(values.size()));
     return values;
   }
   if (!metric || !metric->has(key)) return std::nullopt;
@@ -122,9 +125,10 @@ std::unique_ptr<MetricField> make_metric(const YamlNode& scene, int dim, const K
     const MetricType& file_type = find_metric_type(type_where, type);
     for (const std::string& k : metric->keys())
       if (!contains(file_type.keys, k))
-        throw InputError((*metric)[k].where(), "does not apply to " + std::string(type == "identity" ? "an " : "a ") + type +
-                                                   " metric (its keys: " + joined(file_type.keys) +
-                                                   (metric->has("type") ? "" : "; the type defaults to identity") + ")");
+        throw InputError((*metric)[k].where(), "does not apply to " + std::string(type == "identity" ? "an " : "a ") +
+                                                   type + " metric (its keys: " + joined(file_type.keys) +
+                                                   (metric->has("type") ? "" : "; the type defaults to identity") +
+                                                   ")");
     if (metric->has("diagonal") && metric->has("matrix"))
       throw InputError(metric->where(), "give the base metric as diagonal or as matrix, not both");
   }
@@ -142,7 +146,8 @@ std::unique_ptr<MetricField> make_metric(const YamlNode& scene, int dim, const K
   const MetricType& run_type = find_metric_type(type_where, type);
   for (const auto& [k, v] : overrides)
     if (!contains(run_type.overrides, k))
-      throw InputError("--set " + k, "does not apply to the scene's " + type + " metric (it takes: " + joined(run_type.overrides) + ")");
+      throw InputError("--set " + k, "does not apply to the scene's " + type +
+                                         " metric (it takes: " + joined(run_type.overrides) + ")");
 
   // G0: a diagonal, a matrix, or the identity.
   std::string base_where = type_where;
@@ -197,7 +202,8 @@ void add_obstacles(const YamlNode& scene, const std::string& path, int dim, Embr
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       const YamlNode item = obstacles.at(i);
       item.require_known_keys({"box", "mesh"});
-      if (item.size() != 1) throw InputError(item.where(), "an obstacle is either `box: {min, max}` or `mesh: {file, scale, translate}`");
+      if (item.size() != 1)
+        throw InputError(item.where(), "an obstacle is either `box: {min, max}` or `mesh: {file, scale, translate}`");
       if (item.has("box")) {
         const YamlNode box = item["box"];
         box.require_known_keys({"min", "max"});
@@ -255,7 +261,8 @@ std::unique_ptr<Environment> load_scene_file(const std::string& path, const KeyV
   env->metric_overrides = metric_overrides;
   // The top-level keys of both kinds of scene, so a misspelt one is named with its closest match,
   // then those the kind does not read.
-  scene.require_known_keys({"name", "description", "bounds", "start", "goal", "metric", "planner", "obstacles", "robot"});
+  scene.require_known_keys(
+      {"name", "description", "bounds", "start", "goal", "metric", "planner", "obstacles", "robot"});
 
   if (scene.has("robot")) {
     for (const char* key : {"bounds", "metric"})

@@ -80,7 +80,8 @@ void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyV
   // The armature enters only the inertia metric.
   for (const auto& [k, v] : metric_overrides)
     if (k == "metric.armature" && kind == "identity")
-      throw InputError("--set " + k, "does not apply to the identity metric (it changes the inertia metric diag or full)");
+      throw InputError("--set " + k,
+                       "does not apply to the identity metric (it changes the inertia metric diag or full)");
 
   // The DOF count is known only once the fixed joints are merged: build once to learn it, then
   // broadcast a single armature value to every joint.

@@ -570,24 +570,30 @@ TEST_F(Cli, MisspeltSceneKeysAreRefusedWithTheirLineAndTheClosestKey) {
   typo.replace(typo.find("obstacles:"), 10, "obstacle:");
   expect_rejected("plan --scene " + write_scene("obstacle.yaml", typo),
                   "obstacle.yaml: unknown key 'obstacle' (line 5); did you mean 'obstacles'?");
-  expect_rejected("plan --scene " + write_scene("metrc.yaml", scene("bounds: {lower: [0, 0], upper: [1, 1]}", "start: [0.1, 0.5]",
-                                                                    "goal: [0.9, 0.5]", "metrc: {type: identity}")),
-                  "unknown key 'metrc' (line 4); did you mean 'metric'?");
-  expect_rejected("plan --scene " + write_scene("matirx.yaml", scene("bounds: {lower: [0, 0], upper: [1, 1]}", "start: [0.1, 0.5]",
-                                                                     "goal: [0.9, 0.5]",
-                                                                     "metric:\n  type: matrix\n  matirx: [[2, 0], [0, 1]]")),
-                  "metric: unknown key 'matirx' (line 6); did you mean 'matrix'?");
+  expect_rejected(
+      "plan --scene " + write_scene("metrc.yaml", scene("bounds: {lower: [0, 0], upper: [1, 1]}", "start: [0.1, 0.5]",
+                                                        "goal: [0.9, 0.5]", "metrc: {type: identity}")),
+      "unknown key 'metrc' (line 4); did you mean 'metric'?");
+  expect_rejected(
+      "plan --scene " +
+          write_scene("matirx.yaml", scene("bounds: {lower: [0, 0], upper: [1, 1]}", "start: [0.1, 0.5]",
+                                           "goal: [0.9, 0.5]", "metric:\n  type: matrix\n  matirx: [[2, 0], [0, 1]]")),
+      "metric: unknown key 'matirx' (line 6); did you mean 'matrix'?");
   expect_rejected("plan --scene " + write_scene("scael.yaml", good + "  - mesh: {file: part.obj, scael: 2}\n"),
                   "obstacles[1].mesh: unknown key 'scael' (line 7); did you mean 'scale'?");
   // A key of another metric type, and one an identity metric (the default type) does not read.
-  expect_rejected("plan --scene " + write_scene("beta.yaml", scene("bounds: {lower: [0, 0], upper: [1, 1]}", "start: [0.1, 0.5]",
-                                                                   "goal: [0.9, 0.5]", "metric: {type: diagonal, diagonal: [1, 2], beta: 3}")),
-                  "metric.beta (line 4): does not apply to a diagonal metric");
-  expect_rejected("plan --scene " + write_scene("notype.yaml", scene("bounds: {lower: [0, 0], upper: [1, 1]}", "start: [0.1, 0.5]",
-                                                                     "goal: [0.9, 0.5]", "metric: {diagonal: [1, 2]}")),
-                  "the type defaults to identity");
+  expect_rejected(
+      "plan --scene " +
+          write_scene("beta.yaml", scene("bounds: {lower: [0, 0], upper: [1, 1]}", "start: [0.1, 0.5]",
+                                         "goal: [0.9, 0.5]", "metric: {type: diagonal, diagonal: [1, 2], beta: 3}")),
+      "metric.beta (line 4): does not apply to a diagonal metric");
+  expect_rejected(
+      "plan --scene " + write_scene("notype.yaml", scene("bounds: {lower: [0, 0], upper: [1, 1]}", "start: [0.1, 0.5]",
+                                                         "goal: [0.9, 0.5]", "metric: {diagonal: [1, 2]}")),
+      "the type defaults to identity");
   // A misspelt --set key is refused with the closest setting.
-  expect_rejected("plan --env random_world_2d --set batch_sise=50", "unknown setting 'batch_sise'; did you mean 'batch_size'?");
+  expect_rejected("plan --env random_world_2d --set batch_sise=50",
+                  "unknown setting 'batch_sise'; did you mean 'batch_size'?");
 }
 
 // A shipped robot scene with one piece of its text replaced, its URDF found from the copy.
@@ -601,31 +607,44 @@ std::string robot_scene_with(const std::string& name, const std::string& from, c
 }
 
 TEST_F(Cli, MisspeltRobotAndPlannerSectionsAreRefused) {
-  expect_rejected("plan --scene " + write_scene("armatrue.yaml", robot_scene_with("ur10_drill_6d", "  armature:", "  armatrue:")),
-                  "robot: unknown key 'armatrue' (line 15); did you mean 'armature'?");
+  expect_rejected(
+      "plan --scene " + write_scene("armatrue.yaml", robot_scene_with("ur10_drill_6d", "  armature:", "  armatrue:")),
+      "robot: unknown key 'armatrue' (line 15); did you mean 'armature'?");
   // The fuzzed case: without its planner section the 6-D scene would fall back to the 2-D/3-D
   // cache_resolution = 32 (32^6 nodes).
-  expect_rejected("plan --scene " + write_scene("planer.yaml", robot_scene_with("ur10_drill_6d", "\nplanner:", "\nplaner:")),
-                  "unknown key 'planer' (line 22); did you mean 'planner'?");
-  expect_rejected("plan --scene " + write_scene("setting.yaml", robot_scene_with("ur10_drill_6d", "cache_resolution:", "cache_resolutoin:")),
-                  "planner.cache_resolutoin (line 26): unknown setting 'cache_resolutoin'; did you mean 'cache_resolution'?");
-  expect_rejected("plan --scene " + write_scene("fixed.yaml", robot_scene_with("tiago_bimanual_14d", "torso_lift_joint:", "torso_lift:")),
+  expect_rejected(
+      "plan --scene " + write_scene("planer.yaml", robot_scene_with("ur10_drill_6d", "\nplanner:", "\nplaner:")),
+      "unknown key 'planer' (line 22); did you mean 'planner'?");
+  expect_rejected(
+      "plan --scene " +
+          write_scene("setting.yaml", robot_scene_with("ur10_drill_6d", "cache_resolution:", "cache_resolutoin:")),
+      "planner.cache_resolutoin (line 26): unknown setting 'cache_resolutoin'; did you mean 'cache_resolution'?");
+  expect_rejected("plan --scene " + write_scene("fixed.yaml", robot_scene_with("tiago_bimanual_14d",
+                                                                               "torso_lift_joint:", "torso_lift:")),
                   "robot.fixed_joints: unknown key 'torso_lift'");
-  expect_rejected("plan --scene " + write_scene("bounds.yaml", robot_scene_with("ur10_drill_6d", "\nplanner:",
-                                                                                 "\nbounds: {lower: [0], upper: [1]}\nplanner:")),
-                  "bounds (line 22): does not apply to a robot scene");
-  expect_rejected("plan --env ur10_drill_6d --set metric.type=identity --set metric.armature=1", "--set metric.armature: does not apply");
+  expect_rejected(
+      "plan --scene " +
+          write_scene("bounds.yaml",
+                      robot_scene_with("ur10_drill_6d", "\nplanner:", "\nbounds: {lower: [0], upper: [1]}\nplanner:")),
+      "bounds (line 22): does not apply to a robot scene");
+  expect_rejected("plan --env ur10_drill_6d --set metric.type=identity --set metric.armature=1",
+                  "--set metric.armature: does not apply");
   expect_rejected("plan --env ur10_drill_6d --set metric.beta=2", "unknown robot-scene setting 'metric.beta'");
 }
 
 TEST_F(Cli, MetricOverridesThatDoNotApplyOrHaveTheWrongLength) {
-  expect_rejected("plan --env random_world_2d --set metric.diagonal=1,2", "--set metric.diagonal: does not apply to the scene's identity metric");
-  const std::string matrix = write_scene("matrix.yaml", scene("bounds: {lower: [0, 0], upper: [1, 1]}", "start: [0.1, 0.5]",
-                                                              "goal: [0.9, 0.5]", "metric: {type: matrix, matrix: [[2, 0], [0, 1]]}"));
-  expect_rejected("plan --scene " + matrix + " --set metric.diagonal=1,2", "--set metric.diagonal: does not apply to the scene's matrix metric");
-  expect_rejected("plan --env diagonal_3d --set metric.diagonal=1,2", "--set metric.diagonal: needs 3 entries (one per dimension), got 2");
+  expect_rejected("plan --env random_world_2d --set metric.diagonal=1,2",
+                  "--set metric.diagonal: does not apply to the scene's identity metric");
+  const std::string matrix =
+      write_scene("matrix.yaml", scene("bounds: {lower: [0, 0], upper: [1, 1]}", "start: [0.1, 0.5]",
+                                       "goal: [0.9, 0.5]", "metric: {type: matrix, matrix: [[2, 0], [0, 1]]}"));
+  expect_rejected("plan --scene " + matrix + " --set metric.diagonal=1,2",
+                  "--set metric.diagonal: does not apply to the scene's matrix metric");
+  expect_rejected("plan --env diagonal_3d --set metric.diagonal=1,2",
+                  "--set metric.diagonal: needs 3 entries (one per dimension), got 2");
   expect_rejected("plan --env varying_3d --set metric.center=0.5,0.5", "--set metric.center: needs 3 entries");
-  expect_rejected("plan --env diagonal_3d --set metric.beta=3", "--set metric.beta: does not apply to the scene's diagonal metric");
+  expect_rejected("plan --env diagonal_3d --set metric.beta=3",
+                  "--set metric.beta: does not apply to the scene's diagonal metric");
   expect_rejected("plan --env varying_3d --set metric.betta=3", "did you mean 'metric.beta'?");
   // With the type changed, the new type's overrides apply.
   auto env = load_builtin_environment("diagonal_3d", {{"metric.type", "radial"}, {"metric.beta", "3"}});
@@ -634,9 +653,11 @@ TEST_F(Cli, MetricOverridesThatDoNotApplyOrHaveTheWrongLength) {
 
 // The error cites the line of the offending node: the matrix on line 8, not the document's first key.
 TEST_F(Cli, NotSpdMatrixIsReportedAtItsOwnLine) {
-  const std::string text = "# a comment\nbounds: {lower: [0, 0], upper: [1, 1]}\nstart: [0.1, 0.5]\ngoal: [0.9, 0.5]\n"
-                           "obstacles:\n  - box: {min: [0.4, 0.2], max: [0.6, 0.8]}\nmetric:\n  matrix: [[1, 2], [2, 1]]\n  type: matrix\n";
-  expect_rejected("plan --scene " + write_scene("spd.yaml", text), "spd.yaml: metric.matrix (line 8): the matrix is not positive definite");
+  const std::string text =
+      "# a comment\nbounds: {lower: [0, 0], upper: [1, 1]}\nstart: [0.1, 0.5]\ngoal: [0.9, 0.5]\n"
+      "obstacles:\n  - box: {min: [0.4, 0.2], max: [0.6, 0.8]}\nmetric:\n  matrix: [[1, 2], [2, 1]]\n  type: matrix\n";
+  expect_rejected("plan --scene " + write_scene("spd.yaml", text),
+                  "spd.yaml: metric.matrix (line 8): the matrix is not positive definite");
 }
 
 TEST_F(Cli, UnknownOptionWithoutAValueIsNamedAsUnknown) {

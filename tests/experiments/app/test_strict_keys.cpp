@@ -42,7 +42,8 @@ std::vector<std::pair<std::size_t, std::size_t>> key_spans(const std::string& te
     } else if (word_char(c) && (i == 0 || std::string(" \t\n{,").find(text[i - 1]) != std::string::npos)) {
       std::size_t end = i;
       while (end < text.size() && word_char(text[end])) ++end;
-      if (end < text.size() && text[end] == ':' && (end + 1 == text.size() || text[end + 1] == ' ' || text[end + 1] == '\n'))
+      if (end < text.size() && text[end] == ':' &&
+          (end + 1 == text.size() || text[end + 1] == ' ' || text[end + 1] == '\n'))
         spans.emplace_back(i, end);
       i = end;
     } else {
@@ -85,8 +86,10 @@ void load_scene(const std::string& path) {
 }
 
 void load_config(const std::string& path) {
-  if (is_volume_mismatch_config(path)) load_volume_mismatch_config(path, false);
-  else load_campaign_config(path, false);
+  if (is_volume_mismatch_config(path))
+    load_volume_mismatch_config(path, false);
+  else
+    load_campaign_config(path, false);
 }
 
 // Every key of `file` renamed in turn, in a copy in `dir` (relative file names made absolute):
