@@ -25,14 +25,23 @@ void InertiaMetric::evaluate(const double* q, double* out) const noexcept {
   for (int i = 0; i < d; ++i) out[i * d + i] = diagonal[i];
 }
 
+namespace {
+
+// delta^T diag(m) delta, the sum quadratic_form and quadratic_forms share.
+double diagonal_form(const double* diagonal, const double* delta, int d) noexcept {
+  double sum = 0.0;
+  for (int i = 0; i < d; ++i) sum += diagonal[i] * delta[i] * delta[i];
+  return sum;
+}
+
+}  // namespace
+
 double InertiaMetric::quadratic_form(const double* q, const double* delta) const noexcept {
   const int d = dim();
   if (kind_ == InertiaMetricKind::kDiagonal) {
     double diagonal[kMaxDimension];
     tree_.mass_diagonal(q, diagonal);
-    double sum = 0.0;
-    for (int i = 0; i < d; ++i) sum += diagonal[i] * delta[i] * delta[i];
-    return sum;
+    return diagonal_form(diagonal, delta, d);
   }
   double m[kMaxDimension * kMaxDimension];
   tree_.mass_matrix(q, m);
@@ -43,6 +52,23 @@ double InertiaMetric::quadratic_form(const double* q, const double* delta) const
     sum += delta[i] * row;
   }
   return sum;
+}
+
+void InertiaMetric::quadratic_forms(const double* q, int count, const double* delta, double* out) const noexcept {
+  if (kind_ != InertiaMetricKind::kDiagonal) {
+    MetricField::quadratic_forms(q, count, delta, out);
+    return;
+  }
+  // Blocks of configurations, so that the diagonals fit on the stack.
+  constexpr int kBlock = 16;
+  const int d = dim();
+  const auto dd = static_cast<std::size_t>(d);
+  double diagonals[kBlock * kMaxDimension];
+  for (int begin = 0; begin < count; begin += kBlock) {
+    const int m = std::min(kBlock, count - begin);
+    tree_.mass_diagonals(q + static_cast<std::size_t>(begin) * dd, static_cast<std::size_t>(m), diagonals);
+    for (int k = 0; k < m; ++k) out[begin + k] = diagonal_form(diagonals + static_cast<std::size_t>(k) * dd, delta, d);
+  }
 }
 
 int InertiaMetric::diagonal_support(int i, int* coordinates) const noexcept {

@@ -21,6 +21,9 @@ class InertiaMetric final : public MetricField {
 
   void evaluate(const double* q, double* out) const noexcept override;
   double quadratic_form(const double* q, const double* delta) const noexcept override;
+  // Diagonal kind: diag(M) of all configurations at once (KinematicTree::mass_diagonals), then
+  // quadratic_form's sum per configuration. Full kind: quadratic_form one by one.
+  void quadratic_forms(const double* q, int count, const double* delta, double* out) const noexcept override;
   bool is_diagonal() const noexcept override { return kind_ == InertiaMetricKind::kDiagonal; }
   int diagonal_support(int i, int* coordinates) const noexcept override;
   // Diagonal kind: G_ii = M_ii over the box lies in [max(floor_i, M_ii(c) - sum_j L_ij h_j),

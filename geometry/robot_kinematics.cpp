@@ -43,6 +43,7 @@ struct Poses {
 KinematicTree::KinematicTree(const RobotModel& model, const KinematicOptions& options) {
   build(model, options);
   build_bounds();
+  build_mass_arrays();
 }
 
 bool KinematicTree::is_ancestor(int a, int b) const noexcept {
@@ -410,6 +411,66 @@ void KinematicTree::mass_diagonal(const double* q, double* out) const noexcept {
   prepare(q, st);
   for (std::size_t b = 1; b < bodies_.size(); ++b)
     out[b - 1] = st.s_angular[b].dot(st.f_angular[b]) + st.s_linear[b].dot(st.f_linear[b]) + armature_[b - 1];
+}
+
+void KinematicTree::build_mass_arrays() {
+  MassArrays& a = mass_arrays_;
+  for (int r = 0; r < 3; ++r) {
+    a.base_position[r] = base_.translation()[r];
+    for (int c = 0; c < 3; ++c) a.base_rotation[3 * r + c] = base_.linear()(r, c);
+  }
+  for (const Body& body : bodies_) {
+    a.parent.push_back(body.parent);
+    a.prismatic.push_back(body.type == RobotJointType::kPrismatic ? 1 : 0);
+    a.mass.push_back(body.mass);
+    for (int r = 0; r < 3; ++r) {
+      a.tree_translation.push_back(body.tree_translation[r]);
+      a.axis.push_back(body.axis[r]);
+      a.com.push_back(body.com[r]);
+      for (int c = 0; c < 3; ++c) {
+        a.tree_rotation.push_back(body.tree_rotation(r, c));
+        a.inertia.push_back(body.inertia(r, c));
+      }
+    }
+  }
+}
+
+kernels::MassTree KinematicTree::mass_tree() const noexcept {
+  kernels::MassTree t;
+  t.bodies = body_count();
+  t.parent = mass_arrays_.parent.data();
+  t.prismatic = mass_arrays_.prismatic.data();
+  t.base_rotation = mass_arrays_.base_rotation;
+  t.base_position = mass_arrays_.base_position;
+  t.tree_rotation = mass_arrays_.tree_rotation.data();
+  t.tree_translation = mass_arrays_.tree_translation.data();
+  t.axis = mass_arrays_.axis.data();
+  t.mass = mass_arrays_.mass.data();
+  t.com = mass_arrays_.com.data();
+  t.inertia = mass_arrays_.inertia.data();
+  t.armature = armature_.data();
+  return t;
+}
+
+void KinematicTree::mass_diagonals(const double* q, std::size_t count, double* out) const noexcept {
+  const std::size_t n = static_cast<std::size_t>(dof());
+  if (body_count() > kernels::kMaxMassTreeBodies) {
+    for (std::size_t k = 0; k < count; ++k) mass_diagonal(q + k * n, out + k * n);
+    return;
+  }
+  // Blocks of kBlock configurations, transposed to the kernel's structure-of-arrays and back.
+  constexpr std::size_t kBlock = 16;
+  double q_soa[kernels::kMaxBatchDim * kBlock];
+  double m_soa[kernels::kMaxBatchDim * kBlock];
+  const kernels::MassTree tree = mass_tree();
+  for (std::size_t begin = 0; begin < count; begin += kBlock) {
+    const std::size_t m = std::min(kBlock, count - begin);
+    for (std::size_t k = 0; k < m; ++k)
+      for (std::size_t j = 0; j < n; ++j) q_soa[j * kBlock + k] = q[(begin + k) * n + j];
+    kernels::simd::mass_diagonals(tree, q_soa, kBlock, m, m_soa, kBlock);
+    for (std::size_t k = 0; k < m; ++k)
+      for (std::size_t j = 0; j < n; ++j) out[(begin + k) * n + j] = m_soa[j * kBlock + k];
+  }
 }
 
 }  // namespace ritstar

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "geometry/urdf_model.hpp"
+#include "kernels/simd_mass_diagonal.hpp"
 
 namespace ritstar {
 
@@ -84,6 +85,14 @@ class KinematicTree {
   // Only the diagonal of M(q) (armature included): the same recursion without the off-diagonal
   // walk.
   void mass_diagonal(const double* q, double* out) const noexcept;
+  // mass_diagonal for `count` configurations q (count x dof, row-major) into out (count x dof,
+  // row-major), bit for bit the same values: the recursion runs SIMD across the configurations
+  // (kernels/simd_mass_diagonal.hpp), so L3's Gauss-Legendre nodes of an edge share one pass.
+  // Trees with more than kernels::kMaxMassTreeBodies bodies take mass_diagonal one by one. No
+  // allocation.
+  void mass_diagonals(const double* q, std::size_t count, double* out) const noexcept;
+  // The tree's constant data as the plain arrays of kernels::MassTree (valid while the tree lives).
+  kernels::MassTree mass_tree() const noexcept;
   // M_ii depends only on the DOFs strictly below DOF i in the tree (a rotation of joint i or of
   // any joint above it moves the whole subtree rigidly about or along joint i's axis).
   const std::vector<int>& diagonal_support(int i) const noexcept { return support_[static_cast<std::size_t>(i)]; }
@@ -132,6 +141,16 @@ class KinematicTree {
   std::vector<double> sphere_reach_;
   std::vector<std::vector<int>> support_;
   std::vector<double> floor_, ceiling_, lipschitz_;
+  // The bodies' constant data for kernels::MassTree, structure-of-arrays (matrices row-major).
+  struct MassArrays {
+    std::vector<int> parent;
+    std::vector<unsigned char> prismatic;
+    double base_rotation[9] = {};
+    double base_position[3] = {};
+    std::vector<double> tree_rotation, tree_translation, axis, mass, com, inertia;
+  };
+  MassArrays mass_arrays_;
+  void build_mass_arrays();
 };
 
 }  // namespace ritstar

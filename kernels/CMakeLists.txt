@@ -9,7 +9,8 @@ add_library(ritstar_kernels STATIC
   simd_distances.cpp
   simd_quadrature.cpp
   simd_kde.cpp
-  simd_transforms.cpp)
+  simd_transforms.cpp
+  simd_mass_diagonal.cpp)
 target_include_directories(ritstar_kernels PUBLIC ${PROJECT_SOURCE_DIR})
 add_dependencies(ritstar_kernels ritstar_layering)
 target_compile_features(ritstar_kernels PUBLIC cxx_std_20)

@@ -36,7 +36,7 @@ endfunction()
 # from core's RandomStream). Eigen is the independent reference of the quadratic forms and the
 # hyperspheroid transform, as a test-only dependency: the kernels themselves do not use it.
 foreach(component gauss_legendre interpolation kde simd_dispatch simd_distances simd_quadrature simd_kde
-                  simd_transforms)
+                  simd_transforms simd_mass_diagonal)
   ritstar_add_test(kernels/test_${component}.cpp LINK ritstar_kernels)
 endforeach()
 ritstar_add_test(kernels/test_quadrature.cpp LINK ritstar_kernels Eigen3::Eigen)

@@ -38,7 +38,7 @@ EdgeEvaluator::L3Cost EdgeEvaluator::l3_cost(const double* u, const double* v, d
   const auto start = std::chrono::steady_clock::now();
   constexpr int kMaxDim = 32;
   constexpr int kMaxNodes = 256;  // the largest GL order the settings accept
-  constexpr int kBlock = 32;      // quadrature nodes whose CARM scales are computed together
+  constexpr int kBlock = 32;      // quadrature nodes whose forms (and CARM scales) are computed together
   double delta[kMaxDim];
   double q[kMaxNodes];
   double points[kBlock * kMaxDim];
@@ -53,11 +53,16 @@ EdgeEvaluator::L3Cost EdgeEvaluator::l3_cost(const double* u, const double* v, d
   const int n = static_cast<int>(rule_.nodes.size());
   const auto d = static_cast<std::size_t>(dim_);
   double base_cost = 0.0;
-  for (int k = 0; k < n; ++k) {
-    for (std::size_t i = 0; i < d; ++i) points[i] = u[i] + rule_.nodes[static_cast<std::size_t>(k)] * delta[i];
-    q[k] = base_.quadratic_form(points, delta);
-    base_cost += rule_.weights[static_cast<std::size_t>(k)] * std::sqrt(q[k] > 0.0 ? q[k] : 0.0);
+  // The integrand of eq. (9) at a block of nodes per call: a manipulator's diag(M(q)) is then one
+  // SIMD pass over the nodes' configurations (MetricField::quadratic_forms).
+  for (int begin = 0; begin < n; begin += kBlock) {
+    const int count = std::min(kBlock, n - begin);
+    for (int k = 0; k < count; ++k)
+      for (std::size_t i = 0; i < d; ++i)
+        points[static_cast<std::size_t>(k) * d + i] = u[i] + rule_.nodes[static_cast<std::size_t>(begin + k)] * delta[i];
+    base_.quadratic_forms(points, count, delta, q + begin);
   }
+  for (int k = 0; k < n; ++k) base_cost += rule_.weights[static_cast<std::size_t>(k)] * std::sqrt(q[k] > 0.0 ? q[k] : 0.0);
   if (!scaled) {
     result.cost = base_cost;
     counters.time_metric_s += seconds_since(start);

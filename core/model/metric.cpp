@@ -13,6 +13,10 @@ double MetricField::quadratic_form(const double* x, const double* delta) const n
   return kernels::quadratic_form(matrix, delta, dim_);
 }
 
+void MetricField::quadratic_forms(const double* points, int count, const double* delta, double* out) const noexcept {
+  for (int k = 0; k < count; ++k) out[k] = quadratic_form(points + static_cast<std::size_t>(k) * static_cast<std::size_t>(dim_), delta);
+}
+
 int MetricField::diagonal_support(int, int* coordinates) const noexcept {
   for (int k = 0; k < dim_; ++k) coordinates[k] = k;
   return dim_;

@@ -25,6 +25,12 @@ class MetricField {
   virtual void evaluate(const double* x, double* out) const noexcept = 0;
   // delta^T G(x) delta. The default evaluates the matrix; fields override it when cheaper.
   virtual double quadratic_form(const double* x, const double* delta) const noexcept;
+  // out[k] = delta^T G(x_k) delta for `count` points x_k (count x dim, row-major) and one delta,
+  // each bit for bit what quadratic_form(x_k, delta) returns: L3 evaluates the integrand of eq. (9)
+  // at all Gauss-Legendre nodes of an edge with one call. The default calls quadratic_form point
+  // by point; a field whose evaluation shares work across points overrides it (the manipulators'
+  // diag(M(q)), whose recursion runs SIMD across configurations).
+  virtual void quadratic_forms(const double* points, int count, const double* delta, double* out) const noexcept;
 
   // True when G does not depend on x (then eq. 9 is exact and the heuristic of Remark 1 is
   // sqrt(delta^T G delta)).

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,7 +15,9 @@
 #include "core/model/rng.hpp"
 #include "geometry/robot_kinematics.hpp"
 #include "geometry/urdf_model.hpp"
+#include "kernels/simd_mass_diagonal.hpp"
 #include "tests/support/robot_models.hpp"
+#include "tests/support/simd_targets.hpp"
 
 namespace ritstar {
 namespace {
@@ -235,6 +238,106 @@ TEST(Dynamics, ArmatureAddsToTheDiagonalAndDiagonalRecursionAgrees) {
     armed.mass_diagonal(q.data(), diagonal.data());
     const MatrixX m = our_mass(armed, q.data());
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(diagonal[static_cast<std::size_t>(i)], m(i, i), 1e-12);
+  }
+}
+
+// ---------------------------------------------------------------- batched diagonal
+
+std::vector<double> random_configurations(const KinematicTree& tree, std::size_t count, std::uint64_t seed) {
+  RandomStream rng(seed, StreamId::kTesting);
+  std::vector<double> q;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto one = random_configuration(tree, rng);
+    q.insert(q.end(), one.begin(), one.end());
+  }
+  return q;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// The scalar reference of the SIMD kernel (kernels::scalar::mass_diagonals, explicit arithmetic in
+// Eigen's order) and KinematicTree::mass_diagonals on every compiled target give mass_diagonal's
+// Eigen values bit for bit, on batch sizes that are not multiples of any vector width.
+void expect_batched_diagonal_is_mass_diagonal(const KinematicTree& tree, std::uint64_t seed) {
+  const std::size_t d = static_cast<std::size_t>(tree.dof());
+  constexpr std::size_t kCount = 1001;
+  const std::vector<double> q = random_configurations(tree, kCount, seed);
+  std::vector<double> reference(kCount * d);
+  for (std::size_t k = 0; k < kCount; ++k) tree.mass_diagonal(q.data() + k * d, reference.data() + k * d);
+
+  std::vector<double> q_soa(kCount * d), scalar_soa(kCount * d);
+  for (std::size_t k = 0; k < kCount; ++k)
+    for (std::size_t j = 0; j < d; ++j) q_soa[j * kCount + k] = q[k * d + j];
+  kernels::scalar::mass_diagonals(tree.mass_tree(), q_soa.data(), kCount, kCount, scalar_soa.data(), kCount);
+  for (std::size_t k = 0; k < kCount; ++k)
+    for (std::size_t j = 0; j < d; ++j)
+      ASSERT_TRUE(same_bits(scalar_soa[j * kCount + k], reference[k * d + j]))
+          << "scalar reference, configuration " << k << " M_" << j << j << ": " << scalar_soa[j * kCount + k] << " vs "
+          << reference[k * d + j];
+
+  for_each_target([&] {
+    for (const std::size_t count : {std::size_t{1}, std::size_t{3}, std::size_t{10}, std::size_t{17}, kCount}) {
+      std::vector<double> out(count * d + 1, kGuard);
+      tree.mass_diagonals(q.data(), count, out.data());
+      for (std::size_t at = 0; at < count * d; ++at)
+        ASSERT_TRUE(same_bits(out[at], reference[at])) << "count " << count << " entry " << at << ": " << out[at] << " vs "
+                                                       << reference[at];
+      EXPECT_EQ(out[count * d], kGuard) << "wrote past the batch";
+    }
+  });
+}
+
+TEST(Dynamics, BatchedDiagonalIsMassDiagonalBitForBitUr10e) {
+  const RobotModel ur = load_urdf_file(robot_file("ur10e_robotiq85.urdf"));
+  KinematicOptions armed;
+  armed.armature = {1.0, 2.0, 3.0, 0.5, 0.25, 0.125};
+  expect_batched_diagonal_is_mass_diagonal(KinematicTree(ur, {}), 21);
+  expect_batched_diagonal_is_mass_diagonal(KinematicTree(ur, armed), 22);
+}
+
+TEST(Dynamics, BatchedDiagonalIsMassDiagonalBitForBitTiago) {
+  const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
+  expect_batched_diagonal_is_mass_diagonal(KinematicTree(tiago, tiago_options()), 23);
+  // The torso free: a prismatic degree of freedom carrying both arms (a branching tree). The tree
+  // refuses boxes on moving links (the head's), which the mass matrix does not need.
+  RobotModel without_boxes = tiago;
+  for (RobotLink& link : without_boxes.links)
+    std::erase_if(link.collisions, [](const RobotCollision& c) { return c.shape == RobotShape::kBox; });
+  KinematicOptions free_torso = tiago_options();
+  free_torso.fixed_joints.clear();
+  const KinematicTree with_torso(without_boxes, free_torso);
+  ASSERT_EQ(with_torso.dof(), 15);
+  expect_batched_diagonal_is_mass_diagonal(with_torso, 24);
+}
+
+TEST(Dynamics, BatchedDiagonalEqualsKdlDiagonal) {
+  const RobotModel ur = load_urdf_file(robot_file("ur10e_robotiq85.urdf"));
+  const KinematicTree ur_tree(ur, {});
+  const KDL::Chain ur_chain = kdl_chain(ur, "base_link", "robotiq_85_base_link");
+  constexpr std::size_t kCount = 50;
+  std::vector<double> q = random_configurations(ur_tree, kCount, 25), diagonal(kCount * 6);
+  ur_tree.mass_diagonals(q.data(), kCount, diagonal.data());
+  for (std::size_t k = 0; k < kCount; ++k) {
+    const MatrixX kdl = kdl_mass(ur_chain, std::vector<double>(q.begin() + static_cast<std::ptrdiff_t>(6 * k),
+                                                               q.begin() + static_cast<std::ptrdiff_t>(6 * k + 6)));
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(diagonal[6 * k + static_cast<std::size_t>(i)], kdl(i, i), 1e-10) << "configuration " << k;
+  }
+
+  const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
+  const KinematicTree tiago_tree(tiago, tiago_options());
+  const KDL::Chain left = kdl_chain(tiago, "torso_lift_link", "gripper_left_grasping_link");
+  const KDL::Chain right = kdl_chain(tiago, "torso_lift_link", "gripper_right_grasping_link");
+  q = random_configurations(tiago_tree, kCount, 26);
+  diagonal.assign(kCount * 14, 0.0);
+  tiago_tree.mass_diagonals(q.data(), kCount, diagonal.data());
+  for (std::size_t k = 0; k < kCount; ++k) {
+    const auto at = [&](std::size_t j) { return q.begin() + static_cast<std::ptrdiff_t>(14 * k + j); };
+    const MatrixX kl = kdl_mass(left, std::vector<double>(at(0), at(7)));
+    const MatrixX kr = kdl_mass(right, std::vector<double>(at(7), at(14)));
+    for (int i = 0; i < 7; ++i) {
+      EXPECT_NEAR(diagonal[14 * k + static_cast<std::size_t>(i)], kl(i, i), 1e-10) << "configuration " << k;
+      EXPECT_NEAR(diagonal[14 * k + 7 + static_cast<std::size_t>(i)], kr(i, i), 1e-10) << "configuration " << k;
+    }
   }
 }
 
