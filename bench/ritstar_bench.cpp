@@ -17,6 +17,8 @@
 #include "kernels/gauss_legendre.hpp"
 #include "kernels/kde.hpp"
 #include "kernels/quadrature.hpp"
+#include "kernels/simd_dispatch.hpp"
+#include "kernels/simd_mass_diagonal.hpp"
 
 namespace {
 using namespace ritstar;
@@ -181,6 +183,63 @@ BENCHMARK_CAPTURE(BM_MassMatrix, ur10_full, "ur10_drill_6d", false);
 BENCHMARK_CAPTURE(BM_MassMatrix, ur10_diagonal, "ur10_drill_6d", true);
 BENCHMARK_CAPTURE(BM_MassMatrix, tiago_full, "tiago_bimanual_14d", false);
 BENCHMARK_CAPTURE(BM_MassMatrix, tiago_diagonal, "tiago_bimanual_14d", true);
+
+// diag(M(q)) at the 10 Gauss-Legendre nodes of one L3 edge (Sec. V-A): the full M(q) ten times,
+// mass_diagonal ten times (what L3 did before quadratic_forms), the batched recursion's scalar
+// reference (kernels::scalar::mass_diagonals, structure-of-arrays) and the batched SIMD kernel
+// through KinematicTree::mass_diagonals (transposes included), at the CPU's best target or a named
+// one ("AVX2": 10 nodes are 3 vectors of 4 there, 2 of 8 with AVX-512). All but the full M(q)
+// give the same bits.
+enum class DiagonalBatch { kFullLoop, kDiagonalLoop, kScalarBatch, kSimdBatch };
+void BM_MassDiagonals10(benchmark::State& state, const char* env_name, DiagonalBatch mode, const char* target = "") {
+  use_shipped_environments();
+  if (!kernels::simd_select_target_for_testing(target)) state.SkipWithError("target not supported");
+  auto env = load_environment(env_name, {});
+  const KinematicTree& robot = *env->robot;
+  const auto d = static_cast<std::size_t>(robot.dof());
+  constexpr std::size_t kNodes = 10, kSets = 64;
+  RandomStream rng(4, StreamId::kTesting);
+  std::vector<double> qs(kSets * kNodes * d), soa(kSets * kNodes * d);
+  for (std::size_t i = 0; i < kSets * kNodes; ++i)
+    for (std::size_t k = 0; k < d; ++k) qs[i * d + k] = rng.uniform(robot.lower(static_cast<int>(k)), robot.upper(static_cast<int>(k)));
+  for (std::size_t set = 0; set < kSets; ++set)
+    for (std::size_t n = 0; n < kNodes; ++n)
+      for (std::size_t k = 0; k < d; ++k) soa[set * kNodes * d + k * kNodes + n] = qs[(set * kNodes + n) * d + k];
+  std::vector<double> out(kNodes * d * d);
+  const kernels::MassTree tree = robot.mass_tree();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t set = i++ % kSets;
+    const double* q = qs.data() + set * kNodes * d;
+    switch (mode) {
+      case DiagonalBatch::kFullLoop:
+        for (std::size_t n = 0; n < kNodes; ++n) robot.mass_matrix(q + n * d, out.data() + n * d * d);
+        break;
+      case DiagonalBatch::kDiagonalLoop:
+        for (std::size_t n = 0; n < kNodes; ++n) robot.mass_diagonal(q + n * d, out.data() + n * d);
+        break;
+      case DiagonalBatch::kScalarBatch:
+        kernels::scalar::mass_diagonals(tree, soa.data() + set * kNodes * d, kNodes, kNodes, out.data(), kNodes);
+        break;
+      case DiagonalBatch::kSimdBatch:
+        robot.mass_diagonals(q, kNodes, out.data());
+        break;
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetLabel(kernels::simd_target_name());
+  kernels::simd_select_target_for_testing("");
+}
+BENCHMARK_CAPTURE(BM_MassDiagonals10, ur10_full_loop, "ur10_drill_6d", DiagonalBatch::kFullLoop);
+BENCHMARK_CAPTURE(BM_MassDiagonals10, ur10_diagonal_loop, "ur10_drill_6d", DiagonalBatch::kDiagonalLoop);
+BENCHMARK_CAPTURE(BM_MassDiagonals10, ur10_scalar_batch, "ur10_drill_6d", DiagonalBatch::kScalarBatch);
+BENCHMARK_CAPTURE(BM_MassDiagonals10, ur10_simd_batch, "ur10_drill_6d", DiagonalBatch::kSimdBatch);
+BENCHMARK_CAPTURE(BM_MassDiagonals10, tiago_full_loop, "tiago_bimanual_14d", DiagonalBatch::kFullLoop);
+BENCHMARK_CAPTURE(BM_MassDiagonals10, tiago_diagonal_loop, "tiago_bimanual_14d", DiagonalBatch::kDiagonalLoop);
+BENCHMARK_CAPTURE(BM_MassDiagonals10, tiago_scalar_batch, "tiago_bimanual_14d", DiagonalBatch::kScalarBatch);
+BENCHMARK_CAPTURE(BM_MassDiagonals10, tiago_simd_batch, "tiago_bimanual_14d", DiagonalBatch::kSimdBatch);
+BENCHMARK_CAPTURE(BM_MassDiagonals10, ur10_simd_batch_avx2, "ur10_drill_6d", DiagonalBatch::kSimdBatch, "AVX2");
+BENCHMARK_CAPTURE(BM_MassDiagonals10, tiago_simd_batch_avx2, "tiago_bimanual_14d", DiagonalBatch::kSimdBatch, "AVX2");
 
 // A campaign through the real runner (run_bench: trials in parallel over --threads, per-trial
 // files written atomically): 8 trials of RIT* on diagonal_3d, T = 100, at state.range(0) threads.

@@ -37,11 +37,12 @@ struct OutRows {
 // multiple of the lane count) is copied into full-width aligned buffers and only its `count`
 // results are copied back: a masked load would read past n on targets without
 // fault-suppressing masked loads (SSE2/SSE4), which ASan rightly reports. The unused lanes
-// repeat the last real item, so they compute something finite and harmless.
-template <std::size_t kIn, std::size_t kOut, class Block>
+// repeat the last real item, so they compute something finite and harmless. D is the vector
+// type's tag (the target's full width unless a kernel caps it).
+template <class D = hn::ScalableTag<double>, std::size_t kIn, std::size_t kOut, class Block>
 HWY_INLINE void ForEachBlock(std::size_t n, const InRows (&in)[kIn], std::size_t in_stride,
                              const OutRows (&out)[kOut], std::size_t out_stride, const Block& block) {
-  const hn::ScalableTag<double> tag;
+  const D tag;
   const std::size_t lanes = hn::Lanes(tag);
   if (lanes > kBatchMaxLanes) return;  // unreachable on x86-64; keeps the tail buffers in bounds
   int in_rows = 0, out_rows = 0;

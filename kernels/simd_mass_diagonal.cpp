@@ -59,13 +59,16 @@ void MassDiagonals(const MassTree& tree, const double* q, std::size_t q_stride, 
   const int nb = tree.bodies;
   if (nb < 2 || nb > kMaxMassTreeBodies) return;
   const int dof = nb - 1;
-  const hn::ScalableTag<double> tag;
-  using V = hn::Vec<decltype(tag)>;
+  // At most 4 lanes: L3 asks for the 10 nodes of one edge, which fill 3 vectors of 4 but waste 6
+  // of 16 lanes of 8 (and AVX-512 gains nothing per lane on this project's AMD machine).
+  using D = hn::CappedTag<double, 4>;
+  const D tag;
+  using V = hn::Vec<D>;
   const std::size_t lanes = hn::Lanes(tag);
   double composite_mass[kMaxMassTreeBodies];
   detail::composite_masses(tree, composite_mass);
   const auto set = [&](double x) { return hn::Set(tag, x); };
-  ForEachBlock(n, {InRows{q, dof}}, q_stride, {OutRows{out, dof}}, out_stride,
+  ForEachBlock<D>(n, {InRows{q, dof}}, q_stride, {OutRows{out, dof}}, out_stride,
                [&](const double* const* src, std::size_t s, double* const* dst, std::size_t os, std::size_t,
                    std::size_t) {
                  // Body poses (KinematicTree::body_poses), rotations row-major.
