@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +22,31 @@ namespace {
 using namespace test_support;
 
 // ---------------------------------------------------------------- the inertia metric
+
+// quadratic_forms (L3's nodes at once; the diagonal kind through the batched SIMD recursion) gives
+// quadratic_form's values bit for bit, for both kinds and batch sizes around the block of 16.
+TEST(InertiaMetricTest, BatchedFormsEqualSingleForms) {
+  const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
+  const KinematicTree tree(tiago, tiago_options());
+  RandomStream rng(10, StreamId::kTesting);
+  for (const InertiaMetricKind kind : {InertiaMetricKind::kDiagonal, InertiaMetricKind::kFull}) {
+    const InertiaMetric metric(tree, kind, "tiago");
+    for (const int count : {1, 10, 16, 33}) {
+      std::vector<double> points, delta(14), out(static_cast<std::size_t>(count));
+      for (int k = 0; k < count; ++k) {
+        const auto q = random_configuration(tree, rng);
+        points.insert(points.end(), q.begin(), q.end());
+      }
+      for (double& x : delta) x = rng.uniform(-1.0, 1.0);
+      metric.quadratic_forms(points.data(), count, delta.data(), out.data());
+      for (int k = 0; k < count; ++k) {
+        const double single = metric.quadratic_form(points.data() + 14 * k, delta.data());
+        EXPECT_EQ(std::memcmp(&single, &out[static_cast<std::size_t>(k)], sizeof(double)), 0)
+            << "count " << count << " point " << k << ": " << out[static_cast<std::size_t>(k)] << " vs " << single;
+      }
+    }
+  }
+}
 
 TEST(InertiaMetricTest, SupportBoundsAndLipschitzHold) {
   const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
