@@ -46,7 +46,7 @@ struct MassTree {
   const double* armature = nullptr;          // per DOF (bodies - 1), added to M_ii
 };
 
-#define RITSTAR_KERNELS_MASS_DIAGONAL_DECLARATIONS                                                      \
+#define RITSTAR_KERNELS_MASS_DIAGONAL_DECLARATIONS                                                             \
   void mass_diagonals(const MassTree& tree, const double* q, std::size_t q_stride, std::size_t n, double* out, \
                       std::size_t out_stride) noexcept;
 

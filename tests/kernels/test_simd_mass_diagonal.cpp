@@ -97,7 +97,8 @@ TEST(SimdMassDiagonal, MatchesScalarReferenceBitForBitOnAwkwardSizes) {
       const int dof = bodies - 1;
       for (const std::size_t n : kAwkwardSizes) {
         // Rows of stride n + 1: the last entry of each output row is the guard.
-        const auto q = uniform_values(static_cast<std::size_t>(dof) * (n + 1), 17 * n + static_cast<std::uint64_t>(bodies), -3.2, 3.2);
+        const auto q = uniform_values(static_cast<std::size_t>(dof) * (n + 1),
+                                      17 * n + static_cast<std::uint64_t>(bodies), -3.2, 3.2);
         std::vector<double> simd_out(static_cast<std::size_t>(dof) * (n + 1), kGuard), scalar_out = simd_out;
         kernels::simd::mass_diagonals(tree.view(), q.data(), n + 1, n, simd_out.data(), n + 1);
         kernels::scalar::mass_diagonals(tree.view(), q.data(), n + 1, n, scalar_out.data(), n + 1);
