@@ -201,7 +201,8 @@ void BM_MassDiagonals10(benchmark::State& state, const char* env_name, DiagonalB
   RandomStream rng(4, StreamId::kTesting);
   std::vector<double> qs(kSets * kNodes * d), soa(kSets * kNodes * d);
   for (std::size_t i = 0; i < kSets * kNodes; ++i)
-    for (std::size_t k = 0; k < d; ++k) qs[i * d + k] = rng.uniform(robot.lower(static_cast<int>(k)), robot.upper(static_cast<int>(k)));
+    for (std::size_t k = 0; k < d; ++k)
+      qs[i * d + k] = rng.uniform(robot.lower(static_cast<int>(k)), robot.upper(static_cast<int>(k)));
   for (std::size_t set = 0; set < kSets; ++set)
     for (std::size_t n = 0; n < kNodes; ++n)
       for (std::size_t k = 0; k < d; ++k) soa[set * kNodes * d + k * kNodes + n] = qs[(set * kNodes + n) * d + k];

@@ -59,10 +59,12 @@ EdgeEvaluator::L3Cost EdgeEvaluator::l3_cost(const double* u, const double* v, d
     const int count = std::min(kBlock, n - begin);
     for (int k = 0; k < count; ++k)
       for (std::size_t i = 0; i < d; ++i)
-        points[static_cast<std::size_t>(k) * d + i] = u[i] + rule_.nodes[static_cast<std::size_t>(begin + k)] * delta[i];
+        points[static_cast<std::size_t>(k) * d + i] =
+            u[i] + rule_.nodes[static_cast<std::size_t>(begin + k)] * delta[i];
     base_.quadratic_forms(points, count, delta, q + begin);
   }
-  for (int k = 0; k < n; ++k) base_cost += rule_.weights[static_cast<std::size_t>(k)] * std::sqrt(q[k] > 0.0 ? q[k] : 0.0);
+  for (int k = 0; k < n; ++k)
+    base_cost += rule_.weights[static_cast<std::size_t>(k)] * std::sqrt(q[k] > 0.0 ? q[k] : 0.0);
   if (!scaled) {
     result.cost = base_cost;
     counters.time_metric_s += seconds_since(start);

@@ -14,7 +14,8 @@ double MetricField::quadratic_form(const double* x, const double* delta) const n
 }
 
 void MetricField::quadratic_forms(const double* points, int count, const double* delta, double* out) const noexcept {
-  for (int k = 0; k < count; ++k) out[k] = quadratic_form(points + static_cast<std::size_t>(k) * static_cast<std::size_t>(dim_), delta);
+  for (int k = 0; k < count; ++k)
+    out[k] = quadratic_form(points + static_cast<std::size_t>(k) * static_cast<std::size_t>(dim_), delta);
 }
 
 int MetricField::diagonal_support(int, int* coordinates) const noexcept {

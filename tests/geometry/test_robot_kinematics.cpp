@@ -253,7 +253,9 @@ std::vector<double> random_configurations(const KinematicTree& tree, std::size_t
   return q;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
 
 // The scalar reference of the SIMD kernel (kernels::scalar::mass_diagonals, explicit arithmetic in
 // Eigen's order) and KinematicTree::mass_diagonals on every compiled target give mass_diagonal's
@@ -280,8 +282,8 @@ void expect_batched_diagonal_is_mass_diagonal(const KinematicTree& tree, std::ui
       std::vector<double> out(count * d + 1, kGuard);
       tree.mass_diagonals(q.data(), count, out.data());
       for (std::size_t at = 0; at < count * d; ++at)
-        ASSERT_TRUE(same_bits(out[at], reference[at])) << "count " << count << " entry " << at << ": " << out[at] << " vs "
-                                                       << reference[at];
+        ASSERT_TRUE(same_bits(out[at], reference[at]))
+            << "count " << count << " entry " << at << ": " << out[at] << " vs " << reference[at];
       EXPECT_EQ(out[count * d], kGuard) << "wrote past the batch";
     }
   });
@@ -320,7 +322,8 @@ TEST(Dynamics, BatchedDiagonalEqualsKdlDiagonal) {
   for (std::size_t k = 0; k < kCount; ++k) {
     const MatrixX kdl = kdl_mass(ur_chain, std::vector<double>(q.begin() + static_cast<std::ptrdiff_t>(6 * k),
                                                                q.begin() + static_cast<std::ptrdiff_t>(6 * k + 6)));
-    for (int i = 0; i < 6; ++i) EXPECT_NEAR(diagonal[6 * k + static_cast<std::size_t>(i)], kdl(i, i), 1e-10) << "configuration " << k;
+    for (int i = 0; i < 6; ++i)
+      EXPECT_NEAR(diagonal[6 * k + static_cast<std::size_t>(i)], kdl(i, i), 1e-10) << "configuration " << k;
   }
 
   const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
