@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "kernels/simd_distances.hpp"
 
@@ -38,36 +39,179 @@ double kde_sum_skipping_negligible(const double* centres, std::size_t stride, st
   return sum;
 }
 
-void kde_sums_in_ball(const double* centres, std::size_t stride, std::size_t n, int d, const double* points, int m,
-                      const double* ball_centre, double ball_radius, double inv_two_sigma_sq, double* sums) noexcept {
-  constexpr std::size_t kChunk = 256;
-  constexpr int kMaxDim = 32;
-  double dist2[kChunk];
-  double near[kMaxDim * kChunk];  // the chunk's surviving centres, SoA with stride kChunk
+double kde_ball_reach_squared(double ball_radius, double inv_two_sigma_sq) noexcept {
   const double cutoff = kKdeNegligibleExponent / inv_two_sigma_sq;
   // The 1e-9 margin keeps the triangle-inequality argument valid under rounding.
   const double reach = (ball_radius + std::sqrt(cutoff)) * (1.0 + 1e-9);
-  const double reach2 = reach * reach;
+  return reach * reach;
+}
+
+namespace {
+
+constexpr int kMaxBallDim = 32;
+constexpr int kMaxBallPoints = 64;
+
+// The line through the points (an edge's nodes lie on it): unit direction e, the points'
+// coordinates s_p along it from the ball's centre, and the squared distance below which a centre's
+// bound admits it (see add_ball_terms). usable is false when there is no line (one point, or all
+// points equal) or too many points; then every centre within the reach is tested at every point.
+struct PointLine {
+  bool usable = false;
+  double e[kMaxBallDim];
+  double s[kMaxBallPoints];
+  double bound2 = 0.0;
+  bool ascending = false;  // s_0 <= s_1 <= ... (an edge's nodes in order)
+};
+
+PointLine point_line(const double* points, int m, int d, const double* ball_centre, double cutoff) noexcept {
+  PointLine line;
+  const auto dd = static_cast<std::size_t>(d);
+  if (m < 2 || m > kMaxBallPoints || d > kMaxBallDim) return line;
+  const double* first = points;
+  const double* last = points + static_cast<std::size_t>(m - 1) * dd;
+  double len2 = 0.0;
+  for (std::size_t k = 0; k < dd; ++k) {
+    line.e[k] = last[k] - first[k];
+    len2 += line.e[k] * line.e[k];
+  }
+  if (!(len2 > 0.0)) return line;
+  const double inv_len = 1.0 / std::sqrt(len2);
+  for (std::size_t k = 0; k < dd; ++k) line.e[k] *= inv_len;
+  double off_line = 0.0;
+  for (int p = 0; p < m; ++p) {
+    const double* x = points + static_cast<std::size_t>(p) * dd;
+    double sp = 0.0, w2 = 0.0;
+    for (std::size_t k = 0; k < dd; ++k) sp += (x[k] - ball_centre[k]) * line.e[k];
+    for (std::size_t k = 0; k < dd; ++k) {
+      const double w = x[k] - ball_centre[k] - sp * line.e[k];
+      w2 += w * w;
+    }
+    line.s[p] = sp;
+    off_line = std::max(off_line, std::sqrt(w2));
+  }
+  // The margins (1e-7 relative, plus 1e-9) exceed the rounding of t, s_p and |a|^2 (~1e-15 for the
+  // coordinates of the scenes) by orders of magnitude, so no centre with a term is ever dropped.
+  const double bound = std::sqrt(cutoff) * (1.0 + 1e-7) + off_line + 1e-9;
+  line.bound2 = bound * bound;
+  line.usable = true;
+  line.ascending = std::is_sorted(line.s, line.s + m);
+  return line;
+}
+
+// Adds to sums[p] the terms of `count` <= kKdeBallChunk centres (SoA rows with the given stride,
+// centre_dist2 their SIMD squared distances to the ball's centre) at each of the m points, in the
+// centres' order, skipping those above the cutoff: exactly the terms kde_sum_skipping_negligible
+// adds for these centres, because every centre left out provably has none.
+//
+// With a = c - ball_centre, t = a.e and x_p = ball_centre + s_p e + w_p (w_p orthogonal to e),
+// |c - x_p| >= sqrt(|a|^2 - t^2 + (t - s_p)^2) - |w_p|: a centre farther than the cutoff
+// distance from the points' line (|a|^2 - t^2 > bound2) has no term at any point, and one beside
+// the line only at the points whose s_p is near its t. In 14-D about half the collision points lie
+// within an L3 edge's reach ball but only ~3 near each node (tiago_bimanual_14d, bench/README.md),
+// so this saves the d-dimensional distances of nearly every (point, centre) pair. The pairs left get
+// the scan's SIMD distance and `<= cutoff` test, in the centres' order.
+void add_ball_terms(const double* rows, std::size_t stride, std::size_t count, const double* centre_dist2,
+                    double reach2, const PointLine& line, int d, const double* points, int m, const double* ball_centre,
+                    double inv_two_sigma_sq, double* sums) noexcept {
+  constexpr std::size_t kChunk = kKdeBallChunk;
+  constexpr std::size_t kGather = 64;  // (point, centre) pairs per SIMD call
+  const double cutoff = kKdeNegligibleExponent / inv_two_sigma_sq;
+  const auto dd = static_cast<std::size_t>(d);
+  double t[kChunk], across2[kChunk], dist2[kGather];
+  std::uint16_t near[kChunk];
+  double gathered[kMaxBallDim * kGather];
+  std::uint16_t selected[kChunk];
+  // The candidates: within the reach (the scan's own test), and near the line when there is one.
+  std::size_t kept = 0;
+  if (line.usable) {
+    simd::projections(rows, stride, count, d, ball_centre, line.e, t);
+    // Compacted without branches (whether a centre passes is close to a coin toss in 14-D).
+    for (std::size_t i = 0; i < count; ++i) {
+      const double a2 = centre_dist2[i] - t[i] * t[i];
+      const double ti = t[i];
+      t[kept] = ti;
+      across2[kept] = a2;
+      near[kept] = static_cast<std::uint16_t>(i);
+      kept += static_cast<std::size_t>((centre_dist2[i] <= reach2) & (a2 <= line.bound2));
+    }
+  } else {
+    for (std::size_t i = 0; i < count; ++i)
+      if (centre_dist2[i] <= reach2) near[kept++] = static_cast<std::uint16_t>(i);
+  }
+  if (kept == 0) return;
+  // The terms of point p from the centres of list[p] (in the centres' order), 64 at a time.
+  const auto add_terms = [&](int p, const std::uint16_t* list, std::size_t length) {
+    const double* x = points + static_cast<std::size_t>(p) * dd;
+    double sum = sums[p];
+    for (std::size_t begin = 0; begin < length; begin += kGather) {
+      const std::size_t picked = std::min(kGather, length - begin);
+      for (std::size_t k = 0; k < dd; ++k)
+        for (std::size_t q = 0; q < picked; ++q) gathered[k * kGather + q] = rows[k * stride + list[begin + q]];
+      simd::squared_distances(gathered, kGather, picked, d, x, dist2);
+      for (std::size_t q = 0; q < picked; ++q)
+        if (dist2[q] <= cutoff) sum += std::exp(-dist2[q] * inv_two_sigma_sq);
+    }
+    sums[p] = sum;
+  };
+  if (!line.usable || !line.ascending) {
+    for (int p = 0; p < m; ++p) {
+      std::size_t length = 0;
+      for (std::size_t j = 0; j < kept; ++j) {
+        if (line.usable) {
+          const double along = t[j] - line.s[p];
+          if (!(across2[j] + along * along <= line.bound2)) continue;
+        }
+        selected[length++] = near[j];
+      }
+      add_terms(p, selected, length);
+    }
+    return;
+  }
+  // Along the line, centre j can be near only the points with |s_p - t_j| <= sqrt(bound2 -
+  // across2_j) (widened by 1e-9): with s ascending, a contiguous run of points found by two binary
+  // searches instead of a test per point. Visiting centres in order keeps each point's list in the
+  // centres' order.
+  std::uint16_t lists[kMaxBallPoints][kChunk];
+  std::size_t lengths[kMaxBallPoints] = {};
+  for (std::size_t j = 0; j < kept; ++j) {
+    const double half = std::sqrt(std::max(0.0, line.bound2 - across2[j])) + 1e-9;
+    const double* first = std::lower_bound(line.s, line.s + m, t[j] - half);
+    const double* last = std::upper_bound(first, line.s + m, t[j] + half);
+    for (const double* sp = first; sp < last; ++sp) {
+      const auto p = static_cast<std::size_t>(sp - line.s);
+      lists[p][lengths[p]++] = near[j];
+    }
+  }
+  for (int p = 0; p < m; ++p)
+    if (lengths[p] > 0) add_terms(p, lists[p], lengths[p]);
+}
+
+}  // namespace
+
+void kde_add_sums_near_ball(const double* near, std::size_t stride, std::size_t kept, const double* near_dist2, int d,
+                            const double* points, int m, const double* ball_centre, double ball_radius,
+                            double inv_two_sigma_sq, double* sums) noexcept {
+  const double cutoff = kKdeNegligibleExponent / inv_two_sigma_sq;
+  const double reach2 = kde_ball_reach_squared(ball_radius, inv_two_sigma_sq);
+  const PointLine line = point_line(points, m, d, ball_centre, cutoff);
+  for (std::size_t begin = 0; begin < kept; begin += kKdeBallChunk)
+    add_ball_terms(near + begin, stride, std::min(kKdeBallChunk, kept - begin), near_dist2 + begin, reach2, line, d,
+                   points, m, ball_centre, inv_two_sigma_sq, sums);
+}
+
+void kde_sums_in_ball(const double* centres, std::size_t stride, std::size_t n, int d, const double* points, int m,
+                      const double* ball_centre, double ball_radius, double inv_two_sigma_sq, double* sums) noexcept {
+  constexpr std::size_t kChunk = kKdeBallChunk;
+  double dist2[kChunk];
+  const double cutoff = kKdeNegligibleExponent / inv_two_sigma_sq;
+  const double reach2 = kde_ball_reach_squared(ball_radius, inv_two_sigma_sq);
+  const PointLine line = point_line(points, m, d, ball_centre, cutoff);
   for (int p = 0; p < m; ++p) sums[p] = 0.0;
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
     const std::size_t count = std::min(kChunk, n - begin);
     simd::squared_distances(centres + begin, stride, count, d, ball_centre, dist2);
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < count; ++i) {
-      if (!(dist2[i] <= reach2)) continue;
-      for (int k = 0; k < d; ++k)
-        near[static_cast<std::size_t>(k) * kChunk + kept] = centres[static_cast<std::size_t>(k) * stride + begin + i];
-      ++kept;
-    }
-    if (kept == 0) continue;
-    for (int p = 0; p < m; ++p) {
-      simd::squared_distances(near, kChunk, kept, d, points + static_cast<std::size_t>(p) * static_cast<std::size_t>(d),
-                              dist2);
-      double sum = sums[p];
-      for (std::size_t i = 0; i < kept; ++i)
-        if (dist2[i] <= cutoff) sum += std::exp(-dist2[i] * inv_two_sigma_sq);
-      sums[p] = sum;
-    }
+    add_ball_terms(centres + begin, stride, count, dist2, reach2, line, d, points, m, ball_centre, inv_two_sigma_sq,
+                   sums);
   }
 }
 

@@ -24,11 +24,28 @@ double kde_sum_skipping_negligible(const double* centres, std::size_t stride, st
 // kde_sum_skipping_negligible at m points (row-major, m x d) that all lie within ball_radius of
 // ball_centre, such as the quadrature nodes of one edge around its midpoint: one distance pass
 // from the ball's centre discards every centre farther than ball_radius + the cutoff distance
-// (its terms are skipped at every point), and only the rest is summed per point. The remaining
-// terms are computed and added in the same order as kde_sum_skipping_negligible, so
-// sums[p] equals kde_sum_skipping_negligible(..., points + p * d, ...) bit for bit.
+// (its terms are skipped at every point), and only the rest is summed per point. When the points
+// lie on a line (an edge's nodes), the centres' projections on it also show, without their
+// distance to the point, which of them cannot come within the cutoff of a given point (most, in
+// high dimension). The remaining terms are computed and added in the same order as
+// kde_sum_skipping_negligible, so sums[p] equals kde_sum_skipping_negligible(..., points + p * d,
+// ...) bit for bit.
 void kde_sums_in_ball(const double* centres, std::size_t stride, std::size_t n, int d, const double* points, int m,
                       const double* ball_centre, double ball_radius, double inv_two_sigma_sq, double* sums) noexcept;
+
+// kde_sums_in_ball's sums over `kept` centres already known (SoA near with the given stride,
+// near_dist2 their SIMD squared distances to ball_centre), added to sums[p] in place as a running
+// sum in the centres' order: applied to successive groups of centres in ascending order (the
+// indexed sums of kernels/kde_index.hpp), it gives the scan's sums bit for bit.
+constexpr std::size_t kKdeBallChunk = 256;
+void kde_add_sums_near_ball(const double* near, std::size_t stride, std::size_t kept, const double* near_dist2, int d,
+                            const double* points, int m, const double* ball_centre, double ball_radius,
+                            double inv_two_sigma_sq, double* sums) noexcept;
+
+// The squared reach of kde_sums_in_ball: a centre whose squared distance to the ball's centre
+// exceeds it has no term above the cutoff at any point of the ball. One function, so that the
+// scan and the indexed sums (kernels/kde_index.hpp) keep exactly the same centres.
+double kde_ball_reach_squared(double ball_radius, double inv_two_sigma_sq) noexcept;
 
 // Adds, at every node of a regular grid, the sum over the n centres of exp(-||x - c_i||^2 *
 // inv_two_sigma_sq); and, per grid cell, a lower and an upper bound of that sum over the whole

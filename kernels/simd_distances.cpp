@@ -48,6 +48,36 @@ void SquaredDistances(const double* points, std::size_t stride, std::size_t n, i
   }
 }
 
+void Projections(const double* points, std::size_t stride, std::size_t n, int d, const double* origin,
+                 const double* direction, double* out) {
+  const hn::ScalableTag<double> tag;
+  const std::size_t lanes = hn::Lanes(tag);
+  if (lanes > kMaxLanes) return;
+  std::size_t i = 0;
+  for (; i + lanes <= n; i += lanes) {
+    auto acc = hn::Zero(tag);
+    for (int k = 0; k < d; ++k) {
+      const auto diff = hn::Sub(hn::LoadU(tag, points + static_cast<std::size_t>(k) * stride + i),
+                                hn::Set(tag, origin[k]));
+      acc = hn::MulAdd(diff, hn::Set(tag, direction[k]), acc);
+    }
+    hn::StoreU(acc, tag, out + i);
+  }
+  if (i < n) {  // the remainder through a full-width buffer, as above
+    const std::size_t rest = n - i;
+    HWY_ALIGN double lane[kMaxLanes] = {};
+    auto acc = hn::Zero(tag);
+    for (int k = 0; k < d; ++k) {
+      const double* row = points + static_cast<std::size_t>(k) * stride + i;
+      for (std::size_t j = 0; j < rest; ++j) lane[j] = row[j];
+      const auto diff = hn::Sub(hn::Load(tag, lane), hn::Set(tag, origin[k]));
+      acc = hn::MulAdd(diff, hn::Set(tag, direction[k]), acc);
+    }
+    hn::Store(acc, tag, lane);
+    for (std::size_t j = 0; j < rest; ++j) out[i + j] = lane[j];
+  }
+}
+
 }  // namespace ritstar::kernels::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -55,11 +85,16 @@ HWY_AFTER_NAMESPACE();
 namespace ritstar::kernels {
 
 HWY_EXPORT(SquaredDistances);
+HWY_EXPORT(Projections);
 
 namespace simd {
 void squared_distances(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
                        double* out) noexcept {
   HWY_DYNAMIC_DISPATCH(SquaredDistances)(points, stride, n, d, query, out);
+}
+void projections(const double* points, std::size_t stride, std::size_t n, int d, const double* origin,
+                 const double* direction, double* out) noexcept {
+  HWY_DYNAMIC_DISPATCH(Projections)(points, stride, n, d, origin, direction, out);
 }
 }  // namespace simd
 
@@ -72,6 +107,14 @@ void squared_distances(const double* points, std::size_t stride, std::size_t n, 
       const double diff = points[static_cast<std::size_t>(k) * stride + i] - query[k];
       sum += diff * diff;
     }
+    out[i] = sum;
+  }
+}
+void projections(const double* points, std::size_t stride, std::size_t n, int d, const double* origin,
+                 const double* direction, double* out) noexcept {
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = 0.0;
+    for (int k = 0; k < d; ++k) sum += (points[static_cast<std::size_t>(k) * stride + i] - origin[k]) * direction[k];
     out[i] = sum;
   }
 }
