@@ -4,6 +4,7 @@ add_library(ritstar_kernels STATIC
   quadrature.cpp
   interpolation.cpp
   kde.cpp
+  kde_index.cpp
   hyperspheroid.cpp
   simd_dispatch.cpp
   simd_distances.cpp

@@ -35,7 +35,7 @@ endfunction()
 # kernels/: numerics alone (the tests draw their inputs from tests/support/test_random.hpp, not
 # from core's RandomStream). Eigen is the independent reference of the quadratic forms and the
 # hyperspheroid transform, as a test-only dependency: the kernels themselves do not use it.
-foreach(component gauss_legendre interpolation kde simd_dispatch simd_distances simd_quadrature simd_kde
+foreach(component gauss_legendre interpolation kde kde_index simd_dispatch simd_distances simd_quadrature simd_kde
                   simd_transforms)
   ritstar_add_test(kernels/test_${component}.cpp LINK ritstar_kernels)
 endforeach()
