@@ -1,6 +1,7 @@
 // CARM's exact L3 sums (eq. 13 truncated at e^-46, kernels/kde_index.hpp): one edge's 10
 // Gauss-Legendre nodes against 10^3, 10^4, 10^5 KDE centres, through the full scan
-// (kernels::kde_sums_in_ball) and through each index structure: our kd-tree, our uniform grid,
+// (kernels::kde_sums_in_ball; `scan_every_node` is the scan before its line filter) and through
+// each index structure: our kd-tree, our uniform grid,
 // and nanoflann's kd-tree (core/search/neighbours.hpp's, queried at the reach radius and followed
 // by the same re-test and sums, to compare the trees). Centres are drawn like collision points:
 // Gaussian (sigma 0.1 across, 0.4 along) about a few random hyperplanes, so they cluster near
@@ -119,6 +120,41 @@ void BM_CarmSumsScan(benchmark::State& state, int d, std::size_t n) {
   }
 }
 
+// The scan as it was before the line filter (commit 23b90cf): every centre within the reach
+// gets its SIMD distance at every node. For the before/after figures only.
+void BM_CarmSumsScanEveryNode(benchmark::State& state, int d, std::size_t n) {
+  const CentreSet& set = centre_set(d, n);
+  const auto dd = static_cast<std::size_t>(d);
+  constexpr std::size_t kChunk = 256;
+  std::vector<double> near(dd * kChunk), dist2(kChunk);
+  const double cutoff = kernels::kKdeNegligibleExponent / kInv;
+  double sums[kNodes];
+  std::size_t e = 0;
+  for (auto _ : state) {
+    const std::size_t i = e++ % kEdges;
+    const double* mid = set.mids.data() + i * dd;
+    const double reach2 = kernels::kde_ball_reach_squared(set.half_lengths[i], kInv);
+    for (double& sum : sums) sum = 0.0;
+    for (std::size_t begin = 0; begin < n; begin += kChunk) {
+      const std::size_t count = std::min(kChunk, n - begin);
+      kernels::simd::squared_distances(set.soa.data() + begin, n, count, d, mid, dist2.data());
+      std::size_t kept = 0;
+      for (std::size_t j = 0; j < count; ++j) {
+        if (!(dist2[j] <= reach2)) continue;
+        for (std::size_t k = 0; k < dd; ++k) near[k * kChunk + kept] = set.soa[k * n + begin + j];
+        ++kept;
+      }
+      for (int m = 0; m < kNodes && kept > 0; ++m) {
+        kernels::simd::squared_distances(near.data(), kChunk, kept, d, set.nodes.data() + (i * kNodes + m) * dd,
+                                         dist2.data());
+        for (std::size_t j = 0; j < kept; ++j)
+          if (dist2[j] <= cutoff) sums[m] += std::exp(-dist2[j] * kInv);
+      }
+    }
+    benchmark::DoNotOptimize(sums);
+  }
+}
+
 void BM_CarmSumsIndexed(benchmark::State& state, int d, std::size_t n, kernels::KdeIndexStructure structure) {
   const CentreSet& set = centre_set(d, n);
   const auto dd = static_cast<std::size_t>(d);
@@ -183,6 +219,8 @@ double minimum(const std::vector<double>& v) {
     for (const std::size_t n : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}}) {
       const std::string prefix = "CarmSums/d:" + std::to_string(d) + "/n:" + std::to_string(n) + "/";
       benchmark::RegisterBenchmark((prefix + "scan").c_str(), BM_CarmSumsScan, d, n)->ComputeStatistics("min", minimum);
+      benchmark::RegisterBenchmark((prefix + "scan_every_node").c_str(), BM_CarmSumsScanEveryNode, d, n)
+          ->ComputeStatistics("min", minimum);
       benchmark::RegisterBenchmark((prefix + "kdtree").c_str(), BM_CarmSumsIndexed, d, n,
                                    kernels::KdeIndexStructure::kKdTree)
           ->ComputeStatistics("min", minimum);
