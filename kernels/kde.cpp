@@ -110,9 +110,11 @@ PointLine point_line(const double* points, int m, int d, const double* ball_cent
 // within an L3 edge's reach ball but only ~3 near each node (tiago_bimanual_14d, bench/README.md),
 // so this saves the d-dimensional distances of nearly every (point, centre) pair. The pairs left get
 // the scan's SIMD distance and `<= cutoff` test, in the centres' order.
+// centre_t: the centres' projections on the line (from distances_and_projections), or null to
+// compute them here.
 void add_ball_terms(const double* rows, std::size_t stride, std::size_t count, const double* centre_dist2,
-                    double reach2, const PointLine& line, int d, const double* points, int m, const double* ball_centre,
-                    double inv_two_sigma_sq, double* sums) noexcept {
+                    const double* centre_t, double reach2, const PointLine& line, int d, const double* points, int m,
+                    const double* ball_centre, double inv_two_sigma_sq, double* sums) noexcept {
   constexpr std::size_t kChunk = kKdeBallChunk;
   constexpr std::size_t kGather = 64;  // (point, centre) pairs per SIMD call
   const double cutoff = kKdeNegligibleExponent / inv_two_sigma_sq;
@@ -124,7 +126,11 @@ void add_ball_terms(const double* rows, std::size_t stride, std::size_t count, c
   // The candidates: within the reach (the scan's own test), and near the line when there is one.
   std::size_t kept = 0;
   if (line.usable) {
-    simd::projections(rows, stride, count, d, ball_centre, line.e, t);
+    if (centre_t != nullptr) {
+      std::copy(centre_t, centre_t + count, t);
+    } else {
+      simd::distances_and_projections(rows, stride, count, d, ball_centre, line.e, across2, t);
+    }
     // Compacted without branches (whether a centre passes is close to a coin toss in 14-D).
     for (std::size_t i = 0; i < count; ++i) {
       const double a2 = centre_dist2[i] - t[i] * t[i];
@@ -195,23 +201,28 @@ void kde_add_sums_near_ball(const double* near, std::size_t stride, std::size_t 
   const double reach2 = kde_ball_reach_squared(ball_radius, inv_two_sigma_sq);
   const PointLine line = point_line(points, m, d, ball_centre, cutoff);
   for (std::size_t begin = 0; begin < kept; begin += kKdeBallChunk)
-    add_ball_terms(near + begin, stride, std::min(kKdeBallChunk, kept - begin), near_dist2 + begin, reach2, line, d,
-                   points, m, ball_centre, inv_two_sigma_sq, sums);
+    add_ball_terms(near + begin, stride, std::min(kKdeBallChunk, kept - begin), near_dist2 + begin, nullptr, reach2,
+                   line, d, points, m, ball_centre, inv_two_sigma_sq, sums);
 }
 
 void kde_sums_in_ball(const double* centres, std::size_t stride, std::size_t n, int d, const double* points, int m,
                       const double* ball_centre, double ball_radius, double inv_two_sigma_sq, double* sums) noexcept {
   constexpr std::size_t kChunk = kKdeBallChunk;
-  double dist2[kChunk];
+  double dist2[kChunk], t[kChunk];
   const double cutoff = kKdeNegligibleExponent / inv_two_sigma_sq;
   const double reach2 = kde_ball_reach_squared(ball_radius, inv_two_sigma_sq);
   const PointLine line = point_line(points, m, d, ball_centre, cutoff);
   for (int p = 0; p < m; ++p) sums[p] = 0.0;
   for (std::size_t begin = 0; begin < n; begin += kChunk) {
     const std::size_t count = std::min(kChunk, n - begin);
-    simd::squared_distances(centres + begin, stride, count, d, ball_centre, dist2);
-    add_ball_terms(centres + begin, stride, count, dist2, reach2, line, d, points, m, ball_centre, inv_two_sigma_sq,
-                   sums);
+    // One pass over the centres gives both the distances to the midpoint and the projections.
+    if (line.usable) {
+      simd::distances_and_projections(centres + begin, stride, count, d, ball_centre, line.e, dist2, t);
+    } else {
+      simd::squared_distances(centres + begin, stride, count, d, ball_centre, dist2);
+    }
+    add_ball_terms(centres + begin, stride, count, dist2, line.usable ? t : nullptr, reach2, line, d, points, m,
+                   ball_centre, inv_two_sigma_sq, sums);
   }
 }
 

@@ -48,33 +48,40 @@ void SquaredDistances(const double* points, std::size_t stride, std::size_t n, i
   }
 }
 
-void Projections(const double* points, std::size_t stride, std::size_t n, int d, const double* origin,
-                 const double* direction, double* out) {
+void DistancesAndProjections(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
+                             const double* direction, double* out_dist2, double* out_projection) {
   const hn::ScalableTag<double> tag;
   const std::size_t lanes = hn::Lanes(tag);
   if (lanes > kMaxLanes) return;
   std::size_t i = 0;
   for (; i + lanes <= n; i += lanes) {
     auto acc = hn::Zero(tag);
+    auto along = hn::Zero(tag);
     for (int k = 0; k < d; ++k) {
-      const auto diff = hn::Sub(hn::LoadU(tag, points + static_cast<std::size_t>(k) * stride + i),
-                                hn::Set(tag, origin[k]));
-      acc = hn::MulAdd(diff, hn::Set(tag, direction[k]), acc);
+      const auto diff =
+          hn::Sub(hn::LoadU(tag, points + static_cast<std::size_t>(k) * stride + i), hn::Set(tag, query[k]));
+      acc = hn::MulAdd(diff, diff, acc);
+      along = hn::MulAdd(diff, hn::Set(tag, direction[k]), along);
     }
-    hn::StoreU(acc, tag, out + i);
+    hn::StoreU(acc, tag, out_dist2 + i);
+    hn::StoreU(along, tag, out_projection + i);
   }
-  if (i < n) {  // the remainder through a full-width buffer, as above
+  if (i < n) {  // the remainder through a full-width buffer, as in SquaredDistances
     const std::size_t rest = n - i;
     HWY_ALIGN double lane[kMaxLanes] = {};
     auto acc = hn::Zero(tag);
+    auto along = hn::Zero(tag);
     for (int k = 0; k < d; ++k) {
       const double* row = points + static_cast<std::size_t>(k) * stride + i;
       for (std::size_t j = 0; j < rest; ++j) lane[j] = row[j];
-      const auto diff = hn::Sub(hn::Load(tag, lane), hn::Set(tag, origin[k]));
-      acc = hn::MulAdd(diff, hn::Set(tag, direction[k]), acc);
+      const auto diff = hn::Sub(hn::Load(tag, lane), hn::Set(tag, query[k]));
+      acc = hn::MulAdd(diff, diff, acc);
+      along = hn::MulAdd(diff, hn::Set(tag, direction[k]), along);
     }
     hn::Store(acc, tag, lane);
-    for (std::size_t j = 0; j < rest; ++j) out[i + j] = lane[j];
+    for (std::size_t j = 0; j < rest; ++j) out_dist2[i + j] = lane[j];
+    hn::Store(along, tag, lane);
+    for (std::size_t j = 0; j < rest; ++j) out_projection[i + j] = lane[j];
   }
 }
 
@@ -85,16 +92,16 @@ HWY_AFTER_NAMESPACE();
 namespace ritstar::kernels {
 
 HWY_EXPORT(SquaredDistances);
-HWY_EXPORT(Projections);
+HWY_EXPORT(DistancesAndProjections);
 
 namespace simd {
 void squared_distances(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
                        double* out) noexcept {
   HWY_DYNAMIC_DISPATCH(SquaredDistances)(points, stride, n, d, query, out);
 }
-void projections(const double* points, std::size_t stride, std::size_t n, int d, const double* origin,
-                 const double* direction, double* out) noexcept {
-  HWY_DYNAMIC_DISPATCH(Projections)(points, stride, n, d, origin, direction, out);
+void distances_and_projections(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
+                               const double* direction, double* out_dist2, double* out_projection) noexcept {
+  HWY_DYNAMIC_DISPATCH(DistancesAndProjections)(points, stride, n, d, query, direction, out_dist2, out_projection);
 }
 }  // namespace simd
 
@@ -110,12 +117,17 @@ void squared_distances(const double* points, std::size_t stride, std::size_t n, 
     out[i] = sum;
   }
 }
-void projections(const double* points, std::size_t stride, std::size_t n, int d, const double* origin,
-                 const double* direction, double* out) noexcept {
+void distances_and_projections(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
+                               const double* direction, double* out_dist2, double* out_projection) noexcept {
   for (std::size_t i = 0; i < n; ++i) {
-    double sum = 0.0;
-    for (int k = 0; k < d; ++k) sum += (points[static_cast<std::size_t>(k) * stride + i] - origin[k]) * direction[k];
-    out[i] = sum;
+    double sum = 0.0, along = 0.0;
+    for (int k = 0; k < d; ++k) {
+      const double diff = points[static_cast<std::size_t>(k) * stride + i] - query[k];
+      sum += diff * diff;
+      along += diff * direction[k];
+    }
+    out_dist2[i] = sum;
+    out_projection[i] = along;
   }
 }
 }  // namespace scalar

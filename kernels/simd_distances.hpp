@@ -8,21 +8,23 @@
 
 namespace ritstar::kernels {
 
-// projections: out[i] = sum_k (points_k[i] - origin[k]) * direction[k], the coordinate of each point
-// along a line (CARM's ball sums use it to tell which collision points can be near which node of
-// an edge, kernels/kde.hpp; only as a bound with a wide margin, so the last bits do not matter).
+// distances_and_projections: squared_distances from `query` (the same values: the same operations
+// per lane) and, in the same pass, out_projection[i] = sum_k (points_k[i] - query[k]) * direction[k],
+// the coordinate of each point along a line through the query. CARM's ball sums use the pair to
+// tell which collision points can be near which node of an edge (kernels/kde.hpp), the projection
+// only as a bound with a wide margin, so its last bits do not matter.
 namespace scalar {
 void squared_distances(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
                        double* out) noexcept;
-void projections(const double* points, std::size_t stride, std::size_t n, int d, const double* origin,
-                 const double* direction, double* out) noexcept;
+void distances_and_projections(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
+                               const double* direction, double* out_dist2, double* out_projection) noexcept;
 }  // namespace scalar
 
 namespace simd {
 void squared_distances(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
                        double* out) noexcept;
-void projections(const double* points, std::size_t stride, std::size_t n, int d, const double* origin,
-                 const double* direction, double* out) noexcept;
+void distances_and_projections(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
+                               const double* direction, double* out_dist2, double* out_projection) noexcept;
 }  // namespace simd
 
 }  // namespace ritstar::kernels

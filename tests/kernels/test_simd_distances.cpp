@@ -41,20 +41,29 @@ TEST(SimdDistances, MatchesScalarReferenceOnAwkwardSizes) {
   });
 }
 
-TEST(SimdDistances, ProjectionsMatchScalarReferenceOnAwkwardSizes) {
+TEST(SimdDistances, DistancesAndProjectionsMatchScalarReferenceOnAwkwardSizes) {
   for_each_target([&] {
     for (const int d : {1, 2, 3, 6, 14}) {
       for (const std::size_t n : kAwkwardSizes) {
         const std::size_t stride = n + 3;
         const auto points = uniform_values(stride * static_cast<std::size_t>(d), 13 + n, -2.0, 2.0);
-        const auto origin = uniform_values(static_cast<std::size_t>(d), 7 + n, -2.0, 2.0);
+        const auto query = uniform_values(static_cast<std::size_t>(d), 7 + n, -2.0, 2.0);
         const auto direction = uniform_values(static_cast<std::size_t>(d), 9 + n, -1.0, 1.0);
-        std::vector<double> simd_out(n + 1, -7.0), scalar_out(n + 1, -7.0);
-        kernels::simd::projections(points.data(), stride, n, d, origin.data(), direction.data(), simd_out.data());
-        kernels::scalar::projections(points.data(), stride, n, d, origin.data(), direction.data(), scalar_out.data());
-        // Fused multiply-adds round differently from the scalar products: within 1e-12 of |terms|.
-        for (std::size_t i = 0; i < n; ++i) ASSERT_NEAR(simd_out[i], scalar_out[i], 1e-12 * (1.0 + d)) << "d=" << d;
-        EXPECT_EQ(simd_out[n], -7.0) << "wrote past the batch, d=" << d << " n=" << n;
+        std::vector<double> dist2(n + 1, -7.0), along(n + 1, -7.0), scalar_dist2(n + 1), scalar_along(n + 1), plain(n);
+        kernels::simd::distances_and_projections(points.data(), stride, n, d, query.data(), direction.data(),
+                                                 dist2.data(), along.data());
+        kernels::scalar::distances_and_projections(points.data(), stride, n, d, query.data(), direction.data(),
+                                                   scalar_dist2.data(), scalar_along.data());
+        kernels::simd::squared_distances(points.data(), stride, n, d, query.data(), plain.data());
+        for (std::size_t i = 0; i < n; ++i) {
+          // The distances are squared_distances' own, bit for bit (CARM relies on nothing less).
+          ASSERT_EQ(dist2[i], plain[i]) << "d=" << d << " n=" << n;
+          // Fused multiply-adds round differently from the scalar products.
+          ASSERT_NEAR(dist2[i], scalar_dist2[i], 1e-12 * (1.0 + scalar_dist2[i])) << "d=" << d;
+          ASSERT_NEAR(along[i], scalar_along[i], 1e-12 * (1.0 + d)) << "d=" << d;
+        }
+        EXPECT_EQ(dist2[n], -7.0) << "wrote past the batch, d=" << d << " n=" << n;
+        EXPECT_EQ(along[n], -7.0) << "wrote past the batch, d=" << d << " n=" << n;
       }
     }
   });
