@@ -285,6 +285,59 @@ TEST(Carm, FourteenDimensionalUpdateKeepsCellBoundsValidWithoutANodeGrid) {
   }
 }
 
+TEST(Carm, L3ScalesOfAnEdgeEqualTheScaleAtEachNodeBitForBit) {
+  // l3_scales sums over the collision points near the edge's line only (kernels/kde.hpp); the
+  // values must be scale()'s, the truncated sum over every point, bit for bit: the edge evaluator
+  // uses the former and a seeded run's costs must not move. Clustered points (as collisions are),
+  // 6-D and 14-D, GL-10 nodes and the cascade's (u, mid, v), counts not a multiple of any width.
+  for (const int d : {6, 14}) {
+    const auto g = make_grid(d, 3);
+    RandomStream rng(40 + static_cast<std::uint64_t>(d), StreamId::kTesting);
+    CarmSettings settings = settings_with(0.1, 10.0, false);
+    settings.scale = CarmScaleMode::kExact;
+    CollisionAdaptiveMetric carm(d, settings);
+    std::vector<std::vector<double>> anchors;
+    for (int a = 0; a < 5; ++a) anchors.push_back(random_point(rng, *g, 0.0));
+    for (int p = 0; p < 1237; ++p) {
+      std::vector<double> x = anchors[static_cast<std::size_t>(p % 5)];
+      for (double& v : x) v += 0.6 * (rng.uniform01() - 0.5);
+      carm.record_collision(x.data());
+    }
+    carm.update(g->grid);
+    ASSERT_TRUE(carm.exact());
+    int inflated = 0;
+    for (int e = 0; e < 200; ++e) {
+      std::vector<double> u = anchors[static_cast<std::size_t>(e % 5)], delta(static_cast<std::size_t>(d));
+      double length2 = 0.0;
+      for (int k = 0; k < d; ++k) {
+        u[static_cast<std::size_t>(k)] += 0.4 * (rng.uniform01() - 0.5);
+        delta[static_cast<std::size_t>(k)] = rng.uniform(-0.5, 0.5);
+        length2 += delta[static_cast<std::size_t>(k)] * delta[static_cast<std::size_t>(k)];
+      }
+      std::vector<double> mid(static_cast<std::size_t>(d));
+      for (int k = 0; k < d; ++k)
+        mid[static_cast<std::size_t>(k)] = u[static_cast<std::size_t>(k)] + 0.5 * delta[static_cast<std::size_t>(k)];
+      for (const int m : {10, 3}) {
+        std::vector<double> points;
+        for (int p = 0; p < m; ++p) {
+          const double t = m == 3 ? 0.5 * p : (p + 0.5) / m;
+          for (int k = 0; k < d; ++k)
+            points.push_back(u[static_cast<std::size_t>(k)] + t * delta[static_cast<std::size_t>(k)]);
+        }
+        std::vector<double> scales(static_cast<std::size_t>(m));
+        carm.l3_scales(points.data(), m, mid.data(), 0.5 * std::sqrt(length2), scales.data());
+        for (int p = 0; p < m; ++p) {
+          EXPECT_EQ(scales[static_cast<std::size_t>(p)], carm.scale(points.data() + static_cast<std::size_t>(p * d)))
+              << "d=" << d << " edge " << e << " node " << p;
+          inflated += scales[static_cast<std::size_t>(p)] > 1.0 + 1e-6;
+        }
+      }
+    }
+    // The edges run through the clusters: most nodes see collision points.
+    EXPECT_GT(inflated, 300) << "d=" << d;
+  }
+}
+
 TEST(Carm, FreezesWhenTheChangeIsBelowTolerance) {
   RandomStream rng(9, StreamId::kTesting);
   const auto g = make_grid(2, 9);
