@@ -205,10 +205,15 @@ void BidirectionalGraph::for_each_successor_if(std::uint32_t i, Wanted&& wanted,
 // (OMPL's insertOrUpdate / updateIfExists), and (with IndexTargets) an index of the queued edges
 // into each target; a queue nobody asks that of (EIT*'s reverse and lower-bound queues) skips
 // its upkeep, a push on every insertion and a scan on every erasure.
-// A binary heap with lazy deletion: an update pushes a new version and the map remembers the
-// current one, so an update costs one heap push and one map write instead of a re-sift of a
-// located entry; stale versions are dropped when they reach the top. The pop order is the
-// total order over the current entries, whatever the heap's layout.
+// A binary heap with lazy deletion: an update appends a new version of the entry and pushes it,
+// marking the old version dead, so an update costs one heap push and one map write instead of a
+// re-sift of a located entry; dead versions are dropped when they reach the top. The pop order is
+// the total order over the current entries, whatever the heap's layout. The heap holds only each
+// version's first key and its place in the version list (16 bytes, four to a cache line): the
+// first keys decide almost every comparison, and a tie falls back to the full entry order, so the
+// order is exactly Entry's. Whether a version is current is a flag beside it, not a map lookup:
+// the searches pop millions of entries a run (EIT* restarts its reverse search every batch and
+// after every invalid reverse-tree edge, IJRR 2022 Sec. 5), and the heap was most of their time.
 namespace edge_queue_detail {
 inline const double* key_begin(const double& k) noexcept { return &k; }
 template <std::size_t N>
@@ -247,10 +252,11 @@ class EdgeQueue {
 
   void clear() {
     if constexpr (IndexTargets)
-      for (const Versioned& e : heap_) incoming_[e.entry.v].clear();
+      for (const Version& e : versions_)
+        if (e.current) incoming_[e.entry.v].clear();
     heap_.clear();
+    versions_.clear();
     current_.clear();
-    top_current_ = false;
   }
   void reserve_states(std::size_t n) {
     if constexpr (IndexTargets)
@@ -260,28 +266,36 @@ class EdgeQueue {
   std::size_t size() const noexcept { return current_.size(); }
   const Entry& top() const {
     drop_stale();
-    return heap_.front().entry;
+    return versions_[heap_.front().version].entry;
   }
   bool contains(std::uint32_t u, std::uint32_t v) const { return current_.contains(directed(u, v)); }
   // The queued key of (u, v), or null.
   const Key* find(std::uint32_t u, std::uint32_t v) const {
-    const Current* c = current_.find(directed(u, v));
-    return c ? &c->key : nullptr;
+    const std::uint32_t* c = current_.find(directed(u, v));
+    return c ? &versions_[*c].entry.key : nullptr;
   }
 
   // Returns true when the edge was not queued before.
   bool insert_or_update(std::uint32_t u, std::uint32_t v, const Key& key) {
-    const auto [c, inserted] = current_.try_emplace(directed(u, v), Current{key, 0});
-    if constexpr (IndexTargets)
-      if (inserted) incoming_[v].push_back(u);
-    c->key = key;
-    c->version = ++version_;
-    push(Versioned{Entry{key, u, v}, version_});
+    if (versions_.size() == std::numeric_limits<std::uint32_t>::max() || versions_.size() >= 2 * size() + kMinCompaction)
+      compact();
+    const auto at = static_cast<std::uint32_t>(versions_.size());
+    const auto [c, inserted] = current_.try_emplace(directed(u, v), at);
+    if (inserted) {
+      if constexpr (IndexTargets) incoming_[v].push_back(u);
+    } else {
+      versions_[*c].current = false;
+      *c = at;
+    }
+    versions_.push_back(Version{Entry{key, u, v}, true});
+    push(at);
     return inserted;
   }
   void erase(std::uint32_t u, std::uint32_t v) {
-    if (!current_.erase(directed(u, v))) return;  // its heap versions are stale now
-    top_current_ = false;
+    const std::uint32_t* c = current_.find(directed(u, v));
+    if (!c) return;
+    versions_[*c].current = false;  // its heap item is stale now
+    current_.erase(directed(u, v));
     if constexpr (!IndexTargets) return;
     auto& in = incoming_[v];
     for (std::size_t k = 0; k < in.size(); ++k) {
@@ -314,50 +328,68 @@ class EdgeQueue {
   std::vector<Entry> entries() const {
     std::vector<Entry> all;
     all.reserve(size());
-    for (const Versioned& e : heap_)
-      if (is_current(e)) all.push_back(e.entry);
+    for (const Version& e : versions_)
+      if (e.current) all.push_back(e.entry);
     std::sort(all.begin(), all.end());
     return all;
   }
 
  private:
-  struct Current {
-    Key key;
-    std::uint64_t version;
-  };
-  struct Versioned {
+  // Versions are dropped (compact) once they outnumber the current entries twice over, plus
+  // this many: O(1) amortised per insertion.
+  static constexpr std::size_t kMinCompaction = 4096;
+  struct Version {
     Entry entry;
-    std::uint64_t version;
-    // std::push_heap builds a max-heap: the greater element is the later in queue order.
-    bool operator<(const Versioned& o) const noexcept { return o.entry < entry; }
+    bool current;  // false once updated or erased: its heap item is stale
   };
+  struct Item {
+    double first;           // the entry's first key
+    std::uint32_t version;  // its place in versions_
+  };
+  // std::push_heap builds a max-heap: the greater item is the later in queue order. Exactly
+  // `versions_[b] < versions_[a]`: a first key that is less decides it, as it would Entry's
+  // first step, and otherwise (equal or unordered) the entries decide.
+  struct Later {
+    const Version* versions;
+    bool operator()(const Item& a, const Item& b) const noexcept {
+      if (b.first < a.first) return true;
+      if (a.first < b.first) return false;
+      return versions[b.version].entry < versions[a.version].entry;
+    }
+  };
+  Later later() const noexcept { return Later{versions_.data()}; }
   static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
     return (static_cast<std::uint64_t>(u) << 32) | v;
   }
-  bool is_current(const Versioned& e) const noexcept {
-    const Current* c = current_.find(directed(e.entry.u, e.entry.v));
-    return c && c->version == e.version;
-  }
-  void push(const Versioned& e) {
-    heap_.push_back(e);
-    std::push_heap(heap_.begin(), heap_.end());
-    top_current_ = false;
+  void push(std::uint32_t version) {
+    heap_.push_back(Item{*edge_queue_detail::key_begin(versions_[version].entry.key), version});
+    std::push_heap(heap_.begin(), heap_.end(), later());
   }
   void drop_stale() const {
-    // The searches ask for the top several times between two changes of the queue (the loop's
-    // continue tests, then the pop): once the front is known current it stays so until a push,
-    // erase or clear, so the map is not asked again.
-    if (top_current_) return;
-    while (!heap_.empty() && !is_current(heap_.front())) {
-      std::pop_heap(heap_.begin(), heap_.end());
+    while (!heap_.empty() && !versions_[heap_.front().version].current) {
+      std::pop_heap(heap_.begin(), heap_.end(), later());
       heap_.pop_back();
     }
-    top_current_ = !heap_.empty();
   }
-  mutable std::vector<Versioned> heap_;  // top() drops stale versions: a cache, not state
-  mutable bool top_current_ = false;     // heap_.front() is known to be a current version
-  FlatU64Map<Current> current_;
-  std::uint64_t version_ = 0;
+  // Keeps the current versions only (in their order) and rebuilds the heap over them; the pop
+  // order is the entries' total order, so it is unchanged.
+  void compact() {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < versions_.size(); ++i) {
+      if (!versions_[i].current) continue;
+      versions_[kept] = versions_[i];
+      *current_.find(directed(versions_[kept].entry.u, versions_[kept].entry.v)) = static_cast<std::uint32_t>(kept);
+      ++kept;
+    }
+    versions_.resize(kept);
+    heap_.clear();
+    for (std::size_t i = 0; i < kept; ++i)
+      heap_.push_back(Item{*edge_queue_detail::key_begin(versions_[i].entry.key), static_cast<std::uint32_t>(i)});
+    std::make_heap(heap_.begin(), heap_.end(), later());
+  }
+  mutable std::vector<Item> heap_;  // top() drops stale items: a cache, not state
+  std::vector<Version> versions_;   // every version pushed since the last clear or compaction
+  FlatU64Map<std::uint32_t> current_;  // directed edge -> its current version
   std::vector<std::vector<std::uint32_t>> incoming_;
 };
 
