@@ -96,16 +96,28 @@ void BidirectionalGraph::prune() {
   }
 }
 
+void BidirectionalGraph::update_index() {
+  // The index follows the live states: those that died since the last batch leave it, the new
+  // live ones join it. Its answers are those of an index built over the live states (neighbours.hpp).
+  in_index_.resize(size(), 0);
+  for (std::uint32_t i = 0; i < indexed_; ++i)
+    if (in_index_[i] && !live(i)) {
+      index_.remove(i);
+      in_index_[i] = 0;
+    }
+  for (std::uint32_t i = indexed_; i < size(); ++i) {
+    in_index_[i] = live(i);
+    if (in_index_[i]) index_.insert(coordinates(i), i);
+  }
+  indexed_ = size();
+}
+
 void BidirectionalGraph::rebuild_neighbours(bool complete) {
   ScopedTimer timer(counters_.time_neighbours_s);
   std::vector<std::uint32_t> ids;
-  std::vector<double> points;
   for (std::uint32_t i = 0; i < size(); ++i) {
     neighbours_[i].clear();
-    if (!live(i)) continue;
-    ids.push_back(i);
-    points.insert(points.end(), z_.begin() + static_cast<std::ptrdiff_t>(i) * d_,
-                  z_.begin() + static_cast<std::ptrdiff_t>(i + 1) * d_);
+    if (live(i)) ids.push_back(i);
   }
   // n counts the uniformly distributed samples only: the start and goal are not (OMPL subtracts
   // them from the informed-sample count).
@@ -127,60 +139,86 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
     }
   }
   radius_ = radius;
-  // The k nearest of an old state are, exactly, the k best of its previous k nearest and the k
-  // nearest among this batch's new states -- provided k did not change and none of its previous
-  // neighbours was pruned (the old states only lost states farther than those). Ties break by
-  // (squared distance, id) on both paths, so the result is the full query's; only the search
-  // over all states is saved, which was most of AIT*'s time (every state is re-queried each
-  // batch, whereas OMPL asks lazily and caches per batch).
-  const bool incremental = !connect_all && rgg_.use_k_nearest && k == knn_k_;
+  if (indexed_ == 0) index_.build(nullptr, nullptr, 0, d_);
+  update_index();
+  const bool nearest = !connect_all && rgg_.use_k_nearest;
+  // The k nearest of a state are the first k of its list (knn_), kept from batch to batch
+  // instead of queried again (every state is re-queried each batch, whereas OMPL asks lazily
+  // and caches per batch; the queries were most of AIT*'s time). A list stays a prefix of the
+  // distance order when states die (they are dropped from it) and when this batch's new states
+  // that come before its last entry are merged in (the others come after it). Only a list left
+  // with fewer than k states is queried again, for k + k/2, so that the slowly growing k and
+  // the pruned states do not force a query every batch. Ties break by (squared distance, id)
+  // on both paths, the index's order, so the lists are the full query's.
+  const bool incremental = nearest && knn_kept_;
   NeighbourIndex fresh_index;
-  std::vector<std::uint32_t> fresh;
+  std::size_t fresh_count = 0;
   if (incremental) {
     std::vector<double> fresh_points;
+    std::vector<std::uint32_t> fresh;
     for (const std::uint32_t i : ids) {
       if (i < knn_first_new_) continue;
       fresh.push_back(i);
-      fresh_points.insert(fresh_points.end(), z_.begin() + static_cast<std::ptrdiff_t>(i) * d_,
-                          z_.begin() + static_cast<std::ptrdiff_t>(i + 1) * d_);
+      fresh_points.insert(fresh_points.end(), coordinates(i), coordinates(i) + d_);
     }
+    fresh_count = fresh.size();
     fresh_index.build(fresh_points.data(), fresh.data(), fresh.size(), d_);
   }
-  index_.build(points.data(), ids.data(), ids.size(), d_);
+  const std::size_t query_k = k + k / 2;
   const bool extended = extension_ && !connect_all && !rgg_.use_k_nearest;
   if (extended) extension_->on_batch(*this);
   knn_.resize(size());
+  own_sorted_.resize(size());
+  reverse_.resize(size());
+  for (const std::uint32_t i : ids) {
+    own_sorted_[i].clear();
+    reverse_[i].clear();
+  }
   std::vector<std::uint32_t> found;
-  std::vector<std::pair<double, std::uint32_t>> merged;
-  std::vector<std::vector<std::uint32_t>> own_sorted(size()), reverse(size());
+  std::vector<std::pair<double, std::uint32_t>> closer, merged;
   const auto with_distances = [&](std::uint32_t i, const std::vector<std::uint32_t>& list,
                                   std::vector<std::pair<double, std::uint32_t>>& out) {
     out.clear();
     for (const std::uint32_t j : list) out.emplace_back(squared_distance(coordinates(i), coordinates(j), d_), j);
   };
   for (const std::uint32_t i : ids) {
-    const double* query = z_.data() + static_cast<std::size_t>(i) * d_;
+    const double* query = coordinates(i);
     auto& own = knn_[i];
     if (connect_all) {
       found = ids;
-    } else if (rgg_.use_k_nearest) {
-      bool reuse = incremental && i < knn_first_new_ && own.size() == std::min(k, ids.size() - fresh.size());
+    } else if (nearest) {
+      bool reuse = incremental && i < knn_first_new_;
       if (reuse) {
-        for (const auto& [dist, j] : own) reuse = reuse && live(j);
+        std::erase_if(own, [&](const std::pair<double, std::uint32_t>& entry) { return !live(entry.second); });
+        // i itself (distance 0) is live and listed, so the list has a last entry.
+        const double last = own.back().first;
+        if (fresh_count > 0) {
+          // The new states strictly before the last entry; one at its distance comes after it,
+          // since the new states' ids are larger. The query's radius is a margin wider than
+          // sqrt(last); the exact squared distance decides.
+          fresh_index.radius_search_unordered(query, std::sqrt(last) * (1.0 + 1e-9) + 1e-300, found);
+          closer.clear();
+          for (const std::uint32_t j : found) {
+            const double dist = squared_distance(query, coordinates(j), d_);
+            if (dist < last) closer.emplace_back(dist, j);
+          }
+          if (!closer.empty()) {
+            std::sort(closer.begin(), closer.end());
+            merged.clear();
+            std::merge(own.begin(), own.end(), closer.begin(), closer.end(), std::back_inserter(merged));
+            if (merged.size() > query_k) merged.resize(query_k);
+            own.swap(merged);
+          }
+        }
+        reuse = own.size() >= k || own.size() == ids.size();
       }
-      if (reuse) {
-        fresh_index.knn_search(query, k, found);
-        with_distances(i, found, merged);
-        std::vector<std::pair<double, std::uint32_t>> best;
-        std::merge(own.begin(), own.end(), merged.begin(), merged.end(), std::back_inserter(best));
-        if (best.size() > k) best.resize(k);
-        own.swap(best);
-      } else {
-        index_.knn_search(query, k, found);
+      if (!reuse) {
+        index_.knn_search(query, query_k, found);
         with_distances(i, found, own);
       }
       found.clear();
-      for (const auto& [dist, j] : own) found.push_back(j);
+      const std::size_t take = std::min(k, own.size());
+      for (std::size_t m = 0; m < take; ++m) found.push_back(own[m].second);
     } else {
       if (extended && extension_->finds_ball()) {
         found.clear();
@@ -190,20 +228,21 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
       if (extended) extension_->select_neighbours(*this, i, found);
     }
     ++counters_.neighbour_queries;
-    auto& mine = own_sorted[i];
+    auto& mine = own_sorted_[i];
     for (const std::uint32_t j : found)
       if (j != i) mine.push_back(j);
     std::sort(mine.begin(), mine.end());
     mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
     // Symmetric closure: the reverse searches need predecessors and successors to agree. States
     // are visited in increasing id, so every reverse list is built sorted.
-    for (const std::uint32_t j : mine) reverse[j].push_back(i);
+    for (const std::uint32_t j : mine) reverse_[j].push_back(i);
   }
-  knn_k_ = !connect_all && rgg_.use_k_nearest ? k : 0;
+  knn_kept_ = nearest;
+  if (!nearest) knn_.clear();
   knn_first_new_ = size();
   for (const std::uint32_t i : ids) {
     auto& list = neighbours_[i];
-    std::set_union(own_sorted[i].begin(), own_sorted[i].end(), reverse[i].begin(), reverse[i].end(),
+    std::set_union(own_sorted_[i].begin(), own_sorted_[i].end(), reverse_[i].begin(), reverse_[i].end(),
                    std::back_inserter(list));
   }
 }

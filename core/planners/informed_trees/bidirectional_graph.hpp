@@ -170,6 +170,7 @@ class BidirectionalGraph : private RunContext {
   void sample_batch();
   void prune();
   void rebuild_neighbours(bool complete);
+  void update_index();
 
   RggSettings rgg_;
   RggExtension* extension_;
@@ -179,11 +180,20 @@ class BidirectionalGraph : private RunContext {
   std::vector<double> to_start_, to_goal_;
   std::vector<std::uint64_t> start_checks_;
   std::vector<std::vector<std::uint32_t>> neighbours_;
-  // Each state's own k nearest (itself included) by (squared distance, id), the k they were
-  // computed for (0: none) and the first state added since, for the incremental update.
+  // index_ (the run context's) holds every live state, kept from batch to batch (dead states
+  // removed, new ones inserted: neighbours.hpp) rather than rebuilt; in_index_[i] marks the states
+  // in it and indexed_ states have been offered to it.
+  std::vector<std::uint8_t> in_index_;
+  std::uint32_t indexed_ = 0;
+  // Each state's nearest states (itself included) by (squared distance, id): a prefix of its
+  // distance order among the live states (every live state not listed comes after the last one
+  // listed), of at least k of them when queried; whether the lists were kept at the last rebuild
+  // (k-nearest model) and the first state added since, for the incremental update.
   std::vector<std::vector<std::pair<double, std::uint32_t>>> knn_;
-  std::size_t knn_k_ = 0;
+  bool knn_kept_ = false;
   std::uint32_t knn_first_new_ = 0;
+  // Per-batch scratch of rebuild_neighbours, kept for its capacity.
+  std::vector<std::vector<std::uint32_t>> own_sorted_, reverse_;
   double radius_ = 0.0;  // the batch's r-disc radius (infinite for k-nearest or a complete graph)
   FlatU64Map<std::uint8_t> invalid_;  // a set: the value is unused
   FlatU64Map<double> valid_cost_;
