@@ -219,8 +219,8 @@ void BidirectionalGraph::for_each_successor_if(std::uint32_t i, Wanted&& wanted,
 // marking the old version dead, so an update costs one heap push and one map write instead of a
 // re-sift of a located entry; dead versions are dropped when they reach the top. The pop order is
 // the total order over the current entries, whatever the heap's layout. The heap holds only each
-// version's first key and its place in the version list (16 bytes, four to a cache line): the
-// first keys decide almost every comparison, and a tie falls back to the full entry order, so the
+// version's first keys and its place in the version list (16 or 24 bytes): the first keys decide
+// almost every comparison, and a tie falls back to the full entry order, so the
 // order is exactly Entry's. Whether a version is current is a flag beside it, not a map lookup:
 // the searches pop millions of entries a run (EIT* restarts its reverse search every batch and
 // after every invalid reverse-tree edge, IJRR 2022 Sec. 5), and the heap was most of their time.
@@ -262,10 +262,11 @@ class EdgeQueue {
 
   void clear() {
     if constexpr (IndexTargets)
-      for (const Version& e : versions_)
-        if (e.current) incoming_[e.entry.v].clear();
+      for (std::size_t i = 0; i < versions_.size(); ++i)
+        if (is_current_[i]) incoming_[versions_[i].v].clear();
     heap_.clear();
     versions_.clear();
+    is_current_.clear();
     current_.clear();
   }
   void reserve_states(std::size_t n) {
@@ -276,13 +277,13 @@ class EdgeQueue {
   std::size_t size() const noexcept { return current_.size(); }
   const Entry& top() const {
     drop_stale();
-    return versions_[heap_.front().version].entry;
+    return versions_[heap_.front().version];
   }
   bool contains(std::uint32_t u, std::uint32_t v) const { return current_.contains(directed(u, v)); }
   // The queued key of (u, v), or null.
   const Key* find(std::uint32_t u, std::uint32_t v) const {
     const std::uint32_t* c = current_.find(directed(u, v));
-    return c ? &versions_[*c].entry.key : nullptr;
+    return c ? &versions_[*c].key : nullptr;
   }
 
   // Returns true when the edge was not queued before.
@@ -294,17 +295,18 @@ class EdgeQueue {
     if (inserted) {
       if constexpr (IndexTargets) incoming_[v].push_back(u);
     } else {
-      versions_[*c].current = false;
+      is_current_[*c] = 0;
       *c = at;
     }
-    versions_.push_back(Version{Entry{key, u, v}, true});
+    versions_.push_back(Entry{key, u, v});
+    is_current_.push_back(1);
     push(at);
     return inserted;
   }
   void erase(std::uint32_t u, std::uint32_t v) {
     const std::uint32_t* c = current_.find(directed(u, v));
     if (!c) return;
-    versions_[*c].current = false;  // its heap item is stale now
+    is_current_[*c] = 0;  // its heap item is stale now
     current_.erase(directed(u, v));
     if constexpr (!IndexTargets) return;
     auto& in = incoming_[v];
@@ -338,8 +340,8 @@ class EdgeQueue {
   std::vector<Entry> entries() const {
     std::vector<Entry> all;
     all.reserve(size());
-    for (const Version& e : versions_)
-      if (e.current) all.push_back(e.entry);
+    for (std::size_t i = 0; i < versions_.size(); ++i)
+      if (is_current_[i]) all.push_back(versions_[i]);
     std::sort(all.begin(), all.end());
     return all;
   }
@@ -348,35 +350,44 @@ class EdgeQueue {
   // Versions are dropped (compact) once they outnumber the current entries twice over, plus
   // this many: O(1) amortised per insertion.
   static constexpr std::size_t kMinCompaction = 4096;
-  struct Version {
-    Entry entry;
-    bool current;  // false once updated or erased: its heap item is stale
-  };
+  // The keys an item carries: the first two (EIT*'s forward key before the first solution is
+  // an integer effort first, so its first keys tie often).
+  static constexpr std::size_t kItemKeys = std::min<std::size_t>(2, sizeof(Key) / sizeof(double));
   struct Item {
-    double first;           // the entry's first key
-    std::uint32_t version;  // its place in versions_
+    std::array<double, kItemKeys> keys;  // the entry's first keys
+    std::uint32_t version;               // its place in versions_
   };
   // std::push_heap builds a max-heap: the greater item is the later in queue order. Exactly
-  // `versions_[b] < versions_[a]`: a first key that is less decides it, as it would Entry's
-  // first step, and otherwise (equal or unordered) the entries decide.
+  // `versions_[b] < versions_[a]`: the item's keys decide as they would Entry's first steps,
+  // and only when they are all equal (or unordered) do the entries decide.
   struct Later {
-    const Version* versions;
+    const Entry* versions;
     bool operator()(const Item& a, const Item& b) const noexcept {
-      if (b.first < a.first) return true;
-      if (a.first < b.first) return false;
-      return versions[b.version].entry < versions[a.version].entry;
+      for (std::size_t k = 0; k < kItemKeys; ++k) {
+        if (b.keys[k] < a.keys[k]) return true;
+        if (a.keys[k] < b.keys[k]) return false;
+        if (!(a.keys[k] == b.keys[k])) break;  // unordered: Entry's own rule
+      }
+      return versions[b.version] < versions[a.version];
     }
   };
+  static Item item(const Entry& e, std::uint32_t version) noexcept {
+    Item it;
+    const double* k = edge_queue_detail::key_begin(e.key);
+    for (std::size_t i = 0; i < kItemKeys; ++i) it.keys[i] = k[i];
+    it.version = version;
+    return it;
+  }
   Later later() const noexcept { return Later{versions_.data()}; }
   static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
     return (static_cast<std::uint64_t>(u) << 32) | v;
   }
   void push(std::uint32_t version) {
-    heap_.push_back(Item{*edge_queue_detail::key_begin(versions_[version].entry.key), version});
+    heap_.push_back(item(versions_[version], version));
     std::push_heap(heap_.begin(), heap_.end(), later());
   }
   void drop_stale() const {
-    while (!heap_.empty() && !versions_[heap_.front().version].current) {
+    while (!heap_.empty() && !is_current_[heap_.front().version]) {
       std::pop_heap(heap_.begin(), heap_.end(), later());
       heap_.pop_back();
     }
@@ -386,19 +397,22 @@ class EdgeQueue {
   void compact() {
     std::size_t kept = 0;
     for (std::size_t i = 0; i < versions_.size(); ++i) {
-      if (!versions_[i].current) continue;
+      if (!is_current_[i]) continue;
       versions_[kept] = versions_[i];
-      *current_.find(directed(versions_[kept].entry.u, versions_[kept].entry.v)) = static_cast<std::uint32_t>(kept);
+      *current_.find(directed(versions_[kept].u, versions_[kept].v)) = static_cast<std::uint32_t>(kept);
       ++kept;
     }
     versions_.resize(kept);
+    is_current_.assign(kept, 1);
     heap_.clear();
-    for (std::size_t i = 0; i < kept; ++i)
-      heap_.push_back(Item{*edge_queue_detail::key_begin(versions_[i].entry.key), static_cast<std::uint32_t>(i)});
+    for (std::size_t i = 0; i < kept; ++i) heap_.push_back(item(versions_[i], static_cast<std::uint32_t>(i)));
     std::make_heap(heap_.begin(), heap_.end(), later());
   }
   mutable std::vector<Item> heap_;  // top() drops stale items: a cache, not state
-  std::vector<Version> versions_;   // every version pushed since the last clear or compaction
+  std::vector<Entry> versions_;     // every version pushed since the last clear or compaction
+  // is_current_[i] == 0 once version i was updated or erased: its heap item is stale. Apart from
+  // the versions, since the test runs on every pop and a byte per version stays in cache.
+  std::vector<std::uint8_t> is_current_;
   FlatU64Map<std::uint32_t> current_;  // directed edge -> its current version
   std::vector<std::vector<std::uint32_t>> incoming_;
 };
