@@ -39,6 +39,17 @@ double apt_charge(int batch, int min_batch, int max_batch, double max_charge, do
   return max_charge - (max_charge - min_charge) * step;
 }
 
+namespace {
+
+// The prolate test of in_prolate_neighbourhood from its two sums: t = (x - c) . axis and
+// |x - c|^2.
+bool in_prolate_given(double along, double squared, double r, double a) noexcept {
+  const double across = std::max(0.0, squared - along * along);
+  return along * along / (a * a) + across / (r * r) <= 1.0;
+}
+
+}  // namespace
+
 bool in_prolate_neighbourhood(const double* centre, const double* x, const double* axis, double r, double a,
                               int d) noexcept {
   double along = 0.0, squared = 0.0;
@@ -47,8 +58,7 @@ bool in_prolate_neighbourhood(const double* centre, const double* x, const doubl
     along += delta * axis[i];
     squared += delta * delta;
   }
-  const double across = std::max(0.0, squared - along * along);
-  return along * along / (a * a) + across / (r * r) <= 1.0;
+  return in_prolate_given(along, squared, r, a);
 }
 
 void add_coulomb_force(const double* at, const double* source, double sign, double* force, int d) noexcept {
@@ -126,9 +136,9 @@ class AptExtension final : public RggExtension {
     // order the sorted search lists them in. Sorting the members of each region instead of the
     // whole search (up to (1 + q)^d times the ball) is most of what the fit saves.
     graph.index().radius_search_unordered(z, a_, hits_);
-    with_distances(z, hits_, [&](std::uint32_t w) { return graph.coordinates(w); }, valid_);
+    with_distances(z, hits_, [&](std::uint32_t w) { return graph.coordinates(w); }, valid_, valid_delta_);
     invalid_index_.radius_search_unordered(z, a_, hits_);
-    with_distances(z, hits_, [&](std::uint32_t w) { return invalid_point(w); }, invalid_);
+    with_distances(z, hits_, [&](std::uint32_t w) { return invalid_point(w); }, invalid_, invalid_delta_);
     // The r-disc neighbours, as the graph's own query would find them: the index keeps the states
     // whose exact squared distance (this one) is below r^2, the ball's rule in in_region.
     const double r_squared = r_ * r_;
@@ -151,17 +161,41 @@ class AptExtension final : public RggExtension {
     return invalid_points_.data() + static_cast<std::size_t>(id) * d_;
   }
 
-  // (squared distance from z, id) of each id, the distance summed as the index sums it.
+  // (squared distance from z, id) of each id, the distance summed as the index sums it, and
+  // the offsets x - z row by row (in_prolate_neighbourhood's deltas: each pass of the fit then
+  // reads them contiguously and only forms the dot product with its axis).
   template <class PointOf>
-  void with_distances(const double* z, const std::vector<std::uint32_t>& ids, PointOf point_of,
-                      std::vector<Near>& out) const {
+  void with_distances(const double* z, const std::vector<std::uint32_t>& ids, PointOf point_of, std::vector<Near>& out,
+                      std::vector<double>& deltas) const {
     out.clear();
+    deltas.resize(ids.size() * static_cast<std::size_t>(d_));
+    double* delta = deltas.data();
     for (const std::uint32_t w : ids) {
       const double* x = point_of(w);
       double squared = 0.0;
-      for (int k = 0; k < d_; ++k) squared += (z[k] - x[k]) * (z[k] - x[k]);
+      for (int k = 0; k < d_; ++k) {
+        delta[k] = x[k] - z[k];
+        squared += (z[k] - x[k]) * (z[k] - x[k]);
+      }
       out.emplace_back(squared, w);
+      delta += d_;
     }
+  }
+
+  // The members of `all` (with their offsets `deltas`) in the prolate ellipsoid along `axis`,
+  // ordered by (squared distance, id): in_prolate_neighbourhood's test, whose |x - z|^2 is the
+  // squared distance (the squares of x - z and z - x are the same numbers).
+  void prolate_subset(const std::vector<Near>& all, const std::vector<double>& deltas, const double* axis,
+                      std::vector<Near>& out) const {
+    out.clear();
+    const double* delta = deltas.data();
+    for (const Near& p : all) {
+      double along = 0.0;
+      for (int k = 0; k < d_; ++k) along += delta[k] * axis[k];
+      if (in_prolate_given(along, p.first, r_, a_)) out.push_back(p);
+      delta += d_;
+    }
+    std::sort(out.begin(), out.end());
   }
 
   // The members of `all` that pass `in`, ordered by (squared distance, id).
@@ -187,11 +221,8 @@ class AptExtension final : public RggExtension {
     for (int pass = 0; pass < s_.force_passes && current.has_force; ++pass) {
       for (std::size_t k = 0; k < candidate_.size(); ++k) candidate_[k] = goal_direction_[k] + force_[k];
       if (!normalise(candidate_)) break;
-      const auto in_candidate = [&](const double* x) {
-        return in_prolate_neighbourhood(z, x, candidate_.data(), r_, a_, d_);
-      };
-      sorted_subset(valid_, [&](const Near& p) { return in_candidate(graph.coordinates(p.second)); }, region_);
-      sorted_subset(invalid_, [&](const Near& p) { return in_candidate(invalid_point(p.second)); }, region_invalid_);
+      prolate_subset(valid_, valid_delta_, candidate_.data(), region_);
+      prolate_subset(invalid_, invalid_delta_, candidate_.data(), region_invalid_);
       const Region next = evaluate(graph, i, z, region_, region_invalid_);
       if (next.ratio > current.ratio) break;
       axis_.swap(candidate_);
@@ -243,6 +274,7 @@ class AptExtension final : public RggExtension {
   // The valid states and invalid samples within a of the state; those in its ball, in the
   // candidate ellipsoid and in the kept one, each ordered by (squared distance, id).
   std::vector<Near> valid_, invalid_, ball_, ball_invalid_, region_, region_invalid_, kept_;
+  std::vector<double> valid_delta_, invalid_delta_;  // x - z of valid_ and invalid_, row by row
 };
 
 PlannerSettings apt_settings(PlannerSettings s) {
