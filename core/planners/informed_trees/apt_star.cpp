@@ -39,17 +39,6 @@ double apt_charge(int batch, int min_batch, int max_batch, double max_charge, do
   return max_charge - (max_charge - min_charge) * step;
 }
 
-namespace {
-
-// The prolate test of in_prolate_neighbourhood from its two sums: t = (x - c) . axis and
-// |x - c|^2.
-bool in_prolate_given(double along, double squared, double r, double a) noexcept {
-  const double across = std::max(0.0, squared - along * along);
-  return along * along / (a * a) + across / (r * r) <= 1.0;
-}
-
-}  // namespace
-
 bool in_prolate_neighbourhood(const double* centre, const double* x, const double* axis, double r, double a,
                               int d) noexcept {
   double along = 0.0, squared = 0.0;
@@ -58,7 +47,8 @@ bool in_prolate_neighbourhood(const double* centre, const double* x, const doubl
     along += delta * axis[i];
     squared += delta * delta;
   }
-  return in_prolate_given(along, squared, r, a);
+  const double across = std::max(0.0, squared - along * along);
+  return along * along / (a * a) + across / (r * r) <= 1.0;
 }
 
 void add_coulomb_force(const double* at, const double* source, double sign, double* force, int d) noexcept {
@@ -105,15 +95,15 @@ class AptExtension final : public RggExtension {
     return batch_;
   }
 
-  void on_invalid_sample(const double* z) override { invalid_points_.insert(invalid_points_.end(), z, z + d_); }
+  void on_invalid_sample(const double* z) override { invalid_.insert(invalid_.end(), z, z + d_); }
 
   void on_batch(const BidirectionalGraph& graph) override {
     // Invalid samples are kept for the whole run (they are the collision outcomes the charges
     // come from); their index is rebuilt once a batch, like the graph's.
-    const std::size_t count = invalid_points_.size() / static_cast<std::size_t>(d_);
+    const std::size_t count = invalid_.size() / static_cast<std::size_t>(d_);
     ids_.resize(count);
     for (std::size_t i = 0; i < count; ++i) ids_[i] = static_cast<std::uint32_t>(i);
-    invalid_index_.build(invalid_points_.data(), ids_.data(), count, d_);
+    invalid_index_.build(invalid_.data(), ids_.data(), count, d_);
     charge_ = apt_charge(batch_, s_.min_batch_size, max_batch_, s_.max_charge, s_.min_charge, s_.charge_steepness);
     r_ = graph.radius();
     a_ = r_ * (1.0 + charge_);  // semi-major axis: the charged force stretches the ball
@@ -130,103 +120,45 @@ class AptExtension final : public RggExtension {
       return;
     }
     // One search per kind reaches the whole ellipsoid (semi-major axis a >= r); the ball and
-    // every candidate ellipsoid of the fit are subsets of it, filtered below. The searches are
-    // unordered: only the forces depend on the order of the states (floating-point sums), and
-    // they run over the region's members, which evaluate() sorts by (squared distance, id), the
-    // order the sorted search lists them in. Sorting the members of each region instead of the
-    // whole search (up to (1 + q)^d times the ball) is most of what the fit saves.
-    graph.index().radius_search_unordered(z, a_, hits_);
-    with_distances(z, hits_, [&](std::uint32_t w) { return graph.coordinates(w); }, valid_, valid_delta_);
-    invalid_index_.radius_search_unordered(z, a_, hits_);
-    with_distances(z, hits_, [&](std::uint32_t w) { return invalid_point(w); }, invalid_, invalid_delta_);
-    // The r-disc neighbours, as the graph's own query would find them: the index keeps the states
-    // whose exact squared distance (this one) is below r^2, the ball's rule in in_region.
-    const double r_squared = r_ * r_;
-    const auto in_ball = [&](const Near& p) { return p.first < r_squared; };
-    sorted_subset(valid_, in_ball, ball_);
-    sorted_subset(invalid_, in_ball, ball_invalid_);
-    found.clear();
+    // every candidate ellipsoid of the fit are subsets of it, filtered below.
+    graph.index().radius_search(z, a_, valid_);
+    invalid_index_.radius_search(z, a_, invalid_hits_);
+    // The r-disc neighbours, as the graph's own query would list them: the index orders by the
+    // same exact squared distance that in_region compares (and a < r never holds), so these are
+    // the ids within r, in the index's order.
+    ball_.clear();
+    for (const std::uint32_t w : valid_)
+      if (in_region(z, graph.coordinates(w), nullptr)) ball_.push_back(w);
     if (!fit_ellipsoid(graph, i, z)) {  // the ball stays: EIT*'s r-disc neighbours
-      for (const Near& p : ball_) found.push_back(p.second);
+      found.assign(ball_.begin(), ball_.end());
       return;
     }
-    // The kept ellipsoid's states (the graph sorts and closes the list).
-    for (const Near& p : kept_) found.push_back(p.second);
+    found.clear();
+    for (const std::uint32_t w : valid_)
+      if (in_prolate_neighbourhood(z, graph.coordinates(w), axis_.data(), r_, a_, d_)) found.push_back(w);
   }
 
  private:
-  using Near = std::pair<double, std::uint32_t>;  // (squared distance from the state, id)
-
   const double* invalid_point(std::uint32_t id) const noexcept {
-    return invalid_points_.data() + static_cast<std::size_t>(id) * d_;
-  }
-
-  // (squared distance from z, id) of each id, the distance summed as the index sums it, and
-  // the offsets x - z row by row (in_prolate_neighbourhood's deltas: each pass of the fit then
-  // reads them contiguously and only forms the dot product with its axis).
-  template <class PointOf>
-  void with_distances(const double* z, const std::vector<std::uint32_t>& ids, PointOf point_of, std::vector<Near>& out,
-                      std::vector<double>& deltas) const {
-    out.clear();
-    deltas.resize(ids.size() * static_cast<std::size_t>(d_));
-    double* delta = deltas.data();
-    for (const std::uint32_t w : ids) {
-      const double* x = point_of(w);
-      double squared = 0.0;
-      for (int k = 0; k < d_; ++k) {
-        delta[k] = x[k] - z[k];
-        squared += (z[k] - x[k]) * (z[k] - x[k]);
-      }
-      out.emplace_back(squared, w);
-      delta += d_;
-    }
-  }
-
-  // The members of `all` (with their offsets `deltas`) in the prolate ellipsoid along `axis`,
-  // ordered by (squared distance, id): in_prolate_neighbourhood's test, whose |x - z|^2 is the
-  // squared distance (the squares of x - z and z - x are the same numbers).
-  void prolate_subset(const std::vector<Near>& all, const std::vector<double>& deltas, const double* axis,
-                      std::vector<Near>& out) const {
-    out.clear();
-    const double* delta = deltas.data();
-    for (const Near& p : all) {
-      double along = 0.0;
-      for (int k = 0; k < d_; ++k) along += delta[k] * axis[k];
-      if (in_prolate_given(along, p.first, r_, a_)) out.push_back(p);
-      delta += d_;
-    }
-    std::sort(out.begin(), out.end());
-  }
-
-  // The members of `all` that pass `in`, ordered by (squared distance, id).
-  template <class In>
-  static void sorted_subset(const std::vector<Near>& all, In in, std::vector<Near>& out) {
-    out.clear();
-    for (const Near& p : all)
-      if (in(p)) out.push_back(p);
-    std::sort(out.begin(), out.end());
+    return invalid_.data() + static_cast<std::size_t>(id) * d_;
   }
 
   // Starts from the r-ball; each pass points the ellipsoid along the unit goal direction plus the
   // unit force of the samples in the current region (the forward search's goal attracts) and
   // keeps the new region unless it holds relatively more invalid samples than the one before,
-  // the authors' stopping rule. Returns true, with the axis in axis_ and the region's states in
-  // kept_, when an ellipsoid was kept.
+  // the authors' stopping rule. Returns true, with the axis in axis_, when an ellipsoid was kept.
   bool fit_ellipsoid(const BidirectionalGraph& graph, std::uint32_t i, const double* z) {
     const double* goal = graph.coordinates(BidirectionalGraph::kGoal);
     for (int k = 0; k < d_; ++k) goal_direction_[static_cast<std::size_t>(k)] = goal[k] - z[k];
     if (!normalise(goal_direction_)) return false;
-    Region current = evaluate(graph, i, z, ball_, ball_invalid_);
+    Region current = evaluate(graph, i, z, nullptr);
     bool prolate = false;
     for (int pass = 0; pass < s_.force_passes && current.has_force; ++pass) {
       for (std::size_t k = 0; k < candidate_.size(); ++k) candidate_[k] = goal_direction_[k] + force_[k];
       if (!normalise(candidate_)) break;
-      prolate_subset(valid_, valid_delta_, candidate_.data(), region_);
-      prolate_subset(invalid_, invalid_delta_, candidate_.data(), region_invalid_);
-      const Region next = evaluate(graph, i, z, region_, region_invalid_);
+      const Region next = evaluate(graph, i, z, candidate_.data());
       if (next.ratio > current.ratio) break;
       axis_.swap(candidate_);
-      kept_.swap(region_);
       current = next;
       prolate = true;
     }
@@ -238,22 +170,36 @@ class AptExtension final : public RggExtension {
     bool has_force;  // the unit force is in force_
   };
 
-  // The valid states (attractive) and invalid samples (repulsive) of a region around z, each
-  // list ordered by (squared distance, id), and the unit Coulomb force they exert on z. Every
-  // sample carries the same charge q, so q scales the force but not its direction, and enters
-  // through the stretch a = r (1 + q).
-  Region evaluate(const BidirectionalGraph& graph, std::uint32_t i, const double* z, const std::vector<Near>& valid,
-                  const std::vector<Near>& invalid) {
+  // Whether x lies in the region around z: the open r-ball (as the radius search has it) when
+  // axis is null, else the prolate ellipsoid (r, a, axis).
+  bool in_region(const double* z, const double* x, const double* axis) const noexcept {
+    if (axis) return in_prolate_neighbourhood(z, x, axis, r_, a_, d_);
+    double squared = 0.0;
+    for (int k = 0; k < d_; ++k) squared += (z[k] - x[k]) * (z[k] - x[k]);
+    return squared < r_ * r_;
+  }
+
+  // The valid states (attractive) and invalid samples (repulsive) in the region around z and the
+  // unit Coulomb force they exert on z. Every sample carries the same charge q, so q scales the
+  // force but not its direction, and enters through the stretch a = r (1 + q).
+  Region evaluate(const BidirectionalGraph& graph, std::uint32_t i, const double* z, const double* axis) {
     std::fill(force_.begin(), force_.end(), 0.0);
-    std::size_t valid_count = 0;
-    for (const Near& p : valid) {
-      if (p.second == i) continue;
-      add_coulomb_force(z, graph.coordinates(p.second), 1.0, force_.data(), d_);
-      ++valid_count;
+    std::size_t valid = 0, invalid = 0;
+    // The ball's states are ball_, in valid_'s order; only they pass in_region without an axis.
+    for (const std::uint32_t w : axis ? valid_ : ball_) {
+      const double* x = graph.coordinates(w);
+      if (w == i || !in_region(z, x, axis)) continue;
+      add_coulomb_force(z, x, 1.0, force_.data(), d_);
+      ++valid;
     }
-    for (const Near& p : invalid) add_coulomb_force(z, invalid_point(p.second), -1.0, force_.data(), d_);
-    const double ratio = valid_count == 0 ? std::numeric_limits<double>::infinity()
-                                          : static_cast<double>(invalid.size()) / static_cast<double>(valid_count);
+    for (const std::uint32_t w : invalid_hits_) {
+      const double* x = invalid_point(w);
+      if (!in_region(z, x, axis)) continue;
+      add_coulomb_force(z, x, -1.0, force_.data(), d_);
+      ++invalid;
+    }
+    const double ratio = valid == 0 ? std::numeric_limits<double>::infinity()
+                                    : static_cast<double>(invalid) / static_cast<double>(valid);
     return {ratio, normalise(force_)};
   }
 
@@ -266,15 +212,11 @@ class AptExtension final : public RggExtension {
   double charge_ = 0.0;
   double r_ = std::numeric_limits<double>::infinity();
   double a_ = std::numeric_limits<double>::infinity();
-  std::vector<double> invalid_points_;  // invalid samples, neighbour-search coordinates, row-major
+  std::vector<double> invalid_;  // invalid samples, neighbour-search coordinates, row-major
   std::vector<std::uint32_t> ids_;
   NeighbourIndex invalid_index_;
   std::vector<double> force_, axis_, candidate_, goal_direction_;
-  std::vector<std::uint32_t> hits_;
-  // The valid states and invalid samples within a of the state; those in its ball, in the
-  // candidate ellipsoid and in the kept one, each ordered by (squared distance, id).
-  std::vector<Near> valid_, invalid_, ball_, ball_invalid_, region_, region_invalid_, kept_;
-  std::vector<double> valid_delta_, invalid_delta_;  // x - z of valid_ and invalid_, row by row
+  std::vector<std::uint32_t> valid_, invalid_hits_, ball_;
 };
 
 PlannerSettings apt_settings(PlannerSettings s) {
