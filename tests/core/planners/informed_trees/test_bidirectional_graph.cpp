@@ -11,6 +11,7 @@
 
 #include "core/planners/informed_trees/bidirectional_graph.hpp"
 #include "core/planners/settings.hpp"
+#include "core/search/planning_support.hpp"
 #include "tests/support/box_problems.hpp"
 
 namespace ritstar {
@@ -73,6 +74,51 @@ TEST(BidirectionalGraph, RggIsSymmetricWithOmplsNeighbourCount) {
   // The heuristic is scaled by sqrt(lambda_min) = 1 here: plain Euclidean distance.
   EXPECT_NEAR(graph.c_hat(BidirectionalGraph::kStart, BidirectionalGraph::kGoal), 0.8, 1e-12);
   EXPECT_EQ(graph.full_checks(BidirectionalGraph::kStart, BidirectionalGraph::kGoal), 16u);  // 0.8 / 0.05
+}
+
+// The k-nearest lists are kept from batch to batch (merged with the new states, pruned states
+// dropped, queried again only when short): after every batch, including batches that prune
+// after a solution, the graph must be the symmetric closure of a full k-nearest query over the
+// live states, ties by (squared distance, id).
+TEST(BidirectionalGraph, KeptNearestListsEqualAFullQueryEveryBatch) {
+  auto env = wall_scene();
+  PlannerSettings s;
+  s.batch_size = 60;
+  RggSettings rgg;  // k-nearest, f = 1
+  BidirectionalGraph graph(env->problem, s, rgg, 11, {});
+  std::size_t pruned_batches = 0;
+  for (int batch = 0; batch < 12; ++batch) {
+    if (batch == 4) graph.connect(BidirectionalGraph::kStart, BidirectionalGraph::kGoal, 1.3);  // a solution: pruning
+    if (batch == 8) graph.connect(BidirectionalGraph::kStart, BidirectionalGraph::kGoal, 0.95);
+    const auto pruned_before = graph.counters().pruned_vertices;
+    graph.add_batch();
+    if (graph.counters().pruned_vertices > pruned_before) ++pruned_batches;
+    std::vector<std::uint32_t> live;
+    for (std::uint32_t i = 0; i < graph.size(); ++i)
+      if (graph.live(i)) live.push_back(i);
+    const double n = static_cast<double>(live.size() - 2);
+    const auto k = static_cast<std::size_t>(std::ceil((std::exp(1.0) + std::exp(1.0) / 2) * std::log(n)));
+    std::vector<std::vector<std::uint32_t>> expected(graph.size());
+    for (const std::uint32_t i : live) {
+      std::vector<std::pair<double, std::uint32_t>> order;
+      for (const std::uint32_t j : live)
+        order.emplace_back(squared_distance(graph.coordinates(i), graph.coordinates(j), 2), j);
+      std::sort(order.begin(), order.end());
+      for (std::size_t m = 0; m < std::min(k, order.size()); ++m) {
+        const std::uint32_t j = order[m].second;
+        if (j == i) continue;
+        expected[i].push_back(j);
+        expected[j].push_back(i);
+      }
+    }
+    for (const std::uint32_t i : live) {
+      auto& e = expected[i];
+      std::sort(e.begin(), e.end());
+      e.erase(std::unique(e.begin(), e.end()), e.end());
+      EXPECT_EQ(graph.neighbours(i), e) << "batch " << batch << " state " << i;
+    }
+  }
+  EXPECT_GE(pruned_batches, 2u);  // the kept lists lost states
 }
 
 }  // namespace
