@@ -288,7 +288,8 @@ class EdgeQueue {
 
   // Returns true when the edge was not queued before.
   bool insert_or_update(std::uint32_t u, std::uint32_t v, const Key& key) {
-    if (versions_.size() == std::numeric_limits<std::uint32_t>::max() || versions_.size() >= 2 * size() + kMinCompaction)
+    if (versions_.size() == std::numeric_limits<std::uint32_t>::max() ||
+        versions_.size() >= 2 * size() + kMinCompaction)
       compact();
     const auto at = static_cast<std::uint32_t>(versions_.size());
     const auto [c, inserted] = current_.try_emplace(directed(u, v), at);
