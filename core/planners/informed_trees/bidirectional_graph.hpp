@@ -170,6 +170,7 @@ class BidirectionalGraph : private RunContext {
   void sample_batch();
   void prune();
   void rebuild_neighbours(bool complete);
+  void update_index();
 
   RggSettings rgg_;
   RggExtension* extension_;
@@ -179,11 +180,20 @@ class BidirectionalGraph : private RunContext {
   std::vector<double> to_start_, to_goal_;
   std::vector<std::uint64_t> start_checks_;
   std::vector<std::vector<std::uint32_t>> neighbours_;
-  // Each state's own k nearest (itself included) by (squared distance, id), the k they were
-  // computed for (0: none) and the first state added since, for the incremental update.
+  // index_ (the run context's) holds every live state, kept from batch to batch (dead states
+  // removed, new ones inserted: neighbours.hpp) rather than rebuilt; in_index_[i] marks the states
+  // in it and indexed_ states have been offered to it.
+  std::vector<std::uint8_t> in_index_;
+  std::uint32_t indexed_ = 0;
+  // Each state's nearest states (itself included) by (squared distance, id): a prefix of its
+  // distance order among the live states (every live state not listed comes after the last one
+  // listed), of at least k of them when queried; whether the lists were kept at the last rebuild
+  // (k-nearest model) and the first state added since, for the incremental update.
   std::vector<std::vector<std::pair<double, std::uint32_t>>> knn_;
-  std::size_t knn_k_ = 0;
+  bool knn_kept_ = false;
   std::uint32_t knn_first_new_ = 0;
+  // Per-batch scratch of rebuild_neighbours, kept for its capacity.
+  std::vector<std::vector<std::uint32_t>> own_sorted_, reverse_;
   double radius_ = 0.0;  // the batch's r-disc radius (infinite for k-nearest or a complete graph)
   FlatU64Map<std::uint8_t> invalid_;  // a set: the value is unused
   FlatU64Map<double> valid_cost_;
@@ -205,10 +215,15 @@ void BidirectionalGraph::for_each_successor_if(std::uint32_t i, Wanted&& wanted,
 // (OMPL's insertOrUpdate / updateIfExists), and (with IndexTargets) an index of the queued edges
 // into each target; a queue nobody asks that of (EIT*'s reverse and lower-bound queues) skips
 // its upkeep, a push on every insertion and a scan on every erasure.
-// A binary heap with lazy deletion: an update pushes a new version and the map remembers the
-// current one, so an update costs one heap push and one map write instead of a re-sift of a
-// located entry; stale versions are dropped when they reach the top. The pop order is the
-// total order over the current entries, whatever the heap's layout.
+// A binary heap with lazy deletion: an update appends a new version of the entry and pushes it,
+// marking the old version dead, so an update costs one heap push and one map write instead of a
+// re-sift of a located entry; dead versions are dropped when they reach the top. The pop order is
+// the total order over the current entries, whatever the heap's layout. The heap holds only each
+// version's first keys and its place in the version list (16 or 24 bytes): the first keys decide
+// almost every comparison, and a tie falls back to the full entry order, so the
+// order is exactly Entry's. Whether a version is current is a flag beside it, not a map lookup:
+// the searches pop millions of entries a run (EIT* restarts its reverse search every batch and
+// after every invalid reverse-tree edge, IJRR 2022 Sec. 5), and the heap was most of their time.
 namespace edge_queue_detail {
 inline const double* key_begin(const double& k) noexcept { return &k; }
 template <std::size_t N>
@@ -247,10 +262,12 @@ class EdgeQueue {
 
   void clear() {
     if constexpr (IndexTargets)
-      for (const Versioned& e : heap_) incoming_[e.entry.v].clear();
+      for (std::size_t i = 0; i < versions_.size(); ++i)
+        if (is_current_[i]) incoming_[versions_[i].v].clear();
     heap_.clear();
+    versions_.clear();
+    is_current_.clear();
     current_.clear();
-    top_current_ = false;
   }
   void reserve_states(std::size_t n) {
     if constexpr (IndexTargets)
@@ -260,28 +277,38 @@ class EdgeQueue {
   std::size_t size() const noexcept { return current_.size(); }
   const Entry& top() const {
     drop_stale();
-    return heap_.front().entry;
+    return versions_[heap_.front().version];
   }
   bool contains(std::uint32_t u, std::uint32_t v) const { return current_.contains(directed(u, v)); }
   // The queued key of (u, v), or null.
   const Key* find(std::uint32_t u, std::uint32_t v) const {
-    const Current* c = current_.find(directed(u, v));
-    return c ? &c->key : nullptr;
+    const std::uint32_t* c = current_.find(directed(u, v));
+    return c ? &versions_[*c].key : nullptr;
   }
 
   // Returns true when the edge was not queued before.
   bool insert_or_update(std::uint32_t u, std::uint32_t v, const Key& key) {
-    const auto [c, inserted] = current_.try_emplace(directed(u, v), Current{key, 0});
-    if constexpr (IndexTargets)
-      if (inserted) incoming_[v].push_back(u);
-    c->key = key;
-    c->version = ++version_;
-    push(Versioned{Entry{key, u, v}, version_});
+    if (versions_.size() == std::numeric_limits<std::uint32_t>::max() ||
+        versions_.size() >= 2 * size() + kMinCompaction)
+      compact();
+    const auto at = static_cast<std::uint32_t>(versions_.size());
+    const auto [c, inserted] = current_.try_emplace(directed(u, v), at);
+    if (inserted) {
+      if constexpr (IndexTargets) incoming_[v].push_back(u);
+    } else {
+      is_current_[*c] = 0;
+      *c = at;
+    }
+    versions_.push_back(Entry{key, u, v});
+    is_current_.push_back(1);
+    push(at);
     return inserted;
   }
   void erase(std::uint32_t u, std::uint32_t v) {
-    if (!current_.erase(directed(u, v))) return;  // its heap versions are stale now
-    top_current_ = false;
+    const std::uint32_t* c = current_.find(directed(u, v));
+    if (!c) return;
+    is_current_[*c] = 0;  // its heap item is stale now
+    current_.erase(directed(u, v));
     if constexpr (!IndexTargets) return;
     auto& in = incoming_[v];
     for (std::size_t k = 0; k < in.size(); ++k) {
@@ -314,50 +341,80 @@ class EdgeQueue {
   std::vector<Entry> entries() const {
     std::vector<Entry> all;
     all.reserve(size());
-    for (const Versioned& e : heap_)
-      if (is_current(e)) all.push_back(e.entry);
+    for (std::size_t i = 0; i < versions_.size(); ++i)
+      if (is_current_[i]) all.push_back(versions_[i]);
     std::sort(all.begin(), all.end());
     return all;
   }
 
  private:
-  struct Current {
-    Key key;
-    std::uint64_t version;
+  // Versions are dropped (compact) once they outnumber the current entries twice over, plus
+  // this many: O(1) amortised per insertion.
+  static constexpr std::size_t kMinCompaction = 4096;
+  // The keys an item carries: the first two (EIT*'s forward key before the first solution is
+  // an integer effort first, so its first keys tie often).
+  static constexpr std::size_t kItemKeys = std::min<std::size_t>(2, sizeof(Key) / sizeof(double));
+  struct Item {
+    std::array<double, kItemKeys> keys;  // the entry's first keys
+    std::uint32_t version;               // its place in versions_
   };
-  struct Versioned {
-    Entry entry;
-    std::uint64_t version;
-    // std::push_heap builds a max-heap: the greater element is the later in queue order.
-    bool operator<(const Versioned& o) const noexcept { return o.entry < entry; }
+  // std::push_heap builds a max-heap: the greater item is the later in queue order. Exactly
+  // `versions_[b] < versions_[a]`: the item's keys decide as they would Entry's first steps,
+  // and only when they are all equal (or unordered) do the entries decide.
+  struct Later {
+    const Entry* versions;
+    bool operator()(const Item& a, const Item& b) const noexcept {
+      for (std::size_t k = 0; k < kItemKeys; ++k) {
+        if (b.keys[k] < a.keys[k]) return true;
+        if (a.keys[k] < b.keys[k]) return false;
+        if (!(a.keys[k] == b.keys[k])) break;  // unordered: Entry's own rule
+      }
+      return versions[b.version] < versions[a.version];
+    }
   };
+  static Item item(const Entry& e, std::uint32_t version) noexcept {
+    Item it;
+    const double* k = edge_queue_detail::key_begin(e.key);
+    for (std::size_t i = 0; i < kItemKeys; ++i) it.keys[i] = k[i];
+    it.version = version;
+    return it;
+  }
+  Later later() const noexcept { return Later{versions_.data()}; }
   static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
     return (static_cast<std::uint64_t>(u) << 32) | v;
   }
-  bool is_current(const Versioned& e) const noexcept {
-    const Current* c = current_.find(directed(e.entry.u, e.entry.v));
-    return c && c->version == e.version;
-  }
-  void push(const Versioned& e) {
-    heap_.push_back(e);
-    std::push_heap(heap_.begin(), heap_.end());
-    top_current_ = false;
+  void push(std::uint32_t version) {
+    heap_.push_back(item(versions_[version], version));
+    std::push_heap(heap_.begin(), heap_.end(), later());
   }
   void drop_stale() const {
-    // The searches ask for the top several times between two changes of the queue (the loop's
-    // continue tests, then the pop): once the front is known current it stays so until a push,
-    // erase or clear, so the map is not asked again.
-    if (top_current_) return;
-    while (!heap_.empty() && !is_current(heap_.front())) {
-      std::pop_heap(heap_.begin(), heap_.end());
+    while (!heap_.empty() && !is_current_[heap_.front().version]) {
+      std::pop_heap(heap_.begin(), heap_.end(), later());
       heap_.pop_back();
     }
-    top_current_ = !heap_.empty();
   }
-  mutable std::vector<Versioned> heap_;  // top() drops stale versions: a cache, not state
-  mutable bool top_current_ = false;     // heap_.front() is known to be a current version
-  FlatU64Map<Current> current_;
-  std::uint64_t version_ = 0;
+  // Keeps the current versions only (in their order) and rebuilds the heap over them; the pop
+  // order is the entries' total order, so it is unchanged.
+  void compact() {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < versions_.size(); ++i) {
+      if (!is_current_[i]) continue;
+      versions_[kept] = versions_[i];
+      *current_.find(directed(versions_[kept].u, versions_[kept].v)) = static_cast<std::uint32_t>(kept);
+      ++kept;
+    }
+    versions_.resize(kept);
+    is_current_.assign(kept, 1);
+    heap_.clear();
+    for (std::size_t i = 0; i < kept; ++i) heap_.push_back(item(versions_[i], static_cast<std::uint32_t>(i)));
+    std::make_heap(heap_.begin(), heap_.end(), later());
+  }
+  mutable std::vector<Item> heap_;  // top() drops stale items: a cache, not state
+  std::vector<Entry> versions_;     // every version pushed since the last clear or compaction
+  // is_current_[i] == 0 once version i was updated or erased: its heap item is stale. Apart from
+  // the versions, since the test runs on every pop and a byte per version stays in cache.
+  std::vector<std::uint8_t> is_current_;
+  FlatU64Map<std::uint32_t> current_;  // directed edge -> its current version
   std::vector<std::vector<std::uint32_t>> incoming_;
 };
 
