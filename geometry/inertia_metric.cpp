@@ -83,16 +83,49 @@ void InertiaMetric::diagonal_bounds(const double* lo, const double* hi, double* 
   double centre[kMaxDimension] = {}, diagonal[kMaxDimension] = {};
   for (int i = 0; i < d; ++i) centre[i] = 0.5 * (lo[i] + hi[i]);
   tree_.mass_diagonal(centre, diagonal);
+  diagonal_bounds_around(diagonal, lo, hi, lower, upper);
+}
+
+void InertiaMetric::diagonal_bounds_around(const double* centre_diagonal, const double* lo, const double* hi,
+                                           double* lower, double* upper) const noexcept {
+  const int d = dim();
   for (int i = 0; i < d; ++i) {
     double spread = 0.0;
     for (int j = 0; j < d; ++j) spread += tree_.diagonal_lipschitz(i, j) * 0.5 * (hi[j] - lo[j]);
-    const double m = diagonal[i];
+    const double m = centre_diagonal[i];
     lower[i] = std::max(tree_.diagonal_floor(i), m - spread);
     upper[i] = std::min(tree_.diagonal_ceiling(i), m + spread);
     // Rounding in the recursion could put the centre value a hair outside the analytic range.
     lower[i] = std::min(lower[i], m);
     upper[i] = std::max(upper[i], m);
   }
+}
+
+bool InertiaMetric::diagonal_entry_bounds_many(const double* lo, const double* hi, int count, double* lower,
+                                               double* upper) const {
+  if (kind_ != InertiaMetricKind::kDiagonal) return false;
+  constexpr int kBlock = 16;
+  const int d = dim();
+  const auto dd = static_cast<std::size_t>(d);
+  double centres[kBlock * kMaxDimension], diagonals[kBlock * kMaxDimension];
+  for (int begin = 0; begin < count; begin += kBlock) {
+    const int m = std::min(kBlock, count - begin);
+    for (int k = 0; k < m; ++k) {
+      const std::size_t at = static_cast<std::size_t>(begin + k) * dd;
+      for (int i = 0; i < d; ++i) centres[static_cast<std::size_t>(k) * dd + static_cast<std::size_t>(i)] = 0.5 * (lo[at + static_cast<std::size_t>(i)] + hi[at + static_cast<std::size_t>(i)]);
+    }
+    tree_.mass_diagonals(centres, static_cast<std::size_t>(m), diagonals);
+    for (int k = 0; k < m; ++k) {
+      const std::size_t at = static_cast<std::size_t>(begin + k) * dd;
+      diagonal_bounds_around(diagonals + static_cast<std::size_t>(k) * dd, lo + at, hi + at, lower + at, upper + at);
+      // diagonal_entry_bounds' safety margin.
+      for (int i = 0; i < d; ++i) {
+        lower[at + static_cast<std::size_t>(i)] *= 1.0 - 1e-12;
+        upper[at + static_cast<std::size_t>(i)] *= 1.0 + 1e-12;
+      }
+    }
+  }
+  return true;
 }
 
 bool InertiaMetric::diagonal_entry_bounds(const double* lo, const double* hi, double* lower, double* upper) const {

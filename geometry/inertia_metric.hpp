@@ -36,6 +36,9 @@ class InertiaMetric final : public MetricField {
   EigenBounds eigen_bounds(const double* lo, const double* hi) const override;
   // The diagonal kind's entries, from diagonal_bounds with eigen_bounds' safety margin.
   bool diagonal_entry_bounds(const double* lo, const double* hi, double* lower, double* upper) const override;
+  // The boxes' centres through one KinematicTree::mass_diagonals call, then the same arithmetic.
+  bool diagonal_entry_bounds_many(const double* lo, const double* hi, int count, double* lower,
+                                  double* upper) const override;
   std::string describe() const override;
 
   InertiaMetricKind kind() const noexcept { return kind_; }
@@ -43,6 +46,9 @@ class InertiaMetric final : public MetricField {
 
  private:
   void diagonal_bounds(const double* lo, const double* hi, double* lower, double* upper) const;
+  // diagonal_bounds' arithmetic around a given diag(M) at the box's centre.
+  void diagonal_bounds_around(const double* centre_diagonal, const double* lo, const double* hi, double* lower,
+                              double* upper) const noexcept;
 
   const KinematicTree& tree_;
   InertiaMetricKind kind_;

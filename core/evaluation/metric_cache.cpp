@@ -337,7 +337,10 @@ bool MetricCache::segment_integrand_lower(const double* u, const double* v, int 
     for (int j = 0; j < segments; ++j) out[j] = 0.0;
     return true;
   }
-  double lo[kMaxDim], hi[kMaxDim], piece_lower[kMaxDim], piece_upper[kMaxDim];
+  // Every piece's box first, then their entry bounds in one call (one batched diag(M(q))).
+  const auto d = static_cast<std::size_t>(dim_);
+  double lo[kMaxBoundSegments * kMaxDim], hi[kMaxBoundSegments * kMaxDim];
+  double piece_lower[kMaxBoundSegments * kMaxDim], piece_upper[kMaxBoundSegments * kMaxDim];
   for (int j = 0; j < segments; ++j) {
     const double t0 = static_cast<double>(j) / segments;
     const double t1 = static_cast<double>(j + 1) / segments;
@@ -348,13 +351,17 @@ bool MetricCache::segment_integrand_lower(const double* u, const double* v, int 
       // Widened by a hair, so that a quadrature node u + t Delta of the piece, rounded, still
       // lies in the box the bound covers.
       const double pad = 1e-12 * (std::abs(delta) + std::abs(u[i]) + std::abs(v[i]));
-      lo[i] = std::min(a, b) - pad;
-      hi[i] = std::max(a, b) + pad;
+      lo[static_cast<std::size_t>(j) * d + static_cast<std::size_t>(i)] = std::min(a, b) - pad;
+      hi[static_cast<std::size_t>(j) * d + static_cast<std::size_t>(i)] = std::max(a, b) + pad;
     }
+  }
+  const bool boxed = base_->diagonal_entry_bounds_many(lo, hi, segments, piece_lower, piece_upper);
+  for (int j = 0; j < segments; ++j) {
     double low = 0.0;
-    const bool boxed = base_->diagonal_entry_bounds(lo, hi, piece_lower, piece_upper);
     for (int i = 0; i < dim_; ++i) {
-      const double entry = boxed ? std::max(lower[i], scale_lower * piece_lower[i]) : lower[i];
+      const double entry =
+          boxed ? std::max(lower[i], scale_lower * piece_lower[static_cast<std::size_t>(j) * d + static_cast<std::size_t>(i)])
+                : lower[i];
       const double scaled = (v[i] - u[i]) / longest;
       low += entry * scaled * scaled;
     }

@@ -25,6 +25,16 @@ int MetricField::diagonal_support(int, int* coordinates) const noexcept {
 
 bool MetricField::diagonal_entry_bounds(const double*, const double*, double*, double*) const { return false; }
 
+bool MetricField::diagonal_entry_bounds_many(const double* lo, const double* hi, int count, double* lower,
+                                             double* upper) const {
+  const auto d = static_cast<std::size_t>(dim());
+  for (int k = 0; k < count; ++k) {
+    const std::size_t at = static_cast<std::size_t>(k) * d;
+    if (!diagonal_entry_bounds(lo + at, hi + at, lower + at, upper + at)) return false;
+  }
+  return true;
+}
+
 EigenBounds MetricField::conformal_factor_bounds(const double*, const double*) const {
   return {1.0, 1.0};
 }

@@ -50,6 +50,12 @@ class MetricField {
   // entry by entry; false (the default) when the field has none, and eigen_bounds then bound
   // every entry. They give the cascade's directional deflation (MetricCache::deflation).
   virtual bool diagonal_entry_bounds(const double* lo, const double* hi, double* lower, double* upper) const;
+  // diagonal_entry_bounds for `count` boxes at once (lo, hi, lower, upper: count x dim,
+  // row-major), the same values bit for bit; false when the field has none. The default loops;
+  // the manipulators evaluate their boxes' centres in one batched diag(M(q)) (the cascade's
+  // piece bounds, core/evaluation/metric_cache.hpp segment_integrand_lower).
+  virtual bool diagonal_entry_bounds_many(const double* lo, const double* hi, int count, double* lower,
+                                          double* upper) const;
 
   // When G(x) = phi(x) G0 with a constant G0, G0 (row-major) and bounds of phi over a box; the
   // cascade then bounds the ratio of two integrands by phi_max / phi_min instead of

@@ -41,7 +41,7 @@ struct CommonSettings {
   // eta_e); k >= 2 also the bound over k pieces next (one diag(M(q)) per piece). Only caches
   // with directional deflation have these bounds (the manipulators' diag(M(q))); elsewhere the
   // setting changes nothing. Same paths and costs at every value (EdgeEvaluator::set_bound_segments).
-  int cascade_bound_segments = 4;
+  int cascade_bound_segments = 8;
   int quadrature_nodes = 10;  // n of GL-n
   int cache_resolution = 32;  // res, grid points per axis of the metric cache
   // Sec. IV-E.

@@ -48,6 +48,38 @@ TEST(InertiaMetricTest, BatchedFormsEqualSingleForms) {
   }
 }
 
+// diagonal_entry_bounds_many (the cascade's piece bounds; the boxes' centres through one batched
+// diag(M)) gives diagonal_entry_bounds' values bit for bit, around the block of 16; the full kind
+// has no entry bounds either way.
+TEST(InertiaMetricTest, BatchedEntryBoundsEqualSingleBounds) {
+  const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
+  const KinematicTree tree(tiago, tiago_options());
+  const InertiaMetric metric(tree, InertiaMetricKind::kDiagonal, "tiago");
+  RandomStream rng(12, StreamId::kTesting);
+  for (const int count : {1, 4, 16, 21}) {
+    std::vector<double> lo, hi;
+    for (int k = 0; k < count; ++k) {
+      for (int i = 0; i < 14; ++i) {
+        const double a = rng.uniform(tree.lower(i), tree.upper(i)), b = rng.uniform(tree.lower(i), tree.upper(i));
+        lo.push_back(std::min(a, b));
+        hi.push_back(std::max(a, b));
+      }
+    }
+    std::vector<double> lower(lo.size()), upper(lo.size()), one_lower(14), one_upper(14);
+    ASSERT_TRUE(metric.diagonal_entry_bounds_many(lo.data(), hi.data(), count, lower.data(), upper.data()));
+    for (int k = 0; k < count; ++k) {
+      ASSERT_TRUE(metric.diagonal_entry_bounds(lo.data() + 14 * k, hi.data() + 14 * k, one_lower.data(), one_upper.data()));
+      for (int i = 0; i < 14; ++i) {
+        EXPECT_EQ(std::memcmp(&one_lower[static_cast<std::size_t>(i)], &lower[static_cast<std::size_t>(14 * k + i)], sizeof(double)), 0);
+        EXPECT_EQ(std::memcmp(&one_upper[static_cast<std::size_t>(i)], &upper[static_cast<std::size_t>(14 * k + i)], sizeof(double)), 0);
+      }
+    }
+  }
+  const InertiaMetric full(tree, InertiaMetricKind::kFull, "tiago");
+  std::vector<double> lo(14, 0.0), hi(14, 0.1), lower(14), upper(14);
+  EXPECT_FALSE(full.diagonal_entry_bounds_many(lo.data(), hi.data(), 1, lower.data(), upper.data()));
+}
+
 TEST(InertiaMetricTest, SupportBoundsAndLipschitzHold) {
   const RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
   KinematicOptions o = tiago_options();
