@@ -112,7 +112,9 @@ bool InertiaMetric::diagonal_entry_bounds_many(const double* lo, const double* h
     const int m = std::min(kBlock, count - begin);
     for (int k = 0; k < m; ++k) {
       const std::size_t at = static_cast<std::size_t>(begin + k) * dd;
-      for (int i = 0; i < d; ++i) centres[static_cast<std::size_t>(k) * dd + static_cast<std::size_t>(i)] = 0.5 * (lo[at + static_cast<std::size_t>(i)] + hi[at + static_cast<std::size_t>(i)]);
+      for (int i = 0; i < d; ++i)
+        centres[static_cast<std::size_t>(k) * dd + static_cast<std::size_t>(i)] =
+            0.5 * (lo[at + static_cast<std::size_t>(i)] + hi[at + static_cast<std::size_t>(i)]);
     }
     tree_.mass_diagonals(centres, static_cast<std::size_t>(m), diagonals);
     for (int k = 0; k < m; ++k) {

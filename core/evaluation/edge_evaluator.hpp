@@ -113,8 +113,9 @@ class EdgeEvaluator {
   // GL weights of the nodes in piece j, tested next when the whole edge's bound does not reject
   // (before L1's estimates: under an exact CARM scale those need the KDE sums of eq. (13) at
   // three points, which cost more than k diag(M(q))). Both keep a relative margin of 1e-12 for
-  // rounding. Rejections by either count as L1 rejections (and in Counters::rejected_by_bound). 0: the paper's cascade. Paths and costs are the same at every value;
-  // the level an edge is rejected at, the counters and the time are not.
+  // rounding. Rejections by either count as L1 rejections (and in Counters::rejected_by_bound).
+  // 0: the paper's cascade. Paths and costs are the same at every value; the level an edge is
+  // rejected at, the counters and the time are not.
   void set_bound_segments(int segments) noexcept;
   int bound_segments() const noexcept { return bound_segments_; }
 
@@ -142,8 +143,9 @@ class EdgeEvaluator {
   const MetricCache* cache_ = nullptr;
   int dim_;
   int bound_segments_ = 0;
-  double bound_weight_ = 0.0;  // the sum of the GL weights, in node order
-  std::array<double, MetricCache::kMaxBoundSegments> segment_weight_{};  // W_j of set_bound_segments
+  // The sum of the GL weights (in node order), and W_j of set_bound_segments.
+  double bound_weight_ = 0.0;
+  std::array<double, MetricCache::kMaxBoundSegments> segment_weight_{};
   // The certified bound of the pieces (k >= 2), scaled by 1 - 1e-12; -inf when there is none.
   double segment_bound(const double* u, const double* v) const noexcept;
 };

@@ -360,7 +360,8 @@ bool MetricCache::segment_integrand_lower(const double* u, const double* v, int 
     double low = 0.0;
     for (int i = 0; i < dim_; ++i) {
       const double entry =
-          boxed ? std::max(lower[i], scale_lower * piece_lower[static_cast<std::size_t>(j) * d + static_cast<std::size_t>(i)])
+          boxed ? std::max(lower[i],
+                           scale_lower * piece_lower[static_cast<std::size_t>(j) * d + static_cast<std::size_t>(i)])
                 : lower[i];
       const double scaled = (v[i] - u[i]) / longest;
       low += entry * scaled * scaled;

@@ -68,10 +68,15 @@ TEST(InertiaMetricTest, BatchedEntryBoundsEqualSingleBounds) {
     std::vector<double> lower(lo.size()), upper(lo.size()), one_lower(14), one_upper(14);
     ASSERT_TRUE(metric.diagonal_entry_bounds_many(lo.data(), hi.data(), count, lower.data(), upper.data()));
     for (int k = 0; k < count; ++k) {
-      ASSERT_TRUE(metric.diagonal_entry_bounds(lo.data() + 14 * k, hi.data() + 14 * k, one_lower.data(), one_upper.data()));
+      ASSERT_TRUE(
+          metric.diagonal_entry_bounds(lo.data() + 14 * k, hi.data() + 14 * k, one_lower.data(), one_upper.data()));
       for (int i = 0; i < 14; ++i) {
-        EXPECT_EQ(std::memcmp(&one_lower[static_cast<std::size_t>(i)], &lower[static_cast<std::size_t>(14 * k + i)], sizeof(double)), 0);
-        EXPECT_EQ(std::memcmp(&one_upper[static_cast<std::size_t>(i)], &upper[static_cast<std::size_t>(14 * k + i)], sizeof(double)), 0);
+        EXPECT_EQ(std::memcmp(&one_lower[static_cast<std::size_t>(i)], &lower[static_cast<std::size_t>(14 * k + i)],
+                              sizeof(double)),
+                  0);
+        EXPECT_EQ(std::memcmp(&one_upper[static_cast<std::size_t>(i)], &upper[static_cast<std::size_t>(14 * k + i)],
+                              sizeof(double)),
+                  0);
       }
     }
   }

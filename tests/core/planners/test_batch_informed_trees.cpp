@@ -50,10 +50,11 @@ TEST_P(ManipulatorEnvironment, SamePathsWithAndWithoutTheCertifiedBounds) {
     const PlannerSpec& spec = find_planner(name);
     std::vector<PlanResult> results;
     for (const char* segments : {"0", "1", "8"}) {
-      const PlannerSettings settings =
-          resolve_settings(spec, *env,
-                           {{"max_batches", "8"}, {"time_limit", "1e9"}, {"carm.update_every", "3"},
-                            {"cascade_bound_segments", segments}});
+      const PlannerSettings settings = resolve_settings(spec, *env,
+                                                        {{"max_batches", "8"},
+                                                         {"time_limit", "1e9"},
+                                                         {"carm.update_every", "3"},
+                                                         {"cascade_bound_segments", segments}});
       results.push_back(make_planner(spec, settings)->solve(env->problem, 61));
     }
     const auto rejected = [](const Counters& c) { return c.rejected_l1 + c.rejected_l2 + c.rejected_l3; };
