@@ -102,7 +102,8 @@ class SolutionTracker {
  private:
   const Problem& problem_;
   PathCostSettings report_;
-  const ImprovementCallback& callback_;
+  // A copy, so that a temporary (`{}` for "no callback") cannot dangle: constructed once per run.
+  ImprovementCallback callback_;
   PlanResult result_;
   std::unique_ptr<PathRefiner> refiner_;  // null for refine = none
   RandomStream refine_rng_;
