@@ -42,13 +42,15 @@ void EdgeEvaluator::set_bound_segments(int segments) noexcept {
   }
 }
 
-double EdgeEvaluator::segment_bound(const double* u, const double* v) const noexcept {
+double EdgeEvaluator::certified_bound(const double* u, const double* v, const MetricCache::EdgeBounds& bounds,
+                                      double threshold) const noexcept {
+  const double whole = bound_weight_ * bounds.integrand_lower * (1.0 - 1e-12);
+  if (whole >= threshold || bound_segments_ < 2) return whole;
   double lower[MetricCache::kMaxBoundSegments];
-  if (bound_segments_ < 2 || cache_ == nullptr || !cache_->segment_integrand_lower(u, v, bound_segments_, lower))
-    return -std::numeric_limits<double>::infinity();
-  double bound = 0.0;
-  for (int j = 0; j < bound_segments_; ++j) bound += segment_weight_[static_cast<std::size_t>(j)] * lower[j];
-  return bound * (1.0 - 1e-12);
+  if (!cache_->segment_integrand_lower(u, v, bounds, bound_segments_, lower)) return whole;
+  double pieces = 0.0;
+  for (int j = 0; j < bound_segments_; ++j) pieces += segment_weight_[static_cast<std::size_t>(j)] * lower[j];
+  return std::max(whole, pieces * (1.0 - 1e-12));
 }
 
 double EdgeEvaluator::exact_cost(const double* u, const double* v, Counters& counters) const noexcept {
@@ -180,7 +182,7 @@ void EdgeEvaluator::prepare_costs(const double* const* u, const double* const* v
   constexpr std::size_t kStride = kBlock;
   double start[kMaxDim * kBlock], mid[kMaxDim * kBlock], end[kMaxDim * kBlock], delta[kMaxDim * kBlock];
   double q_start[kBlock], q_mid[kBlock], q_end[kBlock], eta[kBlock], l1[kBlock], l2[kBlock];
-  double integrand_lower[kBlock] = {};
+  MetricCache::EdgeBounds bounds[kBlock];
   kernels::CascadeOutcome outcome[kBlock];
   for (int begin = 0; begin < count; begin += kBlock) {
     const int n = std::min(kBlock, count - begin);
@@ -195,7 +197,7 @@ void EdgeEvaluator::prepare_costs(const double* const* u, const double* const* v
         delta[at] = b[k] - a[k];        // prepare_cost's arithmetic, operand for operand
         mid[at] = 0.5 * (a[k] + b[k]);
       }
-      eta[i] = cache_->deflation(a, b, bound_segments_ > 0 ? &integrand_lower[i] : nullptr);
+      eta[i] = cache_->deflation(a, b, bound_segments_ > 0 ? &bounds[i] : nullptr);
     }
     const auto m = static_cast<std::size_t>(n);
     cache_->quadratic_forms(mid, delta, kStride, m, q_mid);
@@ -212,19 +214,14 @@ void EdgeEvaluator::prepare_costs(const double* const* u, const double* const* v
       e.cascade = true;
       e.metric_seconds = share;
       // prepare_cost's sequence: the certified bound first (its L1/L2 values are then unused).
-      if (bound_segments_ > 0 && integrand_lower[i] > 0.0) {
-        e.l1_certified = bound_weight_ * integrand_lower[i] * (1.0 - 1e-12);
+      if (bound_segments_ > 0 && bounds[i].integrand_lower > 0.0) {
+        e.l1_certified = certified_bound(u[begin + i], v[begin + i], bounds[i], e.threshold);
         if (e.l1_certified >= e.threshold) continue;
-        if (bound_segments_ >= 2) {
-          e.l1_certified = std::max(e.l1_certified, segment_bound(u[begin + i], v[begin + i]));
-          if (e.l1_certified >= e.threshold) continue;
-        }
       }
       e.l1_bound = l1[i] / eta[i];  // eq. (9')
       if (outcome[i] == kernels::CascadeOutcome::kRejectedL1) continue;
       e.l2_bound = l2[i] / eta[i];  // eq. (10)
       if (outcome[i] == kernels::CascadeOutcome::kRejectedL2) continue;
-
       Counters timing;  // only its time fields are read
       finish_cost(u[begin + i], v[begin + i], e.threshold, timing, e);
     }
@@ -260,17 +257,13 @@ void EdgeEvaluator::prepare_cost(const double* u, const double* v, double thresh
       delta[i] = v[i] - u[i];
       mid[i] = 0.5 * (u[i] + v[i]);
     }
-    double integrand_lower = 0.0;
-    const double eta = cache_->deflation(u, v, bound_segments_ > 0 ? &integrand_lower : nullptr);
+    MetricCache::EdgeBounds bounds;
+    const double eta = cache_->deflation(u, v, bound_segments_ > 0 ? &bounds : nullptr);
     double q_start = 0.0, q_mid = 0.0, q_end = 0.0;
     bool rejected = false;
-    if (bound_segments_ > 0 && integrand_lower > 0.0) {
-      out.l1_certified = bound_weight_ * integrand_lower * (1.0 - 1e-12);
+    if (bound_segments_ > 0 && bounds.integrand_lower > 0.0) {
+      out.l1_certified = certified_bound(u, v, bounds, threshold);
       rejected = out.l1_certified >= threshold;
-      if (!rejected && bound_segments_ >= 2) {
-        out.l1_certified = std::max(out.l1_certified, segment_bound(u, v));
-        rejected = out.l1_certified >= threshold;
-      }
     }
     if (rejected) {
       // The certified bound decided: L1/L2's estimates are not needed.

@@ -146,8 +146,10 @@ class EdgeEvaluator {
   // The sum of the GL weights (in node order), and W_j of set_bound_segments.
   double bound_weight_ = 0.0;
   std::array<double, MetricCache::kMaxBoundSegments> segment_weight_{};
-  // The certified bound of the pieces (k >= 2), scaled by 1 - 1e-12; -inf when there is none.
-  double segment_bound(const double* u, const double* v) const noexcept;
+  // The larger of the whole edge's certified bound and (k >= 2, when the first stays below
+  // threshold) the pieces', each scaled by 1 - 1e-12; `bounds` from the edge's deflation().
+  double certified_bound(const double* u, const double* v, const MetricCache::EdgeBounds& bounds,
+                         double threshold) const noexcept;
 };
 
 }  // namespace ritstar

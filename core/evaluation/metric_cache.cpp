@@ -276,8 +276,8 @@ void MetricCache::crossed_entry_bounds(const double* u, const double* v, double*
   });
 }
 
-double MetricCache::deflation(const double* u, const double* v, double* integrand_lower) const noexcept {
-  if (integrand_lower != nullptr) *integrand_lower = 0.0;
+double MetricCache::deflation(const double* u, const double* v, EdgeBounds* bounds) const noexcept {
+  if (bounds != nullptr) bounds->integrand_lower = 0.0;
   if (directional_) {
     // Sec. IV-C's argument along Delta (CascadeDeflation::kDirectional): L_i and U_i bound
     // s G_ii over every cell crossed, hence every integrand value of the edge and every cached
@@ -289,6 +289,10 @@ double MetricCache::deflation(const double* u, const double* v, double* integran
     double lower[kMaxDim], upper[kMaxDim];
     double scale_lower;
     crossed_entry_bounds(u, v, lower, upper, scale_lower);
+    if (bounds != nullptr) {
+      std::copy(lower, lower + dim_, bounds->cell_lower.begin());
+      bounds->scale_lower = scale_lower;
+    }
     double box_lo[kMaxDim], box_hi[kMaxDim], box_lower[kMaxDim], box_upper[kMaxDim];
     for (int i = 0; i < dim_; ++i) {
       box_lo[i] = std::min(u[i], v[i]);
@@ -307,7 +311,7 @@ double MetricCache::deflation(const double* u, const double* v, double* integran
       low += lower[i] * scaled * scaled;
       high += upper[i] * scaled * scaled;
     }
-    if (integrand_lower != nullptr && low > 0.0) *integrand_lower = std::sqrt(low) * longest;
+    if (bounds != nullptr && low > 0.0) bounds->integrand_lower = std::sqrt(low) * longest;
     if (!(low > 0.0) || !(high > 0.0)) return std::numeric_limits<double>::infinity();
     return std::sqrt(high / low);
   }
@@ -321,16 +325,12 @@ double MetricCache::deflation(const double* u, const double* v, double* integran
   return std::sqrt(b_max / b_min);
 }
 
-}  // namespace ritstar
-
-namespace ritstar {
-
-bool MetricCache::segment_integrand_lower(const double* u, const double* v, int segments, double* out) const noexcept {
+bool MetricCache::segment_integrand_lower(const double* u, const double* v, const EdgeBounds& bounds, int segments,
+                                          double* out) const noexcept {
   if (!directional_ || segments < 1 || segments > kMaxBoundSegments) return false;
   constexpr int kMaxDim = 32;
-  double lower[kMaxDim], upper[kMaxDim];
-  double scale_lower;
-  crossed_entry_bounds(u, v, lower, upper, scale_lower);
+  const double* lower = bounds.cell_lower.data();
+  const double scale_lower = bounds.scale_lower;
   double longest = 0.0;
   for (int i = 0; i < dim_; ++i) longest = std::max(longest, std::abs(v[i] - u[i]));
   if (!(longest > 0.0)) {

@@ -2,6 +2,7 @@
 // The metric cache (Sec. IV-C, V-A): G_eff = s G sampled on a res^d grid, multilinear
 // interpolation for the L1/L2 estimates, and per-cell bounds that give the deflation factor
 // eta_e of the cascade. L3 never reads the cache: it evaluates G (and s) exactly.
+#include <array>
 #include <vector>
 
 #include "core/evaluation/carm.hpp"
@@ -65,21 +66,31 @@ class MetricCache {
   // of every other; otherwise B is the eigenvalue bound times s, the paper's
   // sqrt(lambda_max / lambda_min), unless directional() (CascadeDeflation above). Either way
   // eta_e^{-1} c_hat <= c_R(u, v) (Sec. IV-C).
-  // With integrand_lower non-null, a directional cache also writes a certified lower bound of
-  // every integrand value sqrt(Delta^T s G Delta) of the edge, the sqrt(sum_i L_i Delta_i^2) that
-  // eta_e already divides by (0 where there is none: other caches). Because every cached estimate
-  // is at most sqrt(sum_i U_i Delta_i^2), eta_e^{-1} c_hat never exceeds it: a cascade stage that
-  // rejects by it rejects at least every edge L1/L2 reject, and never one L3 would accept.
-  double deflation(const double* u, const double* v, double* integrand_lower = nullptr) const noexcept;
+  // What a directional deflation learns about an edge besides eta_e, kept for the cascade's
+  // certified bounds (EdgeEvaluator::set_bound_segments) so that they do not walk the cells again.
+  struct EdgeBounds {
+    // A certified lower bound of every integrand value sqrt(Delta^T s G Delta) of the edge, the
+    // sqrt(sum_i L_i Delta_i^2) that eta_e divides by (0 where there is none: other caches).
+    // Every cached estimate is at most sqrt(sum_i U_i Delta_i^2), so eta_e^{-1} c_hat never
+    // exceeds it: a stage that rejects by it rejects every edge L1/L2 reject, and none L3 keeps.
+    double integrand_lower = 0.0;
+    // The entry bounds over the cells the edge crosses, and their lowest CARM scale.
+    std::array<double, 32> cell_lower{};
+    double scale_lower = 1.0;
+  };
+  // With bounds non-null, a directional cache also fills it.
+  double deflation(const double* u, const double* v, EdgeBounds* bounds = nullptr) const noexcept;
 
   // The same certified lower bound for each of `segments` equal pieces of the edge (piece j runs
   // from u + (j/k) Delta to u + ((j+1)/k) Delta), with the entry bounds taken over the piece's own
-  // bounding box as well as the cells the edge crosses: much tighter than the whole edge's box
-  // for a long edge in high dimension (Tiago's 14-D edges, issue 13), at one
-  // diagonal_entry_bounds call (one diag(M(q))) per piece. Directional caches only: returns
-  // false (writing nothing) otherwise. At most kMaxBoundSegments pieces.
+  // bounding box as well as the cells the edge crosses (`bounds`, from deflation() of the same
+  // edge): much tighter than the whole edge's box for a long edge in high dimension (Tiago's 14-D
+  // edges, issue 13), at one batched diagonal_entry_bounds_many call (diag(M(q)) at the pieces'
+  // centres). Directional caches only: returns false (writing nothing) otherwise. At most
+  // kMaxBoundSegments pieces.
   static constexpr int kMaxBoundSegments = 16;
-  bool segment_integrand_lower(const double* u, const double* v, int segments, double* out) const noexcept;
+  bool segment_integrand_lower(const double* u, const double* v, const EdgeBounds& bounds, int segments,
+                               double* out) const noexcept;
 
   bool conformal() const noexcept { return conformal_; }
   // True when deflation() bounds along Delta (CascadeDeflation::kDirectional took effect).

@@ -203,8 +203,9 @@ TEST_P(ManipulatorEnvironment, CertifiedCascadeBoundsStayBelowTheIntegrand) {
     }
     const VectorX delta = v - u, mid = 0.5 * (u + v);
     const double exact = evaluator.exact_cost(u.data(), v.data(), counters);
-    double whole = 0.0;
-    const double eta = cache.deflation(u.data(), v.data(), &whole);
+    MetricCache::EdgeBounds bounds;
+    const double eta = cache.deflation(u.data(), v.data(), &bounds);
+    const double whole = bounds.integrand_lower;
     ASSERT_GT(whole, 0.0);
     const double l1 = kernels::midpoint_estimate(cache.quadratic_form(mid.data(), delta.data()));
     const double l2 = kernels::simpson_estimate(cache.quadratic_form(u.data(), delta.data()),
@@ -215,7 +216,7 @@ TEST_P(ManipulatorEnvironment, CertifiedCascadeBoundsStayBelowTheIntegrand) {
     EXPECT_LE(whole, exact) << "edge " << e;
     for (int pieces : {1, 2, 4, 8}) {
       double lower[MetricCache::kMaxBoundSegments];
-      ASSERT_TRUE(cache.segment_integrand_lower(u.data(), v.data(), pieces, lower));
+      ASSERT_TRUE(cache.segment_integrand_lower(u.data(), v.data(), bounds, pieces, lower));
       double bound = 0.0;
       for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
         const double t = rule.nodes[k];
