@@ -103,6 +103,7 @@ ritstar_add_test(experiments/app/test_budgets.cpp LINK ritstar_app)
 ritstar_add_test(experiments/app/test_volume_mismatch.cpp LINK ritstar_app SOURCE_DIR BINARY)
 ritstar_add_test(experiments/app/test_ompl_bridge.cpp LINK ritstar_app BINARY)
 ritstar_add_test(experiments/app/test_cli.cpp LINK ritstar_app SOURCE_DIR BINARY)
+ritstar_add_test(experiments/app/test_outputs.cpp LINK ritstar_app SOURCE_DIR BINARY)
 # Every key of every shipped scene and config renamed in turn is refused (in-process, seconds).
 ritstar_add_test(experiments/app/test_strict_keys.cpp LINK ritstar_app SOURCE_DIR)
 

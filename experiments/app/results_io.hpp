@@ -80,5 +80,8 @@ std::string format_number(double value);  // shortest round-trip text; "nan", "i
 std::string program_version();
 std::string build_description();
 std::string cpu_model();
+std::string host_name();
+// The current time in UTC, ISO 8601 to the second (2026-12-21T04:01:49Z).
+std::string utc_timestamp();
 
 }  // namespace ritstar

@@ -255,18 +255,51 @@ std::string strip_shard(const std::string& campaign) {
 // The trial file: its first line is the trials.csv row, the rest its progress.csv rows.
 std::string trial_file_text(const TrialRecord& record) { return csv_line(trial_row(record)) + progress_rows(record); }
 
-std::string machine_metadata(int threads) {
+// Where and when a campaign ran: the host (hosts, comma-separated, for merged shards of several)
+// and its start in UTC (the earliest, for a resumed campaign and for merged shards). OMPL's logs
+// report both ("Running on", "Starting at").
+struct RunOrigin {
+  std::string host;
+  std::string started;
+};
+
+// A top-level scalar of a metadata.yaml we wrote (`key: value` or `key: "value"`), or "".
+std::string metadata_value(const fs::path& metadata, const std::string& key) {
+  if (!fs::exists(metadata)) return "";
+  std::istringstream in(read_text_file(metadata.string()));
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(key + ": ", 0) != 0) continue;
+    std::string value = line.substr(key.size() + 2);
+    if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
+    return value;
+  }
+  return "";
+}
+
+// This run's origin; a directory resumed keeps the start its metadata.yaml already records
+// (ISO 8601 UTC times compare as text).
+RunOrigin run_origin(const fs::path& dir) {
+  RunOrigin origin{host_name(), utc_timestamp()};
+  const std::string earlier = dir.empty() ? "" : metadata_value(dir / "metadata.yaml", "started");
+  if (!earlier.empty() && earlier < origin.started) origin.started = earlier;
+  return origin;
+}
+
+std::string machine_metadata(int threads, const RunOrigin& origin) {
   std::ostringstream out;
   out << "program: \"" << program_version() << "\"\n";
   out << "build: \"" << build_description() << "\"\n";
   out << "cpu: \"" << cpu_model() << "\"\n";
   out << "threads: " << threads << "\n";
+  out << "host: \"" << origin.host << "\"\n";
+  out << "started: \"" << origin.started << "\"\n";
   return out.str();
 }
 
 // Writes trials.csv, progress.csv, summary.md and metadata.yaml from the trial files present.
 BenchOutcome aggregate(const fs::path& dir, const std::vector<std::string>& job_names, const std::string& campaign_text,
-                       int threads, std::ostream& log) {
+                       int threads, const RunOrigin& origin, std::ostream& log) {
   BenchOutcome outcome;
   std::string trials = csv_line(trial_columns()), progress = progress_header();
   for (const std::string& name : job_names) {
@@ -283,7 +316,7 @@ BenchOutcome aggregate(const fs::path& dir, const std::vector<std::string>& job_
   write_file_atomically((dir / "trials.csv").string(), trials);
   write_file_atomically((dir / "progress.csv").string(), progress);
   write_file_atomically((dir / "summary.md").string(), "# Benchmark summary\n\n" + summary);
-  write_file_atomically((dir / "metadata.yaml").string(), machine_metadata(threads) + campaign_text);
+  write_file_atomically((dir / "metadata.yaml").string(), machine_metadata(threads, origin) + campaign_text);
   log << summary;
   return outcome;
 }
@@ -354,6 +387,7 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
     }
   }
 
+  const RunOrigin origin = run_origin(persist ? dir : fs::path());
   const std::vector<Job> jobs = all_jobs(spec);
   std::vector<std::size_t> todo;
   std::size_t resumed = 0;
@@ -397,7 +431,7 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
     std::vector<std::string> owned;
     for (std::size_t j = 0; j < jobs.size(); ++j)
       if (shard.owns(j)) owned.push_back(campaign.job_names[j]);
-    outcome = aggregate(dir, owned, campaign_text, threads, log);
+    outcome = aggregate(dir, owned, campaign_text, threads, origin, log);
     log << "results written to " << options.out_dir << "\n";
   } else {
     for (const auto& r : records) outcome.rows.push_back(trial_row(r));
@@ -413,6 +447,8 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
   std::string identity;
   std::vector<std::string> job_names;
   std::map<std::string, std::string> owner;  // trial file -> shard directory
+  std::vector<std::string> hosts;
+  RunOrigin origin;
   for (const auto& shard_dir : shard_dirs) {
     const fs::path campaign_file = fs::path(shard_dir) / "campaign.yaml";
     if (!fs::exists(campaign_file)) throw InputError(shard_dir, "has no campaign.yaml (not a results directory)");
@@ -426,6 +462,10 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
     } else if (text != identity) {
       throw InputError(shard_dir, "belongs to a different campaign than " + shard_dirs.front() + " (settings, seeds or trials differ)");
     }
+    const fs::path metadata = fs::path(shard_dir) / "metadata.yaml";
+    const std::string host = metadata_value(metadata, "host"), started = metadata_value(metadata, "started");
+    if (!host.empty() && std::find(hosts.begin(), hosts.end(), host) == hosts.end()) hosts.push_back(host);
+    if (!started.empty() && (origin.started.empty() || started < origin.started)) origin.started = started;
     if (!fs::exists(fs::path(shard_dir) / "trials")) continue;
     for (const auto& entry : fs::directory_iterator(fs::path(shard_dir) / "trials")) {
       if (entry.path().extension() != ".csv") continue;
@@ -434,6 +474,10 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
       if (!inserted) throw InputError(shard_dir, "overlaps " + it->second + ": both hold trial " + name);
     }
   }
+  std::sort(hosts.begin(), hosts.end());
+  for (const auto& host : hosts) origin.host += (origin.host.empty() ? "" : ",") + host;
+  if (origin.host.empty()) origin.host = "unknown";
+  if (origin.started.empty()) origin.started = "unknown date";
   const fs::path dir(out_dir);
   if (fs::exists(dir / "campaign.yaml") || fs::exists(dir / "trials"))
     throw InputError(out_dir, "already holds results; merge into a new directory");
@@ -441,7 +485,7 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
   for (const auto& [name, shard_dir] : owner)
     fs::copy_file(fs::path(shard_dir) / "trials" / name, dir / "trials" / name);
   write_file_atomically((dir / "campaign.yaml").string(), identity);
-  BenchOutcome outcome = aggregate(dir, job_names, identity, hardware_threads(), log);
+  BenchOutcome outcome = aggregate(dir, job_names, identity, hardware_threads(), origin, log);
   log << "merged " << owner.size() << " of " << job_names.size() << " trials into " << out_dir << "\n";
   return outcome;
 }
@@ -492,7 +536,7 @@ TrialRecord run_plan(const RunOptions& options, std::ostream& log) {
     if (r.success) write_file_atomically((dir / "path.csv").string(), path_csv(r.path));
     write_file_atomically((dir / "trace.csv").string(), trace_csv(r));
     std::ostringstream meta;
-    meta << machine_metadata(1) << "seed: " << options.seed << "\nenvironment: " << env->name << "\nsource: \""
+    meta << machine_metadata(1, run_origin({})) << "seed: " << options.seed << "\nenvironment: " << env->name << "\nsource: \""
          << env->file << "\"\nmetric: \"" << env->metric->describe() << "\"\nplanner: " << spec.name << "\nsettings:\n";
     for (const auto& [k, v] : settings_to_key_values(settings, spec.family)) meta << "  " << k << ": " << v << "\n";
     write_file_atomically((dir / "metadata.yaml").string(), meta.str());

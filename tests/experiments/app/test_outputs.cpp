@@ -1,0 +1,211 @@
+// What a campaign leaves for a researcher to publish or to hand to other tools (issue 16): OMPL
+// benchmark logs that OMPL's own ompl_benchmark_statistics reads as it reads OMPL's, metadata.yaml
+// with the host and the start, summary.md's missing values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/support/binary_runner.hpp"
+
+namespace ritstar {
+namespace {
+namespace fs = std::filesystem;
+
+using test_support::Outcome;
+using test_support::run_ritstar;
+using test_support::slurp;
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> fields;
+  std::stringstream in(text);
+  std::string field;
+  while (std::getline(in, field, separator)) fields.push_back(field);
+  return fields;
+}
+
+// A CSV file we wrote (never quoted): the header's columns by name, and the rows.
+struct Csv {
+  std::map<std::string, std::size_t> column;
+  std::vector<std::vector<std::string>> rows;
+  const std::string& at(std::size_t row, const std::string& name) const { return rows[row][column.at(name)]; }
+};
+
+Csv read_csv(const std::string& path) {
+  Csv csv;
+  std::stringstream in(slurp(path));
+  std::string line;
+  std::getline(in, line);
+  const auto header = split(line, ',');
+  for (std::size_t i = 0; i < header.size(); ++i) csv.column[header[i]] = i;
+  while (std::getline(in, line))
+    if (!line.empty()) csv.rows.push_back(split(line, ','));
+  return csv;
+}
+
+// The value a log line `<value> <words>` gives for the line ending in `words`.
+std::string log_value(const std::string& log, const std::string& words) {
+  std::stringstream in(log);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.size() > words.size() && line.compare(line.size() - words.size(), words.size(), words) == 0)
+      return line.substr(0, line.size() - words.size() - 1);
+  return "(no line '" + words + "')";
+}
+
+std::string line_after(const std::string& log, const std::string& prefix) {
+  std::stringstream in(log);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
+  return "(no line '" + prefix + "')";
+}
+
+class Outputs : public ::testing::Test {
+ protected:
+  // Two environments (one of them a scene file of one wall), two planners, three trials each,
+  // time-limited at 0.3 s so that the runs span several ticks of OMPL's 0.05 s progress grid.
+  void run_campaign() {
+    const std::string scene = (dir_ / "wall.yaml").string();
+    std::ofstream(scene) << "bounds: {lower: [0, 0], upper: [1, 1]}\nstart: [0.1, 0.5]\ngoal: [0.9, 0.5]\n"
+                            "metric: {type: identity}\nobstacles:\n  - box: {min: [0.4, 0.2], max: [0.6, 0.8]}\n";
+    const Outcome b = run_ritstar("bench --envs random_world_2d," + scene +
+                                  " --planners rit,bit --trials 3 --time-limit 0.3 --max-batches 100000 --threads 2 "
+                                  "--no-progress --out " + out_);
+    ASSERT_EQ(b.exit_code, 0) << b.err;
+    const Outcome e = run_ritstar("export-ompl " + out_);
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+  }
+
+  const test_support::ScratchDir scratch_{"ritstar_outputs"};
+  const fs::path dir_ = scratch_.path();
+  const std::string out_ = (dir_ / "results").string();
+  const std::vector<std::string> envs_ = {"random_world_2d", "wall"};
+};
+
+TEST_F(Outputs, MetadataRecordsTheHostAndTheStart) {
+  run_campaign();
+  const std::string meta = slurp(out_ + "/metadata.yaml");
+  EXPECT_TRUE(std::regex_search(meta, std::regex("\nhost: \"[^\"]+\"\n"))) << meta;
+  EXPECT_TRUE(std::regex_search(meta, std::regex("\nstarted: \"20[0-9]{2}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}Z\"\n")))
+      << meta;
+}
+
+// Every header field of each log is this environment's: the time limit (not the longest run),
+// the start and the host of metadata.yaml, the run count, the time its own runs took.
+TEST_F(Outputs, OmplLogHeadersHoldTheTimeLimitRunCountStartHostAndOwnTotal) {
+  run_campaign();
+  const std::string meta = slurp(out_ + "/metadata.yaml");
+  const Csv trials = read_csv(out_ + "/trials.csv");
+  std::map<std::string, double> total;
+  for (std::size_t r = 0; r < trials.rows.size(); ++r) total[trials.at(r, "env")] += std::stod(trials.at(r, "wall_s"));
+  for (const std::string& env : envs_) {
+    const std::string log = slurp(out_ + "/ompl/" + env + ".log");
+    ASSERT_FALSE(log.empty()) << env;
+    EXPECT_EQ(log_value(log, "seconds per run"), "0.3") << env;
+    EXPECT_EQ(log_value(log, "runs per planner"), "3") << env;
+    EXPECT_EQ(log_value(log, "is the random seed"), "60") << env;
+    EXPECT_NEAR(std::stod(log_value(log, "seconds spent to collect the data")), total[env], 1e-9) << env;
+    EXPECT_NE(line_after(log, "Starting at "), "unknown date");
+    EXPECT_NE(meta.find("started: \"" + line_after(log, "Starting at ") + "\""), std::string::npos) << log;
+    EXPECT_NE(meta.find("host: \"" + line_after(log, "Running on ") + "\""), std::string::npos) << log;
+  }
+  EXPECT_NE(total["random_world_2d"], total["wall"]);
+}
+
+// OMPL's ompl_benchmark_statistics (Debian's ompl-demos) loads the logs into the database Planner
+// Arena reads; the database holds the run counts, the time limit, the standard properties, and
+// progress on OMPL's 0.05 s grid whose mean at a tick is the mean of the best costs progress.csv
+// gives at that time.
+TEST_F(Outputs, OmplsStatisticsScriptReadsCountsTimeLimitPropertiesAndProgressMeans) {
+  const std::string tool = "/usr/bin/ompl_benchmark_statistics";
+  if (!fs::exists(tool)) GTEST_SKIP() << "ompl-demos is not installed";
+  run_campaign();
+  const std::string db = (dir_ / "results.db").string(), script = (dir_ / "query.py").string(),
+                    answers = (dir_ / "answers.txt").string();
+  std::ofstream(script)
+      << "import sqlite3, sys\n"
+         "c = sqlite3.connect(sys.argv[1]).cursor()\n"
+         "for row in c.execute('SELECT name, runcount, timelimit, date FROM experiments'):\n"
+         "    print('experiment', *row)\n"
+         "for row in c.execute('SELECT e.name, p.name, COUNT(*), SUM(r.solved), SUM(r.approximate_solution), "
+         "SUM(r.correct_solution), SUM(r.solution_segments) FROM runs r JOIN experiments e ON r.experimentid = e.id "
+         "JOIN plannerConfigs p ON r.plannerid = p.id GROUP BY e.name, p.name'):\n"
+         "    print('runs', *row)\n"
+         "for row in c.execute('SELECT e.name, p.name, AVG(g.best_cost), COUNT(g.best_cost) FROM progress g "
+         "JOIN runs r ON g.runid = r.id JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON "
+         "r.plannerid = p.id WHERE g.time = 0.2 GROUP BY e.name, p.name'):\n"
+         "    print('mean', *row)\n"
+         "for row in c.execute('SELECT e.name, MIN(n), MAX(n) FROM (SELECT runid, COUNT(*) AS n FROM progress GROUP "
+         "BY runid) JOIN runs r ON runid = r.id JOIN experiments e ON r.experimentid = e.id GROUP BY e.name'):\n"
+         "    print('samples', *row)\n";
+  std::string command = tool;
+  for (const std::string& env : envs_) command += " " + out_ + "/ompl/" + env + ".log";
+  command += " -d " + db + " > " + answers + " 2>&1 && python3 " + script + " " + db + " > " + answers + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << slurp(answers);
+  std::map<std::string, std::vector<std::string>> answer;  // "kind env [planner]" -> the rest
+  std::stringstream in(slurp(answers));
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto f = split(line, ' ');
+    if (f.size() < 3) continue;
+    const std::size_t key_fields = f[0] == "experiment" || f[0] == "samples" ? 2 : 3;
+    std::string key;
+    for (std::size_t i = 0; i < key_fields; ++i) key += (i ? " " : "") + f[i];
+    answer[key] = std::vector<std::string>(f.begin() + static_cast<long>(key_fields), f.end());
+  }
+
+  // The mean best cost at t = 0.2 s from progress.csv: each run's last reported cost at or before
+  // then, over the runs that had a solution by then.
+  const Csv trials = read_csv(out_ + "/trials.csv"), progress = read_csv(out_ + "/progress.csv");
+  std::map<std::string, std::map<std::string, double>> cost_at;  // env/planner -> trial -> cost
+  for (std::size_t r = 0; r < progress.rows.size(); ++r)
+    if (std::stod(progress.at(r, "t_s")) <= 0.2)
+      cost_at[progress.at(r, "env") + "/" + progress.at(r, "planner")][progress.at(r, "trial")] =
+          std::stod(progress.at(r, "best_cost"));
+  for (const std::string& env : envs_) {
+    const auto& experiment = answer["experiment " + env];
+    ASSERT_GE(experiment.size(), 3u) << slurp(answers);
+    EXPECT_EQ(experiment[0], "3") << env;      // runs per planner
+    EXPECT_EQ(experiment[1], "0.3") << env;    // the time limit
+    EXPECT_NE(experiment[2], "unknown") << env;
+    const auto& samples = answer["samples " + env];
+    ASSERT_EQ(samples.size(), 2u) << slurp(answers);
+    EXPECT_EQ(samples[0], samples[1]) << env << ": every run has the same number of progress samples";
+    EXPECT_GE(std::stoi(samples[0]), 7) << env << ": 0, 0.05, ..., 0.3 s at least";
+    for (const char* planner : {"rit", "bit"}) {
+      const auto& runs = answer["runs " + env + " geometric_" + planner];
+      ASSERT_EQ(runs.size(), 5u) << slurp(answers);
+      EXPECT_EQ(runs[0], "3");
+      int solved = 0;
+      long segments = 0;
+      for (std::size_t r = 0; r < trials.rows.size(); ++r)
+        if (trials.at(r, "env") == env && trials.at(r, "planner") == planner && trials.at(r, "success") == "1") {
+          ++solved;
+          segments += std::stol(trials.at(r, "path_waypoints")) - 1;
+        }
+      EXPECT_EQ(runs[1], std::to_string(solved)) << "solved";
+      EXPECT_EQ(runs[2], "0") << "approximate solution";
+      EXPECT_EQ(runs[3], std::to_string(solved)) << "correct solution";
+      EXPECT_EQ(runs[4], std::to_string(segments)) << "solution segments";
+      const auto& costs = cost_at[env + "/" + planner];
+      ASSERT_FALSE(costs.empty()) << env << " " << planner;
+      double sum = 0.0;
+      for (const auto& [trial, cost] : costs) sum += cost;
+      const auto& mean = answer["mean " + env + " geometric_" + planner];
+      ASSERT_EQ(mean.size(), 2u) << slurp(answers);
+      EXPECT_NEAR(std::stod(mean[0]), sum / static_cast<double>(costs.size()), 1e-12) << env << " " << planner;
+      EXPECT_EQ(mean[1], std::to_string(costs.size()));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ritstar
