@@ -8,6 +8,7 @@ packages=(
   liburdfdom-dev liborocos-kdl-dev
   libompl-dev ompl-demos
   python3 python3-matplotlib
+  slurm-wlm munge  # scripts/ci/outputs.sh runs the Slurm job-array script on a one-node cluster
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -78,8 +78,7 @@ CampaignFacts read_campaign_facts(const fs::path& metadata_path) {
 // last progress row at or before the tick, "inf" (NULL in OMPL's database) before the first
 // solution. After the run ended its best cost stays what it was, so every run of an environment
 // has the same number of samples -- OMPL's progress plot cuts all runs to the shortest one.
-std::string sampled_progress(const std::vector<const Row*>& steps, std::size_t c_time, std::size_t c_cost,
-                             long ticks) {
+std::string sampled_progress(const std::vector<const Row*>& steps, std::size_t c_time, std::size_t c_cost, long ticks) {
   std::string line;
   std::size_t next = 0;
   std::string cost = "inf";
@@ -98,7 +97,8 @@ std::vector<std::string> write_ompl_logs(const std::string& dir_text, std::ostre
   const CsvTable trials = read_csv_file((dir / "trials.csv").string());
   const CsvTable progress = read_csv_file((dir / "progress.csv").string());
   const fs::path metadata_path = dir / "metadata.yaml";
-  if (!fs::exists(metadata_path)) throw InputError(metadata_path.string(), "cannot open file (is this a `ritstar bench` results directory?)");
+  if (!fs::exists(metadata_path))
+    throw InputError(metadata_path.string(), "cannot open file (is this a `ritstar bench` results directory?)");
   const CampaignFacts facts = read_campaign_facts(metadata_path);
   const std::size_t c_env = trials.require("env"), c_planner = trials.require("planner"),
                     c_trial = trials.require("trial"), c_success = trials.require("success"),
@@ -122,7 +122,8 @@ std::vector<std::string> write_ompl_logs(const std::string& dir_text, std::ostre
       {"solution difference", "REAL", [solved](const Row& r) { return std::string(solved(r) ? "0" : ""); }},
       // OMPL's "correct solution" is the path checked segment by segment; ours is the exact
       // (continuous) check of every segment.
-      {"correct solution", "BOOLEAN", [solved, c_valid](const Row& r) { return solved(r) ? r[c_valid] : std::string(); }},
+      {"correct solution", "BOOLEAN",
+       [solved, c_valid](const Row& r) { return solved(r) ? r[c_valid] : std::string(); }},
       {"solution segments", "INTEGER",
        [solved, c_waypoints](const Row& r) {
          const double waypoints = field_number(r[c_waypoints]);
@@ -179,9 +180,9 @@ std::vector<std::string> write_ompl_logs(const std::string& dir_text, std::ostre
     long runs_per_planner = facts.trials;
     if (runs_per_planner < 0)
       for (const auto& planner : planners[env])
-        runs_per_planner = std::max<long>(runs_per_planner, std::count_if(trials.rows.begin(), trials.rows.end(), [&](const Row& r) {
-                                            return r[c_env] == env && r[c_planner] == planner;
-                                          }));
+        runs_per_planner = std::max<long>(
+            runs_per_planner, std::count_if(trials.rows.begin(), trials.rows.end(),
+                                            [&](const Row& r) { return r[c_env] == env && r[c_planner] == planner; }));
     const long ticks = static_cast<long>(std::floor(longest * kTicksPerSecond));
 
     std::ostringstream out;
@@ -190,7 +191,9 @@ std::vector<std::string> write_ompl_logs(const std::string& dir_text, std::ostre
     out << "0 experiment properties\n";
     out << "Running on " << facts.host << "\n";
     out << "Starting at " << facts.started << "\n";
-    out << "<<<|\n" << "ritstar results of " << dir_text << " (environment " << env << ")\n" << metadata << "|>>>\n";
+    out << "<<<|\n"
+        << "ritstar results of " << dir_text << " (environment " << env << ")\n"
+        << metadata << "|>>>\n";
     out << "<<<|\n" << cpu_model() << "\n|>>>\n";
     out << facts.base_seed << " is the random seed\n";
     out << format_number(limit->second) << " seconds per run\n";

@@ -405,7 +405,7 @@ TEST_F(Cli, SlurmArrayScriptShardsAndMerges) {
   for (int task = 1; task <= 2; ++task) {
     const std::string command = "cd " + dir_.string() + " && RITSTAR_BIN=" + RITSTAR_BINARY + " SLURM_ARRAY_TASK_ID=" +
                                 std::to_string(task) + " SLURM_ARRAY_TASK_COUNT=2 bash " + RITSTAR_SOURCE_DIR +
-                                "/experiments/slurm/ritstar_array.sbatch " + config + " " + out + " > /dev/null 2>&1";
+                                "/experiments/slurm/ritstar_array.sbatch " + config + " " + out + " 2 > /dev/null 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
   }
   const Outcome m = run("merge --out " + out + "/merged " + out + "/shard-1 " + out + "/shard-2");

@@ -2,6 +2,7 @@
 // benchmark logs that OMPL's own ompl_benchmark_statistics reads as it reads OMPL's, metadata.yaml
 // with the host and the start, summary.md's missing values.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -78,7 +79,8 @@ class Outputs : public ::testing::Test {
                             "metric: {type: identity}\nobstacles:\n  - box: {min: [0.4, 0.2], max: [0.6, 0.8]}\n";
     const Outcome b = run_ritstar("bench --envs random_world_2d," + scene +
                                   " --planners rit,bit --trials 3 --time-limit 0.3 --max-batches 100000 --threads 2 "
-                                  "--no-progress --out " + out_);
+                                  "--no-progress --out " +
+                                  out_);
     ASSERT_EQ(b.exit_code, 0) << b.err;
     const Outcome e = run_ritstar("export-ompl " + out_);
     ASSERT_EQ(e.exit_code, 0) << e.err;
@@ -94,7 +96,8 @@ TEST_F(Outputs, MetadataRecordsTheHostAndTheStart) {
   run_campaign();
   const std::string meta = slurp(out_ + "/metadata.yaml");
   EXPECT_TRUE(std::regex_search(meta, std::regex("\nhost: \"[^\"]+\"\n"))) << meta;
-  EXPECT_TRUE(std::regex_search(meta, std::regex("\nstarted: \"20[0-9]{2}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}Z\"\n")))
+  EXPECT_TRUE(
+      std::regex_search(meta, std::regex("\nstarted: \"20[0-9]{2}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}Z\"\n")))
       << meta;
 }
 
@@ -173,8 +176,8 @@ TEST_F(Outputs, OmplsStatisticsScriptReadsCountsTimeLimitPropertiesAndProgressMe
   for (const std::string& env : envs_) {
     const auto& experiment = answer["experiment " + env];
     ASSERT_GE(experiment.size(), 3u) << slurp(answers);
-    EXPECT_EQ(experiment[0], "3") << env;      // runs per planner
-    EXPECT_EQ(experiment[1], "0.3") << env;    // the time limit
+    EXPECT_EQ(experiment[0], "3") << env;    // runs per planner
+    EXPECT_EQ(experiment[1], "0.3") << env;  // the time limit
     EXPECT_NE(experiment[2], "unknown") << env;
     const auto& samples = answer["samples " + env];
     ASSERT_EQ(samples.size(), 2u) << slurp(answers);
@@ -205,6 +208,88 @@ TEST_F(Outputs, OmplsStatisticsScriptReadsCountsTimeLimitPropertiesAndProgressMe
       EXPECT_EQ(mean[1], std::to_string(costs.size()));
     }
   }
+}
+
+// experiments/slurm/ritstar_array.sbatch run as Slurm runs an array task (scripts/ci/outputs.sh
+// runs it on a real one-node cluster): the environment Slurm gives the task, then the script.
+class SlurmArrayScript : public ::testing::Test {
+ protected:
+  SlurmArrayScript() {
+    std::ofstream(config_) << "envs: [random_world_2d]\nplanners: [rit]\nprotocol: {trials: 4, max_batches: 5}\n";
+  }
+
+  // One array task: its id and the array's first and last ids as Slurm sets them.
+  Outcome task(int id, int first, int last, const std::string& shards = "2") const {
+    const std::string log = (dir_ / "task.log").string();
+    const std::string command =
+        "cd " + dir_.string() + " && RITSTAR_BIN=" + RITSTAR_BINARY + " SLURM_ARRAY_TASK_ID=" + std::to_string(id) +
+        " SLURM_ARRAY_TASK_MIN=" + std::to_string(first) + " SLURM_ARRAY_TASK_MAX=" + std::to_string(last) +
+        " SLURM_ARRAY_TASK_COUNT=" + std::to_string(last - first + 1) + " bash " + RITSTAR_SOURCE_DIR +
+        "/experiments/slurm/ritstar_array.sbatch " + config_ + " " + out_ + " " + shards + " > " + log + " 2>&1";
+    Outcome o;
+    const int status = std::system(command.c_str());
+    o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    o.err = slurp(log);
+    return o;
+  }
+
+  Outcome merge() const {
+    const std::string log = (dir_ / "merge.log").string();
+    const std::string command = "cd " + dir_.string() + " && RITSTAR_BIN=" + RITSTAR_BINARY + " bash " +
+                                RITSTAR_SOURCE_DIR + "/experiments/slurm/merge.sh " + out_ + " > " + log + " 2>&1";
+    Outcome o;
+    const int status = std::system(command.c_str());
+    o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    o.err = slurp(log);
+    return o;
+  }
+
+  const test_support::ScratchDir scratch_{"ritstar_slurm_script"};
+  const fs::path dir_ = scratch_.path();
+  const std::string config_ = (dir_ / "campaign.yaml").string();
+  const std::string out_ = (dir_ / "results").string();
+};
+
+// Re-submitting one task of an array (`sbatch --array=2`, an array of one task) runs its slice
+// of the same campaign again and resumes it, rather than becoming --shard 2/1.
+TEST_F(SlurmArrayScript, ResubmittingOneTaskResumesItsSlice) {
+  ASSERT_EQ(task(1, 1, 2).exit_code, 0);
+  ASSERT_EQ(task(2, 1, 2).exit_code, 0);
+  const Outcome again = task(2, 2, 2);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("resuming: 2 finished trials kept, 0 to run"), std::string::npos) << again.err;
+  const Outcome m = merge();
+  EXPECT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_NE(m.err.find("merged 4 trials into"), std::string::npos) << m.err;
+  EXPECT_EQ(read_csv(out_ + "/merged/trials.csv").rows.size(), 4u);
+}
+
+// An array starting at 0 (`--array=0-1`) covers the same two slices.
+TEST_F(SlurmArrayScript, ArraysStartingAtZeroCoverEverySlice) {
+  const Outcome first = task(0, 0, 1);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_EQ(task(1, 0, 1).exit_code, 0);
+  EXPECT_TRUE(fs::exists(out_ + "/shard-1/trials.csv"));
+  EXPECT_TRUE(fs::exists(out_ + "/shard-2/trials.csv"));
+  const Outcome m = merge();
+  EXPECT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_EQ(read_csv(out_ + "/merged/trials.csv").rows.size(), 4u);
+}
+
+// A task id beyond the shard count, a shard count that is not a number, and a merge of a campaign
+// with a slice missing are refused with a message, exit 2, and no merged directory.
+TEST_F(SlurmArrayScript, RefusesTasksOutsideTheShardsAndIncompleteMerges) {
+  const Outcome beyond = task(3, 1, 3);
+  EXPECT_EQ(beyond.exit_code, 2);
+  EXPECT_NE(beyond.err.find("array task 3 is outside 0..2"), std::string::npos) << beyond.err;
+  const Outcome bad = task(1, 1, 2, "two");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("SHARDS must be a positive integer"), std::string::npos) << bad.err;
+  ASSERT_EQ(task(1, 1, 2).exit_code, 0);
+  const Outcome m = merge();
+  EXPECT_EQ(m.exit_code, 2);
+  EXPECT_NE(m.err.find("holds 2 of the campaign's 4 trials"), std::string::npos) << m.err;
+  EXPECT_FALSE(fs::exists(out_ + "/merged"));
 }
 
 }  // namespace
