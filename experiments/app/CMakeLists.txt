@@ -13,6 +13,8 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" RITSTAR_BUILD_TYPE_UPPER)
 add_library(ritstar_app STATIC
   planners.cpp
   results_io.cpp
+  directory_lock.cpp
+  install_paths.cpp
   campaign.cpp
   report.cpp
   ompl_log.cpp
@@ -39,3 +41,5 @@ target_link_libraries(ritstar PRIVATE ritstar_app)
 # The quick start runs build/ritstar directly.
 set_target_properties(ritstar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS ritstar RUNTIME DESTINATION bin)
+# The report's plot script, beside the installed program (install_paths.hpp finds it there).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/plots/ DESTINATION share/ritstar/plots FILES_MATCHING PATTERN "*.py")

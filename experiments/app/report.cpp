@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/model/error.hpp"
+#include "experiments/app/install_paths.hpp"
 #include "experiments/app/results_io.hpp"
 #include "experiments/scenes/robot_environment.hpp"
 #include "experiments/app/runner.hpp"
@@ -437,7 +438,7 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
       // The tables do not depend on the scene file; a moved or edited one costs only this plot.
       log << "frames plot skipped: " << e.what() << "\n";
     }
-    const std::string script = std::string(RITSTAR_SOURCE_DIR) + "/experiments/plots/plot_results.py";
+    const std::string script = plot_script().string();
     const std::string command = options.python + " " + script + " " + dir.string() + " > " + (dir / "report" / "plot.log").string() + " 2>&1";
     const int status = std::system(command.c_str());
     if (status != 0) {

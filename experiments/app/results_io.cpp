@@ -219,12 +219,18 @@ std::string summary_markdown(const std::vector<SummaryRow>& rows) {
   std::ostringstream out;
   out << "| env | planner | trials | success % | t_init min (s) | t_init median (s) | c_init median | c_final median |\n";
   out << "|---|---|---:|---:|---:|---:|---:|---:|\n";
-  char buffer[256];
+  // A missing value (no trial solved) prints as "-", as in the report's tables (report.cpp).
+  const auto cell = [](double value) {
+    if (std::isnan(value)) return std::string("-");
+    char text[64];
+    std::snprintf(text, sizeof text, "%.4f", value);
+    return std::string(text);
+  };
+  char buffer[64];
   for (const auto& r : rows) {
-    std::snprintf(buffer, sizeof buffer, "| %s | %s | %d | %.0f | %.4f | %.4f | %.4f | %.4f |\n", r.env.c_str(),
-                  r.planner.c_str(), r.trials, r.trials ? 100.0 * r.successes / r.trials : 0.0, r.t_init_min,
-                  r.t_init_median, r.c_init_median, r.c_final_median);
-    out << buffer;
+    std::snprintf(buffer, sizeof buffer, "%.0f", r.trials ? 100.0 * r.successes / r.trials : 0.0);
+    out << "| " << r.env << " | " << r.planner << " | " << r.trials << " | " << buffer << " | " << cell(r.t_init_min)
+        << " | " << cell(r.t_init_median) << " | " << cell(r.c_init_median) << " | " << cell(r.c_final_median) << " |\n";
   }
   return out.str();
 }

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cctype>
 #include <map>
+#include <memory>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "core/model/parallel.hpp"
 #include "core/search/planning_support.hpp"
 #include "core/search/snapshot_recorder.hpp"
+#include "experiments/app/directory_lock.hpp"
 #include "experiments/app/planners.hpp"
 #include "experiments/scenes/key_value.hpp"
 #include "experiments/scenes/text_file.hpp"
@@ -373,7 +375,7 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
   const int threads = options.threads > 0 ? options.threads : hardware_threads();
   const bool persist = !options.out_dir.empty();
   const fs::path dir(options.out_dir);
-  if (persist) {
+  const auto check_results_dir = [&] {
     std::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
       throw InputError("--out " + options.out_dir, "exists and is not a directory");
@@ -385,6 +387,15 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
     } else if (fs::exists(dir / "trials")) {
       throw InputError("--out " + options.out_dir, "holds trial files but no campaign.yaml; use another directory");
     }
+  };
+  // One writer at a time (directory_lock.hpp), held until the results are written. The directory
+  // is checked again once locked: another campaign may have written it in between.
+  std::optional<DirectoryLock> lock;
+  if (persist) {
+    check_results_dir();
+    fs::create_directories(dir);
+    lock.emplace(dir, "--out " + options.out_dir);
+    check_results_dir();
   }
 
   const RunOrigin origin = run_origin(persist ? dir : fs::path());
@@ -479,6 +490,13 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
   if (origin.host.empty()) origin.host = "unknown";
   if (origin.started.empty()) origin.started = "unknown date";
   const fs::path dir(out_dir);
+  if (fs::exists(dir / "campaign.yaml") || fs::exists(dir / "trials"))
+    throw InputError(out_dir, "already holds results; merge into a new directory");
+  // No shard may be written while it is merged, nor the merged directory by two merges at once.
+  std::vector<std::unique_ptr<DirectoryLock>> shard_locks;
+  for (const auto& shard_dir : shard_dirs) shard_locks.push_back(std::make_unique<DirectoryLock>(shard_dir, shard_dir));
+  fs::create_directories(dir);
+  const DirectoryLock lock(dir, "--out " + out_dir);
   if (fs::exists(dir / "campaign.yaml") || fs::exists(dir / "trials"))
     throw InputError(out_dir, "already holds results; merge into a new directory");
   fs::create_directories(dir / "trials");

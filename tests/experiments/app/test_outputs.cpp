@@ -2,8 +2,10 @@
 // benchmark logs that OMPL's own ompl_benchmark_statistics reads as it reads OMPL's, metadata.yaml
 // with the host and the start, summary.md's missing values.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -12,8 +14,10 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "experiments/app/install_paths.hpp"
 #include "tests/support/binary_runner.hpp"
 
 namespace ritstar {
@@ -208,6 +212,78 @@ TEST_F(Outputs, OmplsStatisticsScriptReadsCountsTimeLimitPropertiesAndProgressMe
       EXPECT_EQ(mean[1], std::to_string(costs.size()));
     }
   }
+}
+
+// A campaign writing a results directory holds it: a second writer (bench or merge) is refused
+// with a clear error and exit 2, and once the first is killed its lock file no longer blocks the
+// same command, which resumes.
+TEST_F(Outputs, ASecondWriterIsRefusedAndADeadWritersLockDoesNotBlock) {
+  const std::string command =
+      "bench --envs random_world_2d --planners rit --trials 6 --time-limit 0.5 "
+      "--max-batches 100000 --threads 2 --no-progress --out " +
+      out_;
+  const pid_t first = test_support::start_ritstar(command);
+  ASSERT_GT(first, 0);
+  const fs::path lock_file = fs::path(out_) / ".ritstar.lock";
+  for (int i = 0; i < 200 && !(fs::exists(lock_file) && fs::exists(fs::path(out_) / "campaign.yaml")); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(fs::exists(lock_file));
+  const Outcome second = run_ritstar(command);
+  EXPECT_EQ(second.exit_code, 2) << second.err;
+  EXPECT_NE(second.err.find("--out " + out_ + ": is being written by another ritstar process (pid " +
+                            std::to_string(first) + ")"),
+            std::string::npos)
+      << second.err;
+  const Outcome merge = run_ritstar("merge --out " + (dir_ / "merged").string() + " " + out_);
+  EXPECT_EQ(merge.exit_code, 2) << merge.err;
+  EXPECT_NE(merge.err.find("is being written by another ritstar process"), std::string::npos) << merge.err;
+  EXPECT_FALSE(fs::exists(dir_ / "merged"));
+  kill(first, SIGKILL);
+  int status = 0;
+  waitpid(first, &status, 0);
+  ASSERT_TRUE(fs::exists(lock_file));  // left behind by the killed writer
+  const Outcome again = run_ritstar(command);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(read_csv(out_ + "/trials.csv").rows.size(), 6u);
+}
+
+// A planner that never solves (the wall closes the square) has no times or costs: summary.md
+// prints them as "-", as the report does, never "nan".
+TEST_F(Outputs, SummaryPrintsMissingValuesAsTheReportDoes) {
+  const std::string scene = (dir_ / "closed.yaml").string();
+  std::ofstream(scene) << "bounds: {lower: [0, 0], upper: [1, 1]}\nstart: [0.1, 0.5]\ngoal: [0.9, 0.5]\n"
+                          "metric: {type: identity}\nobstacles:\n  - box: {min: [0.4, -0.1], max: [0.6, 1.1]}\n";
+  const Outcome b = run_ritstar("bench --envs " + scene +
+                                " --planners rit --trials 2 --max-batches 2 --threads 1 "
+                                "--no-progress --out " +
+                                out_);
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const std::string summary = slurp(out_ + "/summary.md");
+  EXPECT_NE(summary.find("| closed | rit | 2 | 0 | - | - | - | - |"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("nan"), std::string::npos) << summary;
+  EXPECT_EQ(b.out.find("nan"), std::string::npos) << b.out;
+  const Outcome r = run_ritstar("report " + out_ + " --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& entry : fs::directory_iterator(fs::path(out_) / "report"))
+    EXPECT_EQ(slurp(entry.path().string()).find("nan"), std::string::npos) << entry.path();
+}
+
+// The installed program (PREFIX/bin/ritstar) runs the plot script installed beside it
+// (PREFIX/share/ritstar/plots); the program in the build tree, with no share directory, the
+// source tree's.
+TEST(PlotScript, FoundBesideTheInstalledProgramElseInTheSourceTree) {
+  const test_support::ScratchDir prefix("ritstar_prefix");
+  const fs::path program = prefix.path() / "bin" / "ritstar";
+  const fs::path installed = prefix.path() / "share" / "ritstar" / "plots" / "plot_results.py";
+  fs::create_directories(program.parent_path());
+  std::ofstream(program) << "";
+  EXPECT_EQ(plot_script_for(program, "/src"), fs::path("/src/experiments/plots/plot_results.py"));
+  fs::create_directories(installed.parent_path());
+  std::ofstream(installed) << "";
+  EXPECT_EQ(plot_script_for(program, "/src"), installed);
+  EXPECT_EQ(plot_script_for({}, "/src"), fs::path("/src/experiments/plots/plot_results.py"));
+  // This test's own program, read from /proc/self/exe, is the file that runs.
+  EXPECT_TRUE(fs::equivalent(program_path(), "/proc/self/exe"));
 }
 
 // experiments/slurm/ritstar_array.sbatch run as Slurm runs an array task (scripts/ci/outputs.sh
