@@ -75,12 +75,19 @@ std::string line_after(const std::string& log, const std::string& prefix) {
 
 class Outputs : public ::testing::Test {
  protected:
+  // A 2-D scene file DIR/<name>.yaml: the unit square, start and goal either side of one box.
+  std::string write_scene(const std::string& name, const std::string& box_min, const std::string& box_max) const {
+    const std::string path = (dir_ / (name + ".yaml")).string();
+    std::ofstream(path) << "bounds: {lower: [0, 0], upper: [1, 1]}\nstart: [0.1, 0.5]\ngoal: [0.9, 0.5]\n"
+                           "metric: {type: identity}\nobstacles:\n  - box: {min: "
+                        << box_min << ", max: " << box_max << "}\n";
+    return path;
+  }
+
   // Two environments (one of them a scene file of one wall), two planners, three trials each,
   // time-limited at 0.3 s so that the runs span several ticks of OMPL's 0.05 s progress grid.
   void run_campaign() {
-    const std::string scene = (dir_ / "wall.yaml").string();
-    std::ofstream(scene) << "bounds: {lower: [0, 0], upper: [1, 1]}\nstart: [0.1, 0.5]\ngoal: [0.9, 0.5]\n"
-                            "metric: {type: identity}\nobstacles:\n  - box: {min: [0.4, 0.2], max: [0.6, 0.8]}\n";
+    const std::string scene = write_scene("wall", "[0.4, 0.2]", "[0.6, 0.8]");
     const Outcome b = run_ritstar("bench --envs random_world_2d," + scene +
                                   " --planners rit,bit --trials 3 --time-limit 0.3 --max-batches 100000 --threads 2 "
                                   "--no-progress --out " +
@@ -250,9 +257,7 @@ TEST_F(Outputs, ASecondWriterIsRefusedAndADeadWritersLockDoesNotBlock) {
 // A planner that never solves (the wall closes the square) has no times or costs: summary.md
 // prints them as "-", as the report does, never "nan".
 TEST_F(Outputs, SummaryPrintsMissingValuesAsTheReportDoes) {
-  const std::string scene = (dir_ / "closed.yaml").string();
-  std::ofstream(scene) << "bounds: {lower: [0, 0], upper: [1, 1]}\nstart: [0.1, 0.5]\ngoal: [0.9, 0.5]\n"
-                          "metric: {type: identity}\nobstacles:\n  - box: {min: [0.4, -0.1], max: [0.6, 1.1]}\n";
+  const std::string scene = write_scene("closed", "[0.4, -0.1]", "[0.6, 1.1]");
   const Outcome b = run_ritstar("bench --envs " + scene +
                                 " --planners rit --trials 2 --max-batches 2 --threads 1 "
                                 "--no-progress --out " +
