@@ -95,8 +95,9 @@ constexpr const char* kBenchHelp =
     "\n"
     "Every finished trial is kept in DIR/trials/ at once (written atomically): the same command\n"
     "re-run after an interrupt (Ctrl-C, kill) keeps them and runs only the missing trials. A\n"
-    "directory holding a different campaign is refused. Prints the summary table (the columns of\n"
-    "the paper's Table IV).\n"
+    "directory holding a different campaign is refused, and so is one that another ritstar process\n"
+    "is writing (DIR/.ritstar.lock; a killed writer's lock does not block). Prints the summary table\n"
+    "(the columns of the paper's Table IV).\n"
     "\n"
     "A config whose `report:` is volume_mismatch (experiments/configs/volume_mismatch.yaml) runs the\n"
     "whitening volume-mismatch experiment of Sec. IV-A instead: Monte Carlo volumes of the sampler's\n"
@@ -121,15 +122,21 @@ constexpr const char* kExportHelp =
     "usage: ritstar export-ompl DIR\n"
     "\n"
     "Writes DIR/ompl/<env>.log, one OMPL benchmark log per environment, with the Riemannian cost\n"
-    "(base metric) as the run property `riemannian cost` and the best cost as a progress property,\n"
-    "so that `ompl_benchmark_statistics DIR/ompl/*.log -d results.db` and Planner Arena read them.\n";
+    "(base metric) as the run property `riemannian cost`, OMPL's standard run properties that\n"
+    "trials.csv knows (solved, status, exact and correct solution, segments, graph states), and the\n"
+    "best cost so far every 0.05 s (OMPL's progress grid) as a progress property, so that\n"
+    "`ompl_benchmark_statistics DIR/ompl/*.log -d results.db` and Planner Arena read them. The\n"
+    "header gives the time limit, the runs per planner, the host and start of metadata.yaml, and the\n"
+    "time this environment's runs took.\n";
 
 constexpr const char* kMergeHelp =
     "usage: ritstar merge --out DIR SHARD_DIR SHARD_DIR...\n"
     "\n"
     "Combines the result directories of `ritstar bench --shard i/N` runs of one campaign into DIR\n"
     "(a new directory) and writes its trials.csv, progress.csv, summary.md and metadata.yaml.\n"
-    "Refuses shards of different campaigns and shards that hold the same trial.\n";
+    "Refuses shards of different campaigns, shards that hold the same trial, and shards a ritstar\n"
+    "process is still writing. After a Slurm array (experiments/slurm/ritstar_array.sbatch),\n"
+    "experiments/slurm/merge.sh OUT_DIR merges OUT_DIR/shard-* once every trial is there.\n";
 
 constexpr const char* kGenerateHelp =
     "usage: ritstar generate-random-world [--seed N] [--count K]\n"
