@@ -444,6 +444,7 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
     if (status != 0) {
       log << "plots skipped: " << command << " failed (needs python3-matplotlib; see " << (dir / "report" / "plot.log").string() << ")\n";
     } else {
+      log << "plots drawn by " << script << "\n";
       for (const char* name : kPlots)
         if (fs::exists(dir / "report" / (std::string(name) + ".svg")))
           markdown += "![" + std::string(name) + "](" + name + ".svg)\n";

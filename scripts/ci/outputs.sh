@@ -5,7 +5,8 @@
 # directory), submits a campaign as an array of 3 tasks, waits, re-submits one task (which must
 # resume: nothing left to run), merges with experiments/slurm/merge.sh, and checks that every
 # non-timing column of the merged trials.csv equals an unsharded run's. The daemons are stopped
-# and the directory removed on exit, whatever happens.
+# and the directory removed on exit, whatever happens. Then the same results are reported by the
+# program installed into a temporary prefix (cmake --install), which must use its own plot script.
 #
 #   bash scripts/ci/outputs.sh [RITSTAR_BINARY]      (default: build/ritstar; needs root)
 set -euo pipefail
@@ -119,3 +120,12 @@ grep -q "resuming: 4 finished trials kept, 0 to run" "$work"/task-*_2.log ||
 "$bin" bench --config "$config" --threads 2 --no-progress --out "$work/unsharded" > /dev/null
 python3 "$root/scripts/compare-results.py" "$work/unsharded" "$out/merged"
 echo "== Slurm array of 3 tasks, re-submission and merge: every non-timing column equals the unsharded run's"
+
+# The installed program draws its plots with the plot script installed beside it, not the
+# source tree's (experiments/app/install_paths.hpp).
+build_dir="$(dirname "$bin")"
+cmake --install "$build_dir" --prefix "$work/prefix" > /dev/null
+"$work/prefix/bin/ritstar" report "$out/merged" > "$work/report.log" 2>&1
+grep -q "plots drawn by $work/prefix/share/ritstar/plots/plot_results.py" "$work/report.log" ||
+  { echo "outputs.sh: error: the installed program did not use its installed plot script" >&2; cat "$work/report.log" >&2; exit 1; }
+echo "== the installed program draws with PREFIX/share/ritstar/plots/plot_results.py"
