@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -343,6 +344,17 @@ TEST_F(SlurmArrayScript, ResubmittingOneTaskResumesItsSlice) {
   EXPECT_EQ(m.exit_code, 0) << m.err;
   EXPECT_NE(m.err.find("merged 4 trials into"), std::string::npos) << m.err;
   EXPECT_EQ(read_csv(out_ + "/merged/trials.csv").rows.size(), 4u);
+  // The merged campaign started when its first shard did (the re-submitted task kept its start).
+  const auto started = [](const std::string& metadata) {
+    const std::string meta = slurp(metadata);
+    const auto at = meta.find("\nstarted: \"");
+    return at == std::string::npos ? std::string("(none)") : meta.substr(at + 11, 20);
+  };
+  const std::string first =
+      std::min(started(out_ + "/shard-1/metadata.yaml"), started(out_ + "/shard-2/metadata.yaml"));
+  EXPECT_EQ(started(out_ + "/merged/metadata.yaml"), first);
+  EXPECT_NE(first, "(none)");
+  EXPECT_NE(slurp(out_ + "/merged/metadata.yaml").find("\nhost: \""), std::string::npos);
 }
 
 // An array starting at 0 (`--array=0-1`) covers the same two slices.
