@@ -230,7 +230,8 @@ std::string summary_markdown(const std::vector<SummaryRow>& rows) {
   for (const auto& r : rows) {
     std::snprintf(buffer, sizeof buffer, "%.0f", r.trials ? 100.0 * r.successes / r.trials : 0.0);
     out << "| " << r.env << " | " << r.planner << " | " << r.trials << " | " << buffer << " | " << cell(r.t_init_min)
-        << " | " << cell(r.t_init_median) << " | " << cell(r.c_init_median) << " | " << cell(r.c_final_median) << " |\n";
+        << " | " << cell(r.t_init_median) << " | " << cell(r.c_init_median) << " | " << cell(r.c_final_median)
+        << " |\n";
   }
   return out.str();
 }

@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
-#include <map>
-#include <memory>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <ostream>
 #include <sstream>
@@ -554,8 +554,9 @@ TrialRecord run_plan(const RunOptions& options, std::ostream& log) {
     if (r.success) write_file_atomically((dir / "path.csv").string(), path_csv(r.path));
     write_file_atomically((dir / "trace.csv").string(), trace_csv(r));
     std::ostringstream meta;
-    meta << machine_metadata(1, run_origin({})) << "seed: " << options.seed << "\nenvironment: " << env->name << "\nsource: \""
-         << env->file << "\"\nmetric: \"" << env->metric->describe() << "\"\nplanner: " << spec.name << "\nsettings:\n";
+    meta << machine_metadata(1, run_origin({})) << "seed: " << options.seed << "\nenvironment: " << env->name
+         << "\nsource: \"" << env->file << "\"\nmetric: \"" << env->metric->describe() << "\"\nplanner: " << spec.name
+         << "\nsettings:\n";
     for (const auto& [k, v] : settings_to_key_values(settings, spec.family)) meta << "  " << k << ": " << v << "\n";
     write_file_atomically((dir / "metadata.yaml").string(), meta.str());
     write_file_atomically((dir / "trials.csv").string(), trials_csv({record}));
