@@ -2,9 +2,7 @@
 
 #include <system_error>
 
-#ifndef RITSTAR_SOURCE_DIR
-#define RITSTAR_SOURCE_DIR "."
-#endif
+// RITSTAR_SOURCE_DIR: the source tree, defined for ritstar_app by experiments/app/CMakeLists.txt.
 
 namespace ritstar {
 namespace fs = std::filesystem;
