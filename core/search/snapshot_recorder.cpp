@@ -11,12 +11,12 @@ SnapshotRecorder::SnapshotRecorder(int every, int field_resolution)
 }
 
 void SnapshotRecorder::record(std::uint32_t batch, double c_best, const StateTree& tree,
-                              const CollisionAdaptiveMetric& carm, const MatrixX& whitening, const Bounds& bounds) {
+                              const CollisionAdaptiveMetric& carm, const SampledRegion& sampled, const Bounds& bounds) {
   if (batch != 1 && batch % static_cast<std::uint32_t>(every_) != 0) return;
   SearchSnapshot s;
   s.batch = batch;
   s.c_best = c_best;
-  s.whitening = whitening;
+  s.sampled = sampled;
   s.dim = bounds.dim();
   s.states = tree.states();
   s.parent.resize(tree.size());

@@ -15,10 +15,29 @@
 
 namespace ritstar {
 
+// Which set a batch's samples were drawn from (Algorithm 1, line 3, and its guards in
+// batch_informed_trees.cpp's sample_batch): every set is intersected with the bounds, and
+// samples in collision are dropped.
+enum class SampledSet {
+  kUniform,   // the bounds (no solution yet: the cost is infinite)
+  kWhitened,  // Sec. IV-A's whitened informed set { ||W (x - x_s)|| + ||W (x - x_g)|| <= cost }
+  kFallback,  // the same with the sqrt(lambda_min) Euclidean W (eq. 15): the whitened set was empty
+};
+
+// The set the sampler drew the last batch from, exactly as it used it.
+struct SampledRegion {
+  SampledSet kind = SampledSet::kUniform;
+  double cost = 0.0;  // the cost whose informed set was sampled (inf: kUniform)
+  MatrixX whitening;  // the W of that sampler
+};
+
 struct SearchSnapshot {
   std::uint32_t batch = 0;
-  double c_best = 0.0;         // internal best cost (under the current metric), inf before a solution
-  MatrixX whitening;           // W of the informed set { ||W (x - x_s)|| + ||W (x - x_g)|| <= c_best }
+  // Internal best cost (under the current metric, CARM's scale included), inf before a solution.
+  // Under CARM it can grow from batch to batch as the metric changes; it is not the sampled set's
+  // cost in the admissible form (see `sampled`).
+  double c_best = 0.0;
+  SampledRegion sampled;       // the set this batch's samples were drawn from
   int dim = 0;
   std::vector<double> states;              // every state of the tree's store, row-major
   std::vector<std::int32_t> parent;        // tree parent index, -1 for none
@@ -36,7 +55,7 @@ class SnapshotRecorder {
   explicit SnapshotRecorder(int every, int field_resolution = 64);
 
   void record(std::uint32_t batch, double c_best, const StateTree& tree, const CollisionAdaptiveMetric& carm,
-              const MatrixX& whitening, const Bounds& bounds);
+              const SampledRegion& sampled, const Bounds& bounds);
   const std::vector<SearchSnapshot>& snapshots() const noexcept { return snapshots_; }
 
  private:

@@ -276,8 +276,8 @@ Layout volume_mismatch_layout(const CsvTable& t, const PaperValues& paper, const
 constexpr const char* kPlots[] = {"convergence", "tree", "carm_field", "frames", "scaling"};
 
 // A `ritstar plan` directory of a robot scene (metadata.yaml names its source and path.csv
-// exists): the path as frames of the collision-sphere model, and the scene's boxes, for the
-// frames plot.
+// exists): the path as frames of the collision-sphere model, and the scene's boxes and meshes, for
+// the frames plot.
 void write_robot_frames(const fs::path& dir) {
   if (!fs::exists(dir / "path.csv") || !fs::exists(dir / "metadata.yaml")) return;
   const YamlNode meta = YamlNode::load_file((dir / "metadata.yaml").string());
@@ -294,6 +294,7 @@ void write_robot_frames(const fs::path& dir) {
     boxes += "\n";
   }
   write_file_atomically((dir / "report" / "robot_boxes.csv").string(), boxes);
+  write_file_atomically((dir / "report" / "robot_meshes.csv").string(), mesh_triangles_csv(*env));
 }
 
 }  // namespace
@@ -431,6 +432,7 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
     }
     fs::remove(dir / "report" / "frames_spheres.csv");
     fs::remove(dir / "report" / "robot_boxes.csv");
+    fs::remove(dir / "report" / "robot_meshes.csv");
     try {
       write_robot_frames(dir);
     } catch (const InputError& e) {

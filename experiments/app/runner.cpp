@@ -114,19 +114,42 @@ std::string scene_csv(const Environment& env) {
   return out;
 }
 
+}  // namespace
+
+std::string mesh_triangles_csv(const Environment& env) {
+  std::string out = "mesh,x0,y0,z0,x1,y1,z1,x2,y2,z2\n";
+  for (std::size_t m = 0; m < env.meshes.size(); ++m) {
+    const TriangleMesh& mesh = env.meshes[m];
+    for (const auto& triangle : mesh.triangles) {
+      std::vector<std::string> fields = {std::to_string(m)};
+      for (unsigned v : triangle)
+        for (float c : mesh.vertices[v]) fields.push_back(format_number(c));
+      out += csv_line(fields);
+    }
+  }
+  return out;
+}
+
+namespace {
+
 void write_snapshots(const fs::path& dir, const SnapshotRecorder& recorder, const Environment& env) {
   const fs::path sub = dir / "snapshots";
   fs::create_directories(sub);
   const int d = env.problem.dim();
-  std::vector<std::string> header = {"batch", "c_best", "carm_updates", "field_res"};
+  // c_best is the search's internal cost; sampled_set, sampled_cost and w<ij> are the set the
+  // batch's samples were drawn from (SampledRegion), which the tree plot draws.
+  std::vector<std::string> header = {"batch", "c_best", "carm_updates", "field_res", "sampled_set", "sampled_cost"};
   for (int i = 0; i < d; ++i)
     for (int j = 0; j < d; ++j) header.emplace_back("w").append(std::to_string(i)).append(std::to_string(j));
   std::string index = csv_line(header);
   for (const SearchSnapshot& s : recorder.snapshots()) {
+    const char* kind = s.sampled.kind == SampledSet::kUniform    ? "uniform"
+                       : s.sampled.kind == SampledSet::kFallback ? "fallback"
+                                                                 : "whitened";
     std::vector<std::string> fields = {std::to_string(s.batch), format_number(s.c_best), std::to_string(s.carm_updates),
-                                       std::to_string(s.field_res)};
+                                       std::to_string(s.field_res), kind, format_number(s.sampled.cost)};
     for (int i = 0; i < d; ++i)
-      for (int j = 0; j < d; ++j) fields.push_back(format_number(s.whitening(i, j)));
+      for (int j = 0; j < d; ++j) fields.push_back(format_number(s.sampled.whitening(i, j)));
     index += csv_line(fields);
     std::vector<std::string> tree_header = {"id", "status", "parent"};
     for (int i = 0; i < d; ++i) tree_header.emplace_back("q").append(std::to_string(i));
@@ -498,6 +521,7 @@ TrialRecord run_plan(const RunOptions& options, std::ostream& log) {
     write_file_atomically((dir / "metadata.yaml").string(), meta.str());
     write_file_atomically((dir / "trials.csv").string(), trials_csv({record}));
     write_file_atomically((dir / "scene.csv").string(), scene_csv(*env));
+    write_file_atomically((dir / "scene_meshes.csv").string(), mesh_triangles_csv(*env));
     if (recorder) write_snapshots(dir, *recorder, *env);
     log << "results written to " << options.out_dir << "\n";
   }

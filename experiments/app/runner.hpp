@@ -11,6 +11,8 @@
 
 namespace ritstar {
 
+struct Environment;
+
 struct RunOptions {
   std::vector<std::string> envs;      // built-in names or scene-file paths
   std::vector<std::string> planners;
@@ -57,7 +59,12 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
 // snapshots_every > 0 (BIT*/RIT* and the planners built on them only) it also writes
 // out_dir/snapshots/: index.csv (batch, internal best cost, CARM updates, the informed set's
 // whitening W), tree_<batch>.csv (every state: id, status, parent, q0..) and, in 2-D,
-// carm_<batch>.csv (the scale s(x) on a grid); and out_dir/scene.csv (bounds, start, goal, boxes).
+// carm_<batch>.csv (the scale s(x) on a grid); and out_dir/scene.csv (bounds, start, goal, boxes)
+// and out_dir/scene_meshes.csv (mesh_triangles_csv).
 TrialRecord run_plan(const RunOptions& options, std::ostream& log);
+
+// The scene's mesh obstacles for plots, one triangle a row in world coordinates:
+// mesh (its index in the file's order), x0,y0,z0, x1,y1,z1, x2,y2,z2. A header only without meshes.
+std::string mesh_triangles_csv(const Environment& env);
 
 }  // namespace ritstar

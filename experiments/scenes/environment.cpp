@@ -231,6 +231,7 @@ void add_obstacles(const YamlNode& scene, const std::string& path, int dim, Embr
         transform_mesh(triangles, scale, translate);
         embree.add_mesh(triangles);
         env.mesh_files.push_back(file.string());
+        env.meshes.push_back(std::move(triangles));
       } else {
         throw InputError(item.where(), "an obstacle is either `box: {min, max}` or `mesh: {file, scale, translate}`");
       }
