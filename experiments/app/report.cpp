@@ -26,6 +26,12 @@ namespace ritstar {
 namespace fs = std::filesystem;
 namespace {
 
+// tables.tex is laid out for the IEEE two-column page (the RIT* paper's): a column is 3.5 in
+// wide, the text 7.16 in; one table holds at most kLatexMaxColumns data columns.
+constexpr double kColumnWidthIn = 3.5;
+constexpr double kPageWidthIn = 7.16;
+constexpr std::size_t kLatexMaxColumns = 8;
+
 // One group of trials: an (environment, planner label) pair, in first-seen order.
 struct Group {
   std::string env, planner;
@@ -81,7 +87,7 @@ std::string fixed(double v, int digits) {
 }
 
 struct Cell {
-  double value = NAN;       // what "best" compares
+  double value = NAN;       // NaN: not compared for "best"; otherwise its printed number counts
   std::string text;         // ours
   std::string paper;        // the paper's value, or empty
 };
@@ -95,14 +101,28 @@ struct Layout {
   std::vector<bool> higher_is_better;
   std::vector<std::string> row_names;
   std::vector<std::vector<Cell>> cells;  // [row][column]
+  // build_layout's tables: column e * metrics.size() + m is environment e's metric m; empty for
+  // the others. tables.tex prints these transposed (one row per environment and planner).
+  std::vector<std::string> envs, metrics;
+  std::string caption_note;  // appended to the LaTeX caption
 };
 
-// Whether cell (r, c) holds the column's best value (ties are all best; NaN never is).
+// The number a cell prints (its text up to " ±" or "%"), NaN for a cell that is not compared or
+// prints no number ("-"). "Best" compares these, so values that print alike tie.
+double printed_value(const Cell& cell) {
+  if (std::isnan(cell.value)) return NAN;
+  char* end = nullptr;
+  const double v = std::strtod(cell.text.c_str(), &end);
+  return end == cell.text.c_str() ? NAN : v;
+}
+
+// Whether cell (r, c) holds the column's best printed value (ties are all best; a missing value
+// never is).
 bool is_best(const Layout& l, std::size_t r, std::size_t c) {
-  const double value = l.cells[r][c].value;
+  const double value = printed_value(l.cells[r][c]);
   if (std::isnan(value)) return false;
   for (std::size_t o = 0; o < l.row_names.size(); ++o) {
-    const double other = l.cells[o][c].value;
+    const double other = printed_value(l.cells[o][c]);
     if (!std::isnan(other) && (l.higher_is_better[c] ? other > value : other < value)) return false;
   }
   return true;
@@ -131,9 +151,15 @@ std::string render_markdown(const Layout& l) {
 
 std::string latex_escape(const std::string& s) {
   std::string out;
-  for (char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
     if (c == '^') {
       out += "\\textasciicircum{}";
+      continue;
+    }
+    if (s.compare(i, 2, "\u00b1") == 0) {  // UTF-8 plus-minus
+      out += "$\\pm$";
+      ++i;
       continue;
     }
     if (c == '_' || c == '%' || c == '&' || c == '#') out += '\\';
@@ -142,26 +168,177 @@ std::string latex_escape(const std::string& s) {
   return out;
 }
 
-std::string render_latex(const Layout& l) {
-  std::ostringstream out;
-  out << "% " << l.title << "\n\\begin{tabular}{@{}l";
-  for (std::size_t i = 0; i < l.column_names.size(); ++i) out << "r";
-  std::string heading = l.row_heading;
-  if (!heading.empty()) heading[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(heading[0])));
-  out << "@{}}\n\\toprule\n" << latex_escape(heading);
-  for (const auto& c : l.column_names) out << " & " << latex_escape(c);
-  out << " \\\\\n\\midrule\n";
-  for (std::size_t r = 0; r < l.row_names.size(); ++r) {
-    out << latex_escape(l.row_names[r]);
-    for (std::size_t c = 0; c < l.column_names.size(); ++c) {
-      const Cell& cell = l.cells[r][c];
-      const bool best = is_best(l, r, c);
-      out << " & " << (best ? "\\textbf{" + latex_escape(cell.text) + "}" : latex_escape(cell.text));
-      if (!cell.paper.empty()) out << " (" << cell.paper << ")";
-    }
-    out << " \\\\\n";
+// "tab:ritstar-<words of the title before its colon or bracket>", for \label and \ref.
+std::string latex_label(const std::string& title) {
+  std::string slug;
+  for (char c : title.substr(0, title.find_first_of(":("))) {
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      slug += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (!slug.empty() && slug.back() != '-')
+      slug += '-';
   }
-  out << "\\bottomrule\n\\end{tabular}\n";
+  while (!slug.empty() && slug.back() == '-') slug.pop_back();
+  return "tab:ritstar-" + slug;
+}
+
+std::string latex_cell(const Layout& l, std::size_t r, std::size_t c) {
+  const Cell& cell = l.cells[r][c];
+  std::string out = is_best(l, r, c) ? "\\textbf{" + latex_escape(cell.text) + "}" : latex_escape(cell.text);
+  if (!cell.paper.empty()) out += " (" + cell.paper + ")";
+  return out;
+}
+
+std::string capitalised(std::string s) {
+  if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return s;
+}
+
+// A heading of several words as a right-aligned stack of lines, so that its column is no wider
+// than its numbers need.
+std::string latex_stacked(const std::string& heading) {
+  if (heading.find(' ') == std::string::npos) return heading;
+  // Lines of up to 10 characters (a word longer than that stays whole).
+  std::vector<std::string> lines;
+  std::stringstream words(heading);
+  for (std::string word; words >> word;) {
+    if (!lines.empty() && lines.back().size() + 1 + word.size() <= 10)
+      lines.back() += " " + word;
+    else
+      lines.push_back(word);
+  }
+  std::string out = "\\begin{tabular}[b]{@{}r@{}}";
+  for (std::size_t i = 0; i < lines.size(); ++i) out += (i ? "\\\\" : "") + lines[i];
+  return out + "\\end{tabular}";
+}
+
+// The printed width of LaTeX text at \footnotesize, estimated from its characters: about 4.3 pt a
+// character (digits are 4 pt), in inches. Enough to choose one or two columns and where to split.
+double text_width_in(const std::string& text) {
+  std::size_t characters = 0;
+  for (unsigned char c : text) characters += (c & 0xC0) != 0x80;  // UTF-8: count code points
+  return static_cast<double>(characters) * 4.3 / 72.0;
+}
+
+// Column c's width with its padding (2 \tabcolsep = 12 pt): its widest cell (ours and the
+// paper's value) or the widest line of its (stacked) heading. Rows `rows` only (empty: all).
+double column_width_in(const Layout& l, std::size_t c, const std::vector<std::size_t>& rows) {
+  double width = 0.0;
+  // latex_stacked's lines: up to 10 characters, or one longer word.
+  std::stringstream words(l.column_names[c]);
+  for (std::string word; words >> word;) width = std::max(width, text_width_in(word));
+  width = std::max(width, std::min(text_width_in(l.column_names[c]), text_width_in("0123456789")));
+  for (std::size_t r = 0; r < l.row_names.size(); ++r) {
+    if (!rows.empty() && std::find(rows.begin(), rows.end(), r) == rows.end()) continue;
+    const Cell& cell = l.cells[r][c];
+    width = std::max(width, text_width_in(cell.text + (cell.paper.empty() ? "" : " (" + cell.paper + ")")));
+  }
+  return width + 12.0 / 72.0;
+}
+
+double names_width_in(const Layout& l, const std::vector<std::string>& extra) {
+  double width = text_width_in(l.row_heading);
+  for (const auto& name : l.row_names) width = std::max(width, text_width_in(name));
+  for (const auto& name : extra) width = std::max(width, text_width_in(name) - 0.1);  // \multicolumn spans
+  return width + 6.0 / 72.0;  // one \tabcolsep: the outer ones are @{}
+}
+
+// One booktabs table: the float, its caption and label, and the tabular of `body` (rows ending in
+// \\) under `head`, with `columns` (the tabular's column spec). A table wider than one column of
+// the page (kColumnWidthIn) becomes a table* across both.
+std::string latex_float(const std::string& caption, const std::string& label, const std::string& columns,
+                        double width_in, const std::string& head, const std::string& body) {
+  const std::string env = width_in > kColumnWidthIn ? "table*" : "table";
+  return "\\begin{" + env + "}[t]\n\\centering\n\\footnotesize\n\\caption{" + caption + "}\n\\label{" + label +
+         "}\n\\begin{tabular}{@{}" + columns + "@{}}\n\\toprule\n" + head + "\\midrule\n" + body +
+         "\\bottomrule\n\\end{tabular}\n\\end{" + env + "}\n";
+}
+
+// tables.tex: every layout as booktabs tables with a caption and a label. A benchmark-style layout
+// (one column per environment and metric, 21 and more columns) is transposed: one block of rows
+// per environment, one row per planner, one column per metric, bold the best of each
+// environment. Any other layout wider than the page (kPageWidthIn) or than kLatexMaxColumns data
+// columns is split into tables that fit, the row names repeated.
+std::string render_latex(const Layout& l) {
+  const std::string caption_tail =
+      (l.caption_note.empty() ? "" : " " + l.caption_note) +
+      (l.envs.empty() ? "" : " \\textbf{Bold}: best per environment and column, compared as printed (ties all bold).");
+  std::ostringstream out;
+  out << "% " << l.title << "\n";
+  if (!l.envs.empty()) {
+    const std::size_t m = l.metrics.size();
+    // The environment heads its block of rows, so that the table has one column of names.
+    std::string head = latex_escape(capitalised(l.row_heading));
+    for (const auto& name : l.metrics) head += " & " + latex_stacked(latex_escape(name));
+    head += " \\\\\n";
+    std::string body;
+    std::vector<double> widths(m, 0.0);
+    for (std::size_t e = 0; e < l.envs.size(); ++e) {
+      if (e) body += "\\midrule\n";
+      body += "\\multicolumn{" + std::to_string(m + 1) + "}{@{}l}{\\emph{" + latex_escape(l.envs[e]) + "}} \\\\\n";
+      for (std::size_t r = 0; r < l.row_names.size(); ++r) {
+        bool present = false;  // a planner this environment did not run is left out
+        for (std::size_t k = 0; k < m; ++k) present = present || l.cells[r][e * m + k].text != "-";
+        if (!present) continue;
+        body += latex_escape(l.row_names[r]);
+        for (std::size_t k = 0; k < m; ++k) {
+          body += " & " + latex_cell(l, r, e * m + k);
+          widths[k] = std::max(widths[k], column_width_in(l, e * m + k, {r}));
+        }
+        body += " \\\\\n";
+      }
+    }
+    double width = names_width_in(l, {});
+    for (double w : widths) width += w;
+    out << latex_float(latex_escape(l.title) + "." + caption_tail, latex_label(l.title), "l" + std::string(m, 'r'),
+                       width, head, body);
+    return out.str();
+  }
+  // Parts: consecutive columns while they fit `limit`; the page first, then the narrowest limit
+  // that needs no more parts, so that the parts are about equally wide.
+  const double names = names_width_in(l, {});
+  const auto split_at = [&](double limit) {
+    std::vector<std::pair<std::size_t, std::size_t>> parts;
+    double width = names;
+    for (std::size_t c = 0; c < l.column_names.size(); ++c) {
+      const double w = column_width_in(l, c, {});
+      if (parts.empty() || width + w > limit || parts.back().second - parts.back().first >= kLatexMaxColumns) {
+        parts.emplace_back(c, c);
+        width = names;
+      }
+      parts.back().second = c + 1;
+      width += w;
+    }
+    return parts;
+  };
+  auto parts = split_at(kPageWidthIn);
+  for (double limit = kColumnWidthIn; parts.size() > 1 && limit < kPageWidthIn; limit += 0.1) {
+    const auto balanced = split_at(limit);
+    if (balanced.size() <= parts.size()) {
+      parts = balanced;
+      break;
+    }
+  }
+  for (std::size_t part = 0; part < parts.size(); ++part) {
+    const auto [begin, end] = parts[part];
+    std::string head = latex_escape(capitalised(l.row_heading));
+    double part_width = names;
+    for (std::size_t c = begin; c < end; ++c) {
+      head += " & " + latex_stacked(latex_escape(l.column_names[c]));
+      part_width += column_width_in(l, c, {});
+    }
+    head += " \\\\\n";
+    std::string body;
+    for (std::size_t r = 0; r < l.row_names.size(); ++r) {
+      body += latex_escape(l.row_names[r]);
+      for (std::size_t c = begin; c < end; ++c) body += " & " + latex_cell(l, r, c);
+      body += " \\\\\n";
+    }
+    const bool split = parts.size() > 1;
+    const std::string of = split ? " (part " + std::to_string(part + 1) + " of " + std::to_string(parts.size()) + ")" : "";
+    const std::string label = latex_label(l.title) + (split ? "-" + std::to_string(part + 1) : "");
+    out << latex_float(latex_escape(l.title) + of + "." + caption_tail, label, "l" + std::string(end - begin, 'r'),
+                       part_width, head, body);
+  }
   return out.str();
 }
 
@@ -207,7 +384,16 @@ Layout build_layout(const std::string& title, const std::vector<Group>& groups, 
   Layout l;
   l.title = title;
   const auto envs = unique_in_order(groups, true);
+  l.envs = envs;
+  bool cost_median = false;
+  for (const auto& m : metrics) {
+    l.metrics.push_back(m.name);
+    cost_median = cost_median || m.key == "c_final_median" || m.key == "c_init_median";
+  }
+  if (cost_median)
+    l.caption_note = "Median costs count an unsolved trial as $+\\infty$ (-: fewer than half of the trials solved).";
   l.row_names = unique_in_order(groups, false);
+  bool any_paper = false;
   for (const auto& env : envs)
     for (const auto& m : metrics) {
       l.column_names.push_back(env + " " + m.name);
@@ -221,11 +407,13 @@ Layout build_layout(const std::string& title, const std::vector<Group>& groups, 
         Cell cell = g ? m.compute(*g) : Cell{NAN, "-", ""};
         const auto it = paper.find(env + "/" + planner + "/" + m.key);
         if (it != paper.end()) cell.paper = fixed(it->second, 4);
+        any_paper = any_paper || it != paper.end();
         row.push_back(cell);
       }
     }
     l.cells.push_back(std::move(row));
   }
+  if (any_paper) l.caption_note.append(l.caption_note.empty() ? "" : " ").append("In parentheses: the paper's value.");
   return l;
 }
 
@@ -335,6 +523,28 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
       return Cell{v, fixed(v, digits), ""};
     };
   };
+  // The median of a cost over every trial of the group, an unsolved one counting as +inf (the
+  // convergence plot's median at the final time, plot_results.py): the middle value, for an even
+  // count the mean of the two middle ones, their lower one when the upper is +inf (exactly half
+  // solved); "-" when fewer than half of the trials are solved.
+  const auto median_counting_unsolved_of = [&](const std::string& column, int digits) {
+    return [&trials, column, digits](const Group& g) {
+      const auto all = values(g, trials, column, false);
+      const auto solved = values(g, trials, "success", false);
+      std::vector<double> costs;
+      for (std::size_t i = 0; i < all.size(); ++i) costs.push_back(solved[i] == 1.0 ? all[i] : INFINITY);
+      std::sort(costs.begin(), costs.end());
+      const std::size_t n = costs.size();
+      double m = NAN;
+      if (n % 2 == 1) {
+        m = costs[n / 2];
+      } else if (n > 0) {
+        m = std::isinf(costs[n / 2]) ? costs[n / 2 - 1] : 0.5 * (costs[n / 2 - 1] + costs[n / 2]);
+      }
+      if (std::isinf(m)) m = NAN;
+      return Cell{m, fixed(m, digits), ""};
+    };
+  };
   const auto min_of = [&](const std::string& column, int digits) {
     return [&trials, column, digits](const Group& g) {
       const auto v = values(g, trials, column);
@@ -360,11 +570,11 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
     // Table VI reports means, the CARM analysis of Sec. V-E medians: both columns, so that each
     // config's paper numbers stand beside the statistic they are.
     layouts.push_back(build_layout("CARM quality: final cost under the base metric (mean ± std, median)", groups,
-                                   {mean_cost, {"c_fin med", "c_final_median", false, median_of("c_final", 4)}, success},
+                                   {mean_cost, {"c_fin med", "c_final_median", false, median_counting_unsolved_of("c_final", 4)}, success},
                                    paper));
   } else if (kind == "sweep") {
     layouts.push_back(build_layout("Sweep: median final cost under the base metric", groups,
-                                   {{"c_fin med", "c_final_median", false, median_of("c_final", 4)}, success}, paper));
+                                   {{"c_fin med", "c_final_median", false, median_counting_unsolved_of("c_final", 4)}, success}, paper));
   } else if (kind == "profile") {
     // The sum of `column` over every trial of the group as a share of the sum of `total`.
     const auto percent_of = [&trials](const std::string& column, const std::string& total) {
@@ -403,7 +613,7 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
                                        const double v = median(values(g, trials, "wall_s", false));
                                        return Cell{v, fixed(v, 3), ""};
                                      }},
-                                    {"c_fin med", "c_final_median", false, median_of("c_final", 4)},
+                                    {"c_fin med", "c_final_median", false, median_counting_unsolved_of("c_final", 4)},
                                     success},
                                    paper));
   } else {
@@ -411,8 +621,8 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
                                    groups,
                                    {{"t_min", "t_init_min", false, min_of("t_init_s", 4)},
                                     {"t_med", "t_init_median", false, median_of("t_init_s", 4)},
-                                    {"c_init med", "c_init_median", false, median_of("c_init", 4)},
-                                    {"c_fin med", "c_final_median", false, median_of("c_final", 4)},
+                                    {"c_init med", "c_init_median", false, median_counting_unsolved_of("c_init", 4)},
+                                    {"c_fin med", "c_final_median", false, median_counting_unsolved_of("c_final", 4)},
                                     success},
                                    paper));
   }
