@@ -106,6 +106,12 @@ ritstar_add_test(experiments/app/test_cli.cpp LINK ritstar_app SOURCE_DIR BINARY
 # Every key of every shipped scene and config renamed in turn is refused (in-process, seconds).
 ritstar_add_test(experiments/app/test_strict_keys.cpp LINK ritstar_app SOURCE_DIR)
 
+# The report's figures and tables.tex (issue 16): sizes, fonts, obstacles, sampled sets, the
+# convergence median against the table, LaTeX columns and bold; skipped (77) without matplotlib.
+add_test(NAME Figures
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/app/test_figures.py $<TARGET_FILE:ritstar> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Figures PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RITSTAR_DATA_DIR}" SKIP_RETURN_CODE 77 TIMEOUT 120)
+
 # CI runs every campaign config of experiments/configs/ in quick mode, and renders its report.
 add_test(NAME ConfigsQuick
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/app/run_configs_quick.sh $<TARGET_FILE:ritstar> ${PROJECT_SOURCE_DIR})

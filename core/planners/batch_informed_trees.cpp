@@ -152,9 +152,9 @@ class Search : private RunContext {
   std::vector<double> scale_;             // state_scale() values
   std::vector<int> scale_update_;         // the CARM update scale_[i] belongs to (-1: none yet)
   InformedSampler fallback_sampler_;  // sqrt(lambda_min) I: used when sampler_'s set is empty
-  // The set the last batch was drawn from, for the opt-in plot snapshots only.
-  double drawn_cost_ = std::numeric_limits<double>::infinity();
-  const InformedSampler* drawn_sampler_ = nullptr;
+  // The set the last batch was drawn from, for the opt-in plot snapshots only (its whitening
+  // copied when it is drawn: a CARM update later in the batch changes the sampler's).
+  SampledRegion drawn_;
   // index_ (the kit's) holds every live state, kept across batches (update_neighbours):
   // in_index_[i] marks the states in it, indexed_ states have been offered to it, and
   // index_stale_ says that the whitened coordinates changed (CARM), so it must be rebuilt.
@@ -398,8 +398,14 @@ void Search::sample_batch() {
   // The admissible form draws from the enlarged set of sampled_cost() (Sec. IV-A's set times the
   // certified factor); it contains I_R, so the fallback is only a guard.
   const double cost = sampled_cost();
-  drawn_cost_ = cost;
-  drawn_sampler_ = &active_sampler(cost);
+  if (s_.snapshots != nullptr) {
+    const InformedSampler& drawn_from = active_sampler(cost);
+    drawn_.cost = cost;
+    drawn_.kind = !std::isfinite(cost)              ? SampledSet::kUniform
+                  : &drawn_from == &fallback_sampler_ ? SampledSet::kFallback
+                                                      : SampledSet::kWhitened;
+    drawn_.whitening = drawn_from.whitening();
+  }
   draw_valid_samples(
       s_.batch_size, cost, [&]() -> const InformedSampler& { return active_sampler(cost); }, [](const double*) {},
       [&](const double* point) { add_state(point, Status::kSample); });
@@ -763,15 +769,7 @@ PlanResult Search::run() {
       carm_update();  // line 16
     }
     // Opt-in plot snapshots (off by default); they only read the search.
-    if (s_.snapshots != nullptr) {
-      SampledRegion sampled;
-      sampled.cost = drawn_cost_;
-      sampled.kind = !std::isfinite(drawn_cost_)        ? SampledSet::kUniform
-                     : drawn_sampler_ == &fallback_sampler_ ? SampledSet::kFallback
-                                                           : SampledSet::kWhitened;
-      sampled.whitening = drawn_sampler_ != nullptr ? drawn_sampler_->whitening() : sampler_.whitening();
-      s_.snapshots->record(batch_, c_best_, tree_, carm(), sampled, problem_.bounds);
-    }
+    if (s_.snapshots != nullptr) s_.snapshots->record(batch_, c_best_, tree_, carm(), drawn_, problem_.bounds);
   }
   batcher_.discard(counters_);
   return finish();

@@ -107,12 +107,12 @@ def median_band_ranks(n, coverage=0.95):
     `coverage` whatever the distribution: P(c_(l) <= m <= c_(n+1-l)) = 1 - 2 P(B <= l - 1) with
     B ~ Binomial(n, 1/2); the largest such l, or None when even (1, n) falls short (n < 6)."""
     best = None
-    tail = 0.0  # P(B <= l - 1)
+    tail = 0.0
     for rank in range(1, n // 2 + 1):
+        tail += math.comb(n, rank - 1) / 2.0 ** n  # P(B <= rank - 1)
         if 1.0 - 2.0 * tail < coverage:
             break
         best = rank
-        tail += math.comb(n, rank - 1) / 2.0 ** n
     return None if best is None else (best, n + 1 - best)
 
 
