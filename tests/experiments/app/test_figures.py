@@ -371,8 +371,8 @@ class Figures(unittest.TestCase):
         done = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "doc.tex"], cwd=d,
                               capture_output=True, text=True)
         self.assertEqual(done.returncode, 0, done.stdout[-2000:])
-        log = slurp(os.path.join(d, "doc.log"))
-        self.assertNotIn("Overfull \\hbox", log)
+        overfull = [l for l in slurp(os.path.join(d, "doc.log")).splitlines() if l.startswith("Overfull \\hbox")]
+        self.assertEqual(overfull, [])
 
 
 if __name__ == "__main__":
