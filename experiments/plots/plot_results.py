@@ -519,22 +519,27 @@ def scaling(directory, trials, wrote):
         key = (env, planner) if len(by_threads) >= 2 else (env, None)
         for k, v in by_threads.items():
             curves.setdefault(key, {}).setdefault(k, []).extend(v)
-    fig, ax = plt.subplots(figsize=(5.0, 4.0))
+    legend_rows = len(curves) + 1  # one column: "environment, planner" labels are long
+    fig = plt.figure(figsize=(ONE_COLUMN_IN, 2.4 + 0.17 * legend_rows), layout="constrained")
+    grid_spec = fig.add_gridspec(2, 1, height_ratios=[2.4, 0.17 * legend_rows])
+    ax = fig.add_subplot(grid_spec[0])
     for (env, planner), by_threads in curves.items():
         xs = sorted(by_threads)
         if len(xs) < 2:
             continue
         base = median(by_threads[xs[0]])  # measured from the fewest threads this curve ran with
-        ax.plot(xs, [base / median(by_threads[k]) for k in xs], marker="o",
+        ax.plot(xs, [base / median(by_threads[k]) for k in xs], marker="o", markersize=3,
                 label=env if planner is None else "%s, %s" % (env, planner))
     ax.plot(counts, [k / counts[0] for k in counts], linestyle="--", color="0.5", label="ideal")
     ax.set_xlabel("planner threads")
-    ax.set_ylabel("speed-up of the median wall time (vs %d thread%s)" % (counts[0], "" if counts[0] == 1 else "s"))
+    ax.set_ylabel("speed-up of the median wall\ntime (vs %d thread%s)" % (counts[0], "" if counts[0] == 1 else "s"))
     ax.set_xticks(counts)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title("scaling", fontsize=10)
-    fig.tight_layout()
+    ax.grid(True, alpha=0.3, linewidth=0.5)
+    legend_axes = fig.add_subplot(grid_spec[1])
+    legend_axes.axis("off")
+    legend_axes.legend(*ax.get_legend_handles_labels(), loc="center", ncol=1, frameon=False, handlelength=1.5,
+                       borderaxespad=0.0, columnspacing=1.0)
+    ax.set_title("scaling")
     save(fig, directory, "scaling", wrote)
 
 

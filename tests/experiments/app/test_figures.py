@@ -166,13 +166,15 @@ class Figures(unittest.TestCase):
         """Test data for the table and convergence checks, from a real run: on random_world_2d
         rit's trials 0 and 1 become unsolved (exactly half solved) and bit's trials 0-2 (fewer
         than half); on diagonal_3d rit and bit end with final costs that differ in the 7th digit
-        (they print alike) and trial 0 of rit is unsolved (3 of 4)."""
+        (they print alike) and trial 0 of rit is unsolved (3 of 4). Odd trials are relabelled as
+        2-thread runs, for the scaling plot (not a measurement)."""
         trials = read_csv(os.path.join(directory, "trials.csv"))
         progress = read_csv(os.path.join(directory, "progress.csv"))
         unsolved = {("random_world_2d", "rit", "0"), ("random_world_2d", "rit", "1"), ("random_world_2d", "bit", "0"),
                     ("random_world_2d", "bit", "1"), ("random_world_2d", "bit", "2"), ("diagonal_3d", "rit", "0")}
         tied = {}
         for r in trials:
+            r["threads"] = "2" if int(r["trial"]) % 2 else "1"  # two thread counts: the scaling plot
             key = (r["env"], r["planner"], r["trial"])
             if key in unsolved:
                 r["success"], r["t_init_s"], r["c_init"], r["c_final"] = "0", "inf", "inf", "inf"
@@ -212,7 +214,7 @@ class Figures(unittest.TestCase):
 
     def test_every_figure_is_a_pdf_svg_png_at_column_width_with_8_to_9_pt_text(self):
         names = sorted(n for n, _ in self.figures())
-        self.assertEqual(names, ["carm_field", "convergence", "frames", "tree"])
+        self.assertEqual(names, ["carm_field", "convergence", "frames", "scaling", "tree"])
         for name, svg in self.figures():
             with self.subTest(figure=svg):
                 for ext in (".pdf", ".png"):
@@ -228,7 +230,8 @@ class Figures(unittest.TestCase):
 
     def test_axis_labels_carry_units(self):
         expected = {"tree": ["x (scene units)", "y (scene units)"], "carm_field": ["x (scene units)", "y (scene units)"],
-                    "frames": ["x (m)", "y (m)", "z (m)"], "convergence": ["time (s)", "success rate (%)"]}
+                    "frames": ["x (m)", "y (m)", "z (m)"], "convergence": ["time (s)", "success rate (%)"],
+                    "scaling": ["planner threads"]}
         for name, svg in self.figures():
             labels = {t[3] for t in svg_texts(svg)}
             for label in expected[name]:
