@@ -401,7 +401,7 @@ void Search::sample_batch() {
   if (s_.snapshots != nullptr) {
     const InformedSampler& drawn_from = active_sampler(cost);
     drawn_.cost = cost;
-    drawn_.kind = !std::isfinite(cost)              ? SampledSet::kUniform
+    drawn_.kind = !std::isfinite(cost)                ? SampledSet::kUniform
                   : &drawn_from == &fallback_sampler_ ? SampledSet::kFallback
                                                       : SampledSet::kWhitened;
     drawn_.whitening = drawn_from.whitening();

@@ -37,7 +37,7 @@ struct SearchSnapshot {
   // Under CARM it can grow from batch to batch as the metric changes; it is not the sampled set's
   // cost in the admissible form (see `sampled`).
   double c_best = 0.0;
-  SampledRegion sampled;       // the set this batch's samples were drawn from
+  SampledRegion sampled;  // the set this batch's samples were drawn from
   int dim = 0;
   std::vector<double> states;              // every state of the tree's store, row-major
   std::vector<std::int32_t> parent;        // tree parent index, -1 for none

@@ -334,7 +334,8 @@ std::string render_latex(const Layout& l) {
       body += " \\\\\n";
     }
     const bool split = parts.size() > 1;
-    const std::string of = split ? " (part " + std::to_string(part + 1) + " of " + std::to_string(parts.size()) + ")" : "";
+    const std::string of =
+        split ? " (part " + std::to_string(part + 1) + " of " + std::to_string(parts.size()) + ")" : "";
     const std::string label = latex_label(l.title) + (split ? "-" + std::to_string(part + 1) : "");
     out << latex_float(latex_escape(l.title) + of + "." + caption_tail, label, "l" + std::string(end - begin, 'r'),
                        part_width, head, body);
@@ -569,12 +570,14 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
   } else if (kind == "carm") {
     // Table VI reports means, the CARM analysis of Sec. V-E medians: both columns, so that each
     // config's paper numbers stand beside the statistic they are.
-    layouts.push_back(build_layout("CARM quality: final cost under the base metric (mean ± std, median)", groups,
-                                   {mean_cost, {"c_fin med", "c_final_median", false, median_counting_unsolved_of("c_final", 4)}, success},
-                                   paper));
+    layouts.push_back(build_layout(
+        "CARM quality: final cost under the base metric (mean ± std, median)", groups,
+        {mean_cost, {"c_fin med", "c_final_median", false, median_counting_unsolved_of("c_final", 4)}, success},
+        paper));
   } else if (kind == "sweep") {
-    layouts.push_back(build_layout("Sweep: median final cost under the base metric", groups,
-                                   {{"c_fin med", "c_final_median", false, median_counting_unsolved_of("c_final", 4)}, success}, paper));
+    layouts.push_back(build_layout(
+        "Sweep: median final cost under the base metric", groups,
+        {{"c_fin med", "c_final_median", false, median_counting_unsolved_of("c_final", 4)}, success}, paper));
   } else if (kind == "profile") {
     // The sum of `column` over every trial of the group as a share of the sum of `total`.
     const auto percent_of = [&trials](const std::string& column, const std::string& total) {

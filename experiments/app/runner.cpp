@@ -146,8 +146,12 @@ void write_snapshots(const fs::path& dir, const SnapshotRecorder& recorder, cons
     const char* kind = s.sampled.kind == SampledSet::kUniform    ? "uniform"
                        : s.sampled.kind == SampledSet::kFallback ? "fallback"
                                                                  : "whitened";
-    std::vector<std::string> fields = {std::to_string(s.batch), format_number(s.c_best), std::to_string(s.carm_updates),
-                                       std::to_string(s.field_res), kind, format_number(s.sampled.cost)};
+    std::vector<std::string> fields = {std::to_string(s.batch),
+                                       format_number(s.c_best),
+                                       std::to_string(s.carm_updates),
+                                       std::to_string(s.field_res),
+                                       kind,
+                                       format_number(s.sampled.cost)};
     for (int i = 0; i < d; ++i)
       for (int j = 0; j < d; ++j) fields.push_back(format_number(s.sampled.whitening(i, j)));
     index += csv_line(fields);

@@ -26,7 +26,7 @@ struct Environment {
   std::string file;
   std::vector<BoxObstacle> boxes;           // as written in the file (for plots)
   std::vector<std::string> mesh_files;
-  std::vector<TriangleMesh> meshes;         // the mesh obstacles, scaled and moved as in the file (for plots)
+  std::vector<TriangleMesh> meshes;  // the mesh obstacles, scaled and moved as in the file (for plots)
   // Manipulator scenes (a `robot:` section, experiments/scenes/robot_environment.cpp): the robot, which
   // the metric and the checker borrow; null for point-robot scenes.
   std::shared_ptr<const RobotModel> robot_model;
