@@ -58,9 +58,9 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
 // Plans once and writes path.csv, trace.csv and metadata.yaml to out_dir (when not empty). With
 // snapshots_every > 0 (BIT*/RIT* and the planners built on them only) it also writes
 // out_dir/snapshots/: index.csv (batch, internal best cost, CARM updates, and the set the batch
-// was sampled from: its kind, cost and whitening W), tree_<batch>.csv (every state: id, status, parent, q0..) and, in
-// 2-D, carm_<batch>.csv (the scale s(x) on a grid); and out_dir/scene.csv (bounds, start, goal, boxes) and
-// out_dir/scene_meshes.csv (mesh_triangles_csv).
+// was sampled from: its kind, cost and whitening W), tree_<batch>.csv (every state: id, status,
+// parent, q0..) and, in 2-D, carm_<batch>.csv (the scale s(x) on a grid); and out_dir/scene.csv
+// (bounds, start, goal, boxes) and out_dir/scene_meshes.csv (mesh_triangles_csv).
 TrialRecord run_plan(const RunOptions& options, std::ostream& log);
 
 // The scene's mesh obstacles for plots, one triangle a row in world coordinates:
