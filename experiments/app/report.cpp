@@ -640,7 +640,8 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
   if (options.plots) {
     // Stale plots of an earlier report must not be linked again.
     for (const char* name : kPlots) {
-      for (const char* extension : {".pdf", ".svg", ".png"}) fs::remove(dir / "report" / (std::string(name) + extension));
+      for (const char* extension : {".pdf", ".svg", ".png"})
+        fs::remove(dir / "report" / (std::string(name) + extension));
     }
     fs::remove(dir / "report" / "convergence.csv");
     fs::remove(dir / "report" / "frames_spheres.csv");
