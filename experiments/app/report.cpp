@@ -104,7 +104,7 @@ struct Layout {
   // build_layout's tables: column e * metrics.size() + m is environment e's metric m; empty for
   // the others. tables.tex prints these transposed (one row per environment and planner).
   std::vector<std::string> envs, metrics;
-  std::string caption_note;  // appended to the LaTeX caption
+  std::string caption_note;  // plain text: below the Markdown table, appended to the LaTeX caption
 };
 
 // The number a cell prints (its text up to " ±" or "%"), NaN for a cell that is not compared or
@@ -146,6 +146,7 @@ std::string render_markdown(const Layout& l) {
     }
     out << "\n";
   }
+  if (!l.caption_note.empty()) out << "\n" << l.caption_note << "\n";
   return out.str();
 }
 
@@ -260,7 +261,7 @@ std::string latex_float(const std::string& caption, const std::string& label, co
 // columns is split into tables that fit, the row names repeated.
 std::string render_latex(const Layout& l) {
   const std::string caption_tail =
-      (l.caption_note.empty() ? "" : " " + l.caption_note) +
+      (l.caption_note.empty() ? "" : " " + latex_escape(l.caption_note)) +
       (l.envs.empty() ? "" : " \\textbf{Bold}: best per environment and column, compared as printed (ties all bold).");
   std::ostringstream out;
   out << "% " << l.title << "\n";
@@ -392,7 +393,7 @@ Layout build_layout(const std::string& title, const std::vector<Group>& groups, 
     cost_median = cost_median || m.key == "c_final_median" || m.key == "c_init_median";
   }
   if (cost_median)
-    l.caption_note = "Median costs count an unsolved trial as $+\\infty$ (-: fewer than half of the trials solved).";
+    l.caption_note = "Median costs count an unsolved trial as +inf (-: fewer than half of the trials solved).";
   l.row_names = unique_in_order(groups, false);
   bool any_paper = false;
   for (const auto& env : envs)
