@@ -487,9 +487,9 @@ def frames(directory, wrote):
     for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
         axis.set_major_locator(MaxNLocator(3))
     ax.tick_params(pad=0)
-    ax.set_xlabel("x (m)", labelpad=-4)
-    ax.set_ylabel("y (m)", labelpad=-4)
-    ax.set_zlabel("z (m)", labelpad=-4)
+    ax.set_xlabel("x (m)", labelpad=-1)
+    ax.set_ylabel("y (m)", labelpad=-1)
+    ax.set_zlabel("z (m)", labelpad=-1)
     handles = [Patch(color=cmap(f / max(1, count - 1) * 0.85), alpha=0.6,
                      label="s = %.2f" % float(next(r["s"] for r in rows if int(r["frame"]) == f))) for f in range(count)]
     if boxes or meshes:
@@ -498,7 +498,7 @@ def frames(directory, wrote):
     legend_axes.axis("off")
     legend_axes.legend(handles=handles, loc="center", ncol=3, title="frames at arc length s", frameon=False,
                        handlelength=1.2, columnspacing=1.0, borderaxespad=0.0)
-    ax.set_title("%s: sphere model along the path" % plan_label(directory))
+    ax.set_title("%s:\nthe sphere model along the path" % plan_label(directory))
     save(fig, directory, "frames", wrote)
 
 
