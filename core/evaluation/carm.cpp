@@ -25,6 +25,14 @@ void CollisionAdaptiveMetric::record_collision(const double* point) {
   points_.insert(points_.end(), point, point + dim_);
 }
 
+double CollisionAdaptiveMetric::grid_bytes(int dim, int res) {
+  const double nodes = std::pow(static_cast<double>(res), dim);
+  const double cells = std::pow(static_cast<double>(res - 1), dim);
+  const double interpolated = 3.0 * nodes + 2.0 * cells;
+  const double exact = 4.0 * cells;
+  return std::max(interpolated, exact) * sizeof(double);
+}
+
 double CollisionAdaptiveMetric::update(const kernels::RegularGrid& grid, ParallelWorkers* workers) {
   // Without collision points there is nothing to learn: the metric stays the base metric.
   if (frozen_ || recorded() == 0) return 0.0;

@@ -54,6 +54,12 @@ class CollisionAdaptiveMetric {
   // The per-centre sums of the exact mode are split by index over workers (null: serial).
   double update(const kernels::RegularGrid& grid, ParallelWorkers* workers = nullptr);
 
+  // The bytes of the per-grid arrays update() allocates on a res^dim grid, computed without
+  // allocating: per node the sums, densities and scales of the interpolated mode (3 doubles),
+  // per cell the scale bounds and the exact mode's sum bounds (4 doubles); the larger of the two
+  // modes' needs, since the mode is resolved at the first update.
+  static double grid_bytes(int dim, int res);
+
   // The mode in use: settings().scale with kAutomatic resolved for the grid of the first update.
   bool exact() const noexcept { return exact_; }
 

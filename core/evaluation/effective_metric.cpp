@@ -12,15 +12,16 @@ EffectiveMetric::EffectiveMetric(const Problem& problem, int cache_resolution, C
   if (carm != nullptr) carm_.emplace(problem.dim(), *carm);
 }
 
-void EffectiveMetric::build_cache() {
+bool EffectiveMetric::build_cache(const StopCondition* stop) {
   // Before its first update the scale is inactive (s = 1), so this is the cache of G alone.
-  cache_.build(base_, cost_scale(), bounds_, cache_resolution_, deflation_);
+  return cache_.build(base_, cost_scale(), bounds_, cache_resolution_, deflation_, stop);
 }
 
-void EffectiveMetric::update_carm(ParallelWorkers* workers) {
+bool EffectiveMetric::update_carm(ParallelWorkers* workers, const StopCondition* stop) {
   carm_->update(cache_.grid(), workers);
   // The cache of G alone stays valid when s only orders the search.
-  if (scales_costs_) cache_.build(base_, cost_scale(), bounds_, cache_resolution_, deflation_);
+  if (scales_costs_) return cache_.build(base_, cost_scale(), bounds_, cache_resolution_, deflation_, stop);
+  return true;
 }
 
 }  // namespace ritstar

@@ -28,11 +28,13 @@ class EffectiveMetric {
                   bool scales_costs = true);
 
   // The cache of the current metric: at the start of a run, G alone (CARM has not updated yet).
-  void build_cache();
+  // False when `stop` (may be null) ended the build early (MetricCache::build).
+  bool build_cache(const StopCondition* stop = nullptr);
   // Algorithm 2: the KDE over the collision points recorded so far and the scale field (lines
   // 1-3, over the cache's grid; the per-centre sums split over `workers`, null: serial), then the
-  // cache under the refined metric (lines 4-5). Requires carm().
-  void update_carm(ParallelWorkers* workers);
+  // cache under the refined metric (lines 4-5). Requires carm(). False when `stop` (may be null)
+  // ended the cache's rebuild early.
+  bool update_carm(ParallelWorkers* workers, const StopCondition* stop = nullptr);
 
   const MetricField& base() const noexcept { return base_; }
   const MetricCache& cache() const noexcept { return cache_; }

@@ -13,8 +13,37 @@ const char* cascade_deflation_name(CascadeDeflation deflation) noexcept {
   return deflation == CascadeDeflation::kDirectional ? "directional" : "eigenvalues";
 }
 
-void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds,
-                        int res, CascadeDeflation deflation) {
+double MetricCache::estimated_bytes(const MetricField& base, int res) {
+  const int d = base.dim();
+  const double nodes = std::pow(static_cast<double>(res), d);
+  const double cells = std::pow(static_cast<double>(res - 1), d);
+  double node_values = nodes * (base.is_diagonal() ? d : d * d);
+  if (base.is_diagonal()) {
+    std::vector<int> support(static_cast<std::size_t>(d));
+    double factored = 0.0;
+    bool any_smaller = false;
+    for (int i = 0; i < d; ++i) {
+      const int count = base.diagonal_support(i, support.data());
+      any_smaller |= count < d;
+      factored += std::pow(static_cast<double>(res), count);
+    }
+    if (any_smaller) node_values = factored;
+  }
+  const bool may_be_directional = base.is_diagonal() && base.conformal_base() == nullptr;
+  const double cell_values = cells * (may_be_directional ? 2.0 * d : 2.0);
+  return (node_values + cell_values) * sizeof(double);
+}
+
+bool MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds,
+                        int res, CascadeDeflation deflation, const StopCondition* stop) {
+  // Asked every 4096 nodes or cells: cheap next to as many metric evaluations.
+  const auto should_stop = [stop](std::size_t item) { return stop != nullptr && (item & 4095u) == 4095u && (*stop)(); };
+  // A stopped build leaves the coarsest complete cache (res = 2: its bounds hold, they are only
+  // loose), so that nothing the ending run still reads is half-filled.
+  const auto give_up = [&] {
+    build(base, carm, bounds, 2, deflation, nullptr);
+    return false;
+  };
   dim_ = base.dim();
   diagonal_ = base.is_diagonal();
   conformal_ = base.conformal_base() != nullptr;
@@ -58,17 +87,22 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
         count *= static_cast<std::size_t>(res);
       }
       std::vector<double>& values = factor_values_[static_cast<std::size_t>(i)];
-      values.resize(count);
+      // Reserved, then grown value by value (as below for the full grid and the cells): the
+      // pages are touched as they are filled, between the stop checks, not by one long zero
+      // fill of a large grid before the first check.
+      values.clear();
+      values.reserve(count);
       // The other coordinates do not matter to G_ii; hold them at the lower corner.
       std::vector<int> sub(static_cast<std::size_t>(m), 0);
       for (std::size_t node = 0; node < count; ++node) {
+        if (should_stop(node)) return give_up();
         for (int k = 0; k < dim_; ++k) x[static_cast<std::size_t>(k)] = lower_[static_cast<std::size_t>(k)];
         for (int k = 0; k < m; ++k) {
           const std::size_t axis = static_cast<std::size_t>(axes[static_cast<std::size_t>(k)]);
           x[axis] = lower_[axis] + cell_size_[axis] * sub[static_cast<std::size_t>(k)];
         }
         base.evaluate(x.data(), matrix.data());
-        values[node] = matrix[static_cast<std::size_t>(i * dim_ + i)];
+        values.push_back(matrix[static_cast<std::size_t>(i * dim_ + i)]);
         for (int k = m - 1; k >= 0; --k) {
           if (++sub[static_cast<std::size_t>(k)] < res) break;
           sub[static_cast<std::size_t>(k)] = 0;
@@ -76,12 +110,17 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
       }
     }
   }
-  if (!factored_) node_values_.resize(nodes * static_cast<std::size_t>(values_per_node_));
+  if (!factored_) {
+    node_values_.clear();
+    node_values_.reserve(nodes * static_cast<std::size_t>(values_per_node_));
+  }
   for (std::size_t node = 0; !factored_ && node < nodes; ++node) {
+    if (should_stop(node)) return give_up();
     for (int i = 0; i < dim_; ++i) x[static_cast<std::size_t>(i)] = lower_[i] + cell_size_[static_cast<std::size_t>(i)] * index[static_cast<std::size_t>(i)];
     base.evaluate(x.data(), matrix.data());
     // With an exact CARM scale there are no node values of s: quadratic_form multiplies by s(x).
     const double s = scaled && !carm->exact() ? carm->node_scale()[node] : 1.0;
+    node_values_.resize((node + 1) * static_cast<std::size_t>(values_per_node_));
     double* out = node_values_.data() + node * static_cast<std::size_t>(values_per_node_);
     if (diagonal_) {
       for (int i = 0; i < dim_; ++i) out[i] = s * matrix[static_cast<std::size_t>(i * dim_ + i)];
@@ -99,14 +138,19 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
   // Only one of the two kinds of cell bounds is kept: deflation() reads one or the other.
   directional_ = deflation == CascadeDeflation::kDirectional && diagonal_ && !conformal_ &&
                  base.diagonal_entry_bounds(lower_.data(), upper_.data(), lo.data(), hi.data());
-  cell_lower_.assign(directional_ ? 0 : cells, 0.0);
-  cell_upper_.assign(directional_ ? 0 : cells, 0.0);
+  cell_lower_.clear();
+  cell_upper_.clear();
+  cell_lower_.reserve(directional_ ? 0 : cells);
+  cell_upper_.reserve(directional_ ? 0 : cells);
   const auto entries = directional_ ? cells * static_cast<std::size_t>(dim_) : 0;
-  cell_entry_lower_.assign(entries, 0.0);
-  cell_entry_upper_.assign(entries, 0.0);
+  cell_entry_lower_.clear();
+  cell_entry_upper_.clear();
+  cell_entry_lower_.reserve(entries);
+  cell_entry_upper_.reserve(entries);
   base_ = directional_ ? &base : nullptr;
   std::fill(index.begin(), index.end(), 0);
   for (std::size_t cell = 0; cell < cells; ++cell) {
+    if (should_stop(cell)) return give_up();
     for (int i = 0; i < dim_; ++i) {
       lo[static_cast<std::size_t>(i)] = lower_[i] + cell_size_[static_cast<std::size_t>(i)] * index[static_cast<std::size_t>(i)];
       hi[static_cast<std::size_t>(i)] = lo[static_cast<std::size_t>(i)] + cell_size_[static_cast<std::size_t>(i)];
@@ -116,9 +160,11 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
     if (!directional_) {
       const EigenBounds b = conformal_ ? base.conformal_factor_bounds(lo.data(), hi.data())
                                        : base.eigen_bounds(lo.data(), hi.data());
-      cell_lower_[cell] = b.lower * s_lo;
-      cell_upper_[cell] = b.upper * s_hi;
+      cell_lower_.push_back(b.lower * s_lo);
+      cell_upper_.push_back(b.upper * s_hi);
     } else {
+      cell_entry_lower_.resize((cell + 1) * static_cast<std::size_t>(dim_));
+      cell_entry_upper_.resize((cell + 1) * static_cast<std::size_t>(dim_));
       double* entry_lower = cell_entry_lower_.data() + cell * static_cast<std::size_t>(dim_);
       double* entry_upper = cell_entry_upper_.data() + cell * static_cast<std::size_t>(dim_);
       base.diagonal_entry_bounds(lo.data(), hi.data(), entry_lower, entry_upper);
@@ -132,6 +178,7 @@ void MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* 
       index[static_cast<std::size_t>(i)] = 0;
     }
   }
+  return true;
 }
 
 std::size_t MetricCache::stored_values() const noexcept {

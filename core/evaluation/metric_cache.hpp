@@ -3,6 +3,7 @@
 // interpolation for the L1/L2 estimates, and per-cell bounds that give the deflation factor
 // eta_e of the cascade. L3 never reads the cache: it evaluates G (and s) exactly.
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "core/evaluation/carm.hpp"
@@ -11,6 +12,9 @@
 #include "kernels/interpolation.hpp"
 
 namespace ritstar {
+
+// Asked during a long set-up step whether to give up (the run's time limit is reached).
+using StopCondition = std::function<bool()>;
 
 // The deflation eta_e of the cascade (Sec. IV-C). The paper defines it as
 // sqrt(lambda_max / lambda_min) over the cells an edge crosses and argues that it is mild and
@@ -33,8 +37,19 @@ const char* cascade_deflation_name(CascadeDeflation deflation) noexcept;
 class MetricCache {
  public:
   // Samples base (times the CARM scale, when carm is active) at res points per axis over bounds.
-  void build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds, int res,
-             CascadeDeflation deflation = CascadeDeflation::kDirectional);
+  // `stop` (may be null) is asked every few thousand nodes and cells: when it returns true the
+  // build gives up and leaves the res = 2 cache instead (complete, its bounds rigorous but loose)
+  // and returns false; the run it belongs to is over (its time limit reached during set-up,
+  // RunContext::build_metric_cache). Returns true when the cache at res is complete.
+  bool build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds, int res,
+             CascadeDeflation deflation = CascadeDeflation::kDirectional, const StopCondition* stop = nullptr);
+
+  // The bytes build() allocates for a field at res points per axis, computed without allocating
+  // (a double: 32^6 nodes of 14 values overflow nothing here): the node values (res^d nodes of d
+  // or d^2 entries, or the factored sub-grids of a diagonal field) and the per-cell bounds
+  // ((res-1)^d cells, 2 doubles each, or 2d with directional deflation, counted whenever it
+  // may apply). The estimate the run's memory check refuses settings by (core/planners/memory_budget.hpp).
+  static double estimated_bytes(const MetricField& base, int res);
 
   // Built on demand from our own arrays, so a copied cache never points into the original.
   kernels::RegularGrid grid() const noexcept { return {dim_, res_, lower_.data(), upper_.data()}; }

@@ -5,6 +5,7 @@
 add_library(ritstar_planners STATIC
   planner.cpp
   settings.cpp
+  memory_budget.cpp
   registry.cpp
   run_context.cpp
   batch_informed_trees.cpp

@@ -704,7 +704,7 @@ void Search::carm_update() {
   // the whitening) and the tree follow: every tree edge is re-costed exactly under G_CARM so that
   // c_best, pruning and new edges refer to one metric, and the next batch prunes.
   ScopedTimer timer(counters_.time_carm_s);
-  metric_.update_carm(&workers_);
+  update_carm(&workers_);
   ++counters_.carm_updates;
   // The admissible form keeps G's costs and geometry: s only orders the queue (state_scale).
   if (admissible_) return;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/planners/memory_budget.hpp"
+
 namespace ritstar {
 
 RunContext::RunContext(const Problem& problem, const PlannerSettings& settings, std::uint64_t seed,
@@ -18,11 +20,21 @@ RunContext::RunContext(const Problem& problem, const PlannerSettings& settings, 
       solutions_(problem, settings.report, on_improvement, settings.refine, seed),
       hit_(static_cast<std::size_t>(problem.dim()), 0.0) {
   evaluator_.set_bound_segments(settings.cascade_bound_segments);
+  // Before the cache or a batch is allocated (the app checks the same earlier, before any output).
+  check_memory_demands(run_memory_demands(problem, settings, metric != RunMetric::kBase), memory_limit_bytes(settings));
 }
 
 void RunContext::build_metric_cache() {
   ScopedTimer timer(counters_.time_metric_s);
-  metric_.build_cache();
+  // The time limit holds during set-up too (issue 14): a cache whose build outlasts it is given
+  // up, and the run ends at its first time_up() with what it has (nothing).
+  const StopCondition stop = [this] { return clock_.elapsed() >= s_.time_limit_s; };
+  if (!metric_.build_cache(&stop)) stopped_ = true;
+}
+
+void RunContext::update_carm(ParallelWorkers* workers) {
+  const StopCondition stop = [this] { return clock_.elapsed() >= s_.time_limit_s; };
+  if (!metric_.update_carm(workers, &stop)) stopped_ = true;
 }
 
 bool RunContext::check_state(const double* x) {

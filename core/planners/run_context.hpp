@@ -34,7 +34,11 @@ class RunContext {
              const ImprovementCallback& on_improvement, RunMetric metric);
 
   // The metric cache of G (Sec. IV-C, V-A) at the start of the run, counted as metric time.
+  // Given up when the time limit passes during the build: the run is then stopped (time_up()).
   void build_metric_cache();
+  // Algorithm 2 through the effective metric (EffectiveMetric::update_carm), its cache rebuild
+  // given up in the same way when the time limit passes.
+  void update_carm(ParallelWorkers* workers);
   // Whether x is a valid state (the exact checker), counted and timed as a collision check.
   bool check_state(const double* x);
   // Draws up to `count` valid samples: each draw from sampler_for() at c_best; a valid one goes to

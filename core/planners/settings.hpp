@@ -44,6 +44,9 @@ struct CommonSettings {
   int cascade_bound_segments = 8;
   int quadrature_nodes = 10;  // n of GL-n
   int cache_resolution = 32;  // res, grid points per axis of the metric cache
+  // The memory a run's settings may claim up front (core/planners/memory_budget.hpp), in MiB; 0:
+  // half the physical memory. Settings whose allocations exceed it are refused before the run.
+  int memory_limit_mb = 0;
   // Sec. IV-E.
   CarmSettings carm;
   // Table III.

@@ -166,6 +166,8 @@ const std::vector<SettingEntry>& entries() {
               RITSTAR_FIELD(CommonSettings, cascade_bound_segments)),
       integer("quadrature_nodes", "n of the GL-n edge cost, eq. (9)", RITSTAR_FIELD(CommonSettings, quadrature_nodes)),
       integer("cache_resolution", "res, grid points per axis of the metric cache", RITSTAR_FIELD(CommonSettings, cache_resolution)),
+      integer("memory_limit_mb", "MiB a run's settings may claim up front (0: half the physical memory)",
+              RITSTAR_FIELD(CommonSettings, memory_limit_mb)),
       boolean("carm.enabled", "collision-adaptive metric refinement (Sec. IV-E)", RITSTAR_FIELD(CommonSettings, carm.enabled)),
       number("carm.sigma", "KDE bandwidth sigma, eq. (13)", RITSTAR_FIELD(CommonSettings, carm.sigma)),
       number("carm.alpha", "inflation strength alpha, eq. (14)", RITSTAR_FIELD(CommonSettings, carm.alpha)),

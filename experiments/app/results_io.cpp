@@ -1,6 +1,12 @@
 #include "experiments/app/results_io.hpp"
 
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -82,17 +88,32 @@ std::vector<std::string> trial_row(const TrialRecord& r) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
+  // Written to a temporary beside the file, flushed to the disk (fsync, so that after a crash of
+  // the machine the renamed file is never an empty or torn one) and renamed into place: a reader,
+  // a resumed campaign or an interrupted run (SIGKILL included) sees the old file or the whole new
+  // one. A failure (a full or read-only filesystem) removes the temporary and names the file and
+  // the system's reason.
   const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, "cannot write file");
-    out << content;
-    out.flush();
-    if (!out) throw InputError(path, "write failed");
+  const auto fail = [&](const char* what, int fd) {
+    const std::string reason = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    ::unlink(temporary.c_str());
+    throw InputError(path, std::string(what) + ": " + reason);
+  };
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("cannot write file", -1);
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t written = ::write(fd, data, left);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) fail("write failed", fd);
+    data += written;
+    left -= static_cast<std::size_t>(written);
   }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throw InputError(path, "cannot rename into place: " + ec.message());
+  if (::fsync(fd) != 0) fail("write failed (fsync)", fd);
+  if (::close(fd) != 0) fail("write failed (close)", -1);
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) fail("cannot rename into place", -1);
 }
 
 std::string csv_line(const std::vector<std::string>& fields) {
@@ -249,6 +270,11 @@ std::string trace_csv(const PlanResult& result) {
 std::string program_version() { return std::string("ritstar 0.1.0 (git ") + RITSTAR_GIT_REVISION + ")"; }
 
 std::string build_description() { return std::string(RITSTAR_BUILD_TYPE) + " " + RITSTAR_BUILD_FLAGS; }
+
+long peak_resident_kb() {
+  rusage usage{};
+  return getrusage(RUSAGE_SELF, &usage) == 0 ? usage.ru_maxrss : -1;
+}
 
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");

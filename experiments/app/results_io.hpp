@@ -80,5 +80,10 @@ std::string format_number(double value);  // shortest round-trip text; "nan", "i
 std::string program_version();
 std::string build_description();
 std::string cpu_model();
+// The peak resident memory of this process so far (getrusage's ru_maxrss, kB on Linux), written
+// into every metadata.yaml as peak_resident_kb: for a campaign, of the process that ran this
+// invocation's trials (a resumed campaign's earlier processes are not counted); for a merge, of
+// the merge. -1 when getrusage fails.
+long peak_resident_kb();
 
 }  // namespace ritstar

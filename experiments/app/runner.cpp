@@ -15,6 +15,7 @@
 
 #include "core/model/error.hpp"
 #include "core/model/parallel.hpp"
+#include "core/planners/memory_budget.hpp"
 #include "core/search/planning_support.hpp"
 #include "core/search/snapshot_recorder.hpp"
 #include "experiments/app/planners.hpp"
@@ -89,6 +90,17 @@ std::string file_safe(const std::string& text) {
 int planner_threads(const PlannerSettings& settings, PlannerFamily family) {
   if (family != PlannerFamily::kBatchInformed) return 1;
   return settings.bit.threads > 0 ? settings.bit.threads : hardware_threads();
+}
+
+// Refuses settings whose up-front allocations (the metric cache, CARM's grid, a batch) exceed
+// the memory limit for `concurrent` runs at once, before any work or output (issue 14). RIT*'s
+// family is counted with CARM (the BIT* variants then get a conservative estimate); the OMPL
+// bridge keeps no cache.
+void check_run_memory(const Environment& env, const PlannerSettings& settings, PlannerFamily family,
+                      std::size_t concurrent) {
+  if (family == PlannerFamily::kOmpl) return;
+  check_memory_demands(run_memory_demands(env.problem, settings, family == PlannerFamily::kBatchInformed),
+                       memory_limit_bytes(settings), concurrent);
 }
 
 // The scene for plots: the bounds, the start and the goal, and the boxes (lower corner, upper
@@ -261,6 +273,7 @@ std::string machine_metadata(int threads) {
   out << "build: \"" << build_description() << "\"\n";
   out << "cpu: \"" << cpu_model() << "\"\n";
   out << "threads: " << threads << "\n";
+  out << "peak_resident_kb: " << peak_resident_kb() << "\n";
   return out.str();
 }
 
@@ -338,6 +351,10 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
       (shard.count > 1 ? "shard: " + std::to_string(shard.index) + "/" + std::to_string(shard.count) + "\n" : std::string()) +
       campaign.identity;
   const int threads = options.threads > 0 ? options.threads : hardware_threads();
+  const std::size_t concurrent = std::min<std::size_t>(static_cast<std::size_t>(threads), all_jobs(spec).size());
+  for (std::size_t e = 0; e < spec.envs.size(); ++e)
+    for (std::size_t v = 0; v < spec.variants.size(); ++v)
+      check_run_memory(*campaign.envs[e][v], campaign.settings[e][v], campaign.planners[v]->family, concurrent);
   const bool persist = !options.out_dir.empty();
   const fs::path dir(options.out_dir);
   if (persist) {
@@ -468,6 +485,7 @@ TrialRecord run_plan(const RunOptions& options, std::ostream& log) {
     if (fs::exists(options.out_dir, ec) && !fs::is_directory(options.out_dir, ec))
       throw InputError("--out " + options.out_dir, "exists and is not a directory");
   }
+  check_run_memory(*env, settings, spec.family, 1);
   auto planner = make_planner(spec, settings);
   TrialRecord record{env->name, spec.name, 0, options.seed, {}, planner_threads(settings, spec.family)};
   ImprovementCallback print;
