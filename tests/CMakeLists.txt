@@ -103,6 +103,9 @@ ritstar_add_test(experiments/app/test_budgets.cpp LINK ritstar_app)
 ritstar_add_test(experiments/app/test_volume_mismatch.cpp LINK ritstar_app SOURCE_DIR BINARY)
 ritstar_add_test(experiments/app/test_ompl_bridge.cpp LINK ritstar_app BINARY)
 ritstar_add_test(experiments/app/test_cli.cpp LINK ritstar_app SOURCE_DIR BINARY)
+# Memory refusals, the time limit in set-up, 10^5 boxes and a 10^6-triangle mesh, a campaign
+# killed five times, a filesystem filling up mid-campaign (issue 14; about a minute in all).
+ritstar_add_test(experiments/app/test_resources.cpp LINK ritstar_app BINARY COST 400)
 # Every key of every shipped scene and config renamed in turn is refused (in-process, seconds).
 ritstar_add_test(experiments/app/test_strict_keys.cpp LINK ritstar_app SOURCE_DIR)
 

@@ -402,7 +402,16 @@ BenchOutcome run_bench(const RunOptions& options, std::ostream& log) {
     auto planner = make_planner(*campaign.planners[job.variant], campaign.settings[job.env][job.variant]);
     record.result = planner->solve(env.problem, record.seed);
     // One file per finished trial, renamed into place: an interrupt never leaves half a trial.
-    if (persist) write_file_atomically((dir / "trials" / campaign.job_names[todo[i]]).string(), trial_file_text(record));
+    if (persist) {
+      try {
+        write_file_atomically((dir / "trials" / campaign.job_names[todo[i]]).string(), trial_file_text(record));
+      } catch (const InputError& e) {
+        // A full or read-only filesystem mid-campaign: the trials already renamed into place are
+        // whole, and a rerun of the same command resumes from them.
+        throw InputError(e.input(), e.problem() + " (the finished trials in " + options.out_dir +
+                                        " are kept: make room and rerun the same command to resume)");
+      }
+    }
     bar.tick();
   });
 
