@@ -187,6 +187,11 @@ std::size_t MetricCache::stored_values() const noexcept {
   return count;
 }
 
+std::size_t MetricCache::allocated_values() const noexcept {
+  return stored_values() + cell_lower_.size() + cell_upper_.size() + cell_entry_lower_.size() +
+         cell_entry_upper_.size();
+}
+
 double MetricCache::quadratic_form(const double* x, const double* delta) const noexcept {
   const double q = unscaled_quadratic_form(x, delta);
   // In the interpolated mode the node values of a full grid already carry s.

@@ -114,6 +114,9 @@ class MetricCache {
   bool factored() const noexcept { return factored_; }
   // Doubles held for the node values (the memory the res^d grid would otherwise take).
   std::size_t stored_values() const noexcept;
+  // Doubles held in all of the cache's arrays (node values and cell bounds): what
+  // estimated_bytes() predicts, for its test.
+  std::size_t allocated_values() const noexcept;
 
  private:
   // Calls visit(cell index) for every cell the segment u-v crosses.

@@ -36,7 +36,9 @@ using namespace test_support;
 TEST(MetricCache, ExactAtGridNodes) {
   RandomStream rng(4, StreamId::kTesting);
   for (int trial = 0; trial < 30; ++trial) {
-    const CarmMode mode = trial % 3 == 0 ? CarmMode::kNone : trial % 3 == 1 ? CarmMode::kInterpolated : CarmMode::kExact;
+    const CarmMode mode = trial % 3 == 0   ? CarmMode::kNone
+                          : trial % 3 == 1 ? CarmMode::kInterpolated
+                                           : CarmMode::kExact;
     const auto s = random_scenario(rng, mode, kind_for(trial));
     const std::size_t nodes = kernels::grid_node_count(s->cache->grid());
     EXPECT_EQ(s->cache->resolution(), s->res);
@@ -181,6 +183,55 @@ TEST(MetricCache, FactoredStorageIsTheFullGridInterpolant) {
   }
 }
 
+// The estimate the run's memory check refuses settings by (core/planners/memory_budget.hpp) is
+// what build() allocates: exactly for full, factored and directional caches, and at most the
+// directional layout's 2d values per cell for a diagonal field whose deflation falls back to two.
+TEST(MetricCache, EstimatedBytesAreWhatBuildAllocates) {
+  RandomStream rng(21, StreamId::kTesting);
+  for (int trial = 0; trial < 12; ++trial) {
+    const auto s = random_scenario(rng, CarmMode::kNone, kind_for(trial));
+    const double estimate = MetricCache::estimated_bytes(*s->base, s->res);
+    const double allocated = static_cast<double>(s->cache->allocated_values() * sizeof(double));
+    const bool exact = !s->base->is_diagonal() || s->base->conformal_base() != nullptr || s->cache->directional();
+    if (exact) {
+      EXPECT_EQ(estimate, allocated) << s->description;
+    } else {
+      EXPECT_GE(estimate, allocated) << s->description;
+    }
+  }
+  const VectorX g = VectorX::Constant(3, 2.0), beta = VectorX::Constant(3, 1.0), c = VectorX::Zero(3);
+  const TriangularSupportMetric factored_field(g, beta, c, false);
+  const Bounds b{VectorX::Constant(3, -1.0), VectorX::Constant(3, 1.0)};
+  MetricCache factored;
+  factored.build(factored_field, nullptr, b, 7);
+  ASSERT_TRUE(factored.factored());
+  EXPECT_GE(MetricCache::estimated_bytes(factored_field, 7),
+            static_cast<double>(factored.allocated_values() * sizeof(double)));
+  // No overflow where res^d exceeds every integer type: 32^14 nodes.
+  const ConstantMetric big = ConstantMetric::identity(14);
+  EXPECT_GT(MetricCache::estimated_bytes(big, 32), 1e21);
+}
+
+// A build whose stop condition fires (the run's time limit, RunContext::build_metric_cache) gives
+// up and leaves the complete res = 2 cache, which for a constant metric is still exact.
+TEST(MetricCache, StoppedBuildLeavesTheCoarsestCompleteCache) {
+  const ConstantMetric metric = ConstantMetric::identity(3);
+  const Bounds b{VectorX::Zero(3), VectorX::Ones(3)};
+  MetricCache cache;
+  int asked = 0;
+  const StopCondition stop = [&asked] { return ++asked >= 1; };
+  EXPECT_FALSE(cache.build(metric, nullptr, b, 20, CascadeDeflation::kDirectional, &stop));
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(cache.resolution(), 2);
+  const double x[3] = {0.3, 0.6, 0.9}, delta[3] = {1.0, -2.0, 0.5};
+  EXPECT_NEAR(cache.quadratic_form(x, delta), 5.25, 1e-12);
+  const double v[3] = {0.9, 0.1, 0.2};
+  EXPECT_EQ(cache.deflation(x, v), 1.0);
+  const StopCondition never = [] { return false; };
+  EXPECT_TRUE(cache.build(metric, nullptr, b, 20, CascadeDeflation::kDirectional, &never));
+  EXPECT_EQ(cache.resolution(), 20);
+}
+
 // BUG (latent, core/evaluation/metric_cache.hpp): MetricCache is implicitly copyable, but its grid_ holds raw
 // pointers into its own lower_/upper_ vectors, so a copy keeps reading the original's storage
 // (and dangles once the original is destroyed). The same holds for CollisionAdaptiveMetric's
@@ -224,7 +275,8 @@ TEST(CascadeDeflation, DirectionalIsAtMostTheEigenvalueRatioAndTighterForAnisotr
   for (int sc = 0; sc < 30; ++sc) {
     RandomStream twin = rng;  // the same scenario twice, one per deflation
     const auto directional = random_scenario(rng, CarmMode::kNone, MetricKind::kFactored);
-    const auto eigenvalues = random_scenario(twin, CarmMode::kNone, MetricKind::kFactored, CascadeDeflation::kEigenvalues);
+    const auto eigenvalues =
+        random_scenario(twin, CarmMode::kNone, MetricKind::kFactored, CascadeDeflation::kEigenvalues);
     ASSERT_TRUE(directional->cache->directional());
     ASSERT_FALSE(eigenvalues->cache->directional());
     for (int e = 0; e < 40; ++e) {
