@@ -35,7 +35,8 @@ std::string format_bytes(double bytes) {
   return text;
 }
 
-std::vector<MemoryDemand> run_memory_demands(const Problem& problem, const CommonSettings& settings, bool carm) {
+std::vector<MemoryDemand> run_memory_demands(const Problem& problem, const CommonSettings& settings, bool carm,
+                                             bool batched) {
   const int d = problem.dim();
   const MetricField& base = *problem.metric;
   std::vector<MemoryDemand> demands;
@@ -53,8 +54,9 @@ std::vector<MemoryDemand> run_memory_demands(const Problem& problem, const Commo
                      }});
   // One batch of B valid samples: at least the state (d doubles) and the tree's and the queues'
   // per-state bookkeeping (cost-to-come, heuristics, parent, status: 6 words) each.
-  demands.push_back({"batch_size", "one batch of samples", settings.batch_size, 1,
-                     [d](long batch) { return static_cast<double>(batch) * (d + 6) * sizeof(double); }});
+  if (batched)
+    demands.push_back({"batch_size", "one batch of samples", settings.batch_size, 1,
+                       [d](long batch) { return static_cast<double>(batch) * (d + 6) * sizeof(double); }});
   return demands;
 }
 

@@ -34,8 +34,10 @@ std::uint64_t memory_limit_bytes(const CommonSettings& settings);
 std::string format_bytes(double bytes);
 
 // The up-front allocations of one run of a planner on the problem with these settings; `carm`
-// when the run keeps a collision-adaptive metric (RIT* and its variants).
-std::vector<MemoryDemand> run_memory_demands(const Problem& problem, const CommonSettings& settings, bool carm);
+// when the run keeps a collision-adaptive metric (RIT* and its variants), `batched` when it draws
+// batch_size samples at once (every planner but Informed RRT*, which draws one per iteration).
+std::vector<MemoryDemand> run_memory_demands(const Problem& problem, const CommonSettings& settings, bool carm,
+                                             bool batched);
 
 // Throws InputError naming the first demand that does not fit when `concurrent_runs` runs (a
 // campaign's parallel trials) of all the demands together exceed `limit_bytes`: its setting, its

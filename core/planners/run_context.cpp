@@ -20,8 +20,10 @@ RunContext::RunContext(const Problem& problem, const PlannerSettings& settings, 
       solutions_(problem, settings.report, on_improvement, settings.refine, seed),
       hit_(static_cast<std::size_t>(problem.dim()), 0.0) {
   evaluator_.set_bound_segments(settings.cascade_bound_segments);
-  // Before the cache or a batch is allocated (the app checks the same earlier, before any output).
-  check_memory_demands(run_memory_demands(problem, settings, metric != RunMetric::kBase), memory_limit_bytes(settings));
+  // Before the cache is allocated (the app checks it, and the planner's batches, earlier, before
+  // any output).
+  check_memory_demands(run_memory_demands(problem, settings, metric != RunMetric::kBase, /*batched=*/false),
+                       memory_limit_bytes(settings));
 }
 
 void RunContext::build_metric_cache() {

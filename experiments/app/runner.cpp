@@ -99,7 +99,8 @@ int planner_threads(const PlannerSettings& settings, PlannerFamily family) {
 void check_run_memory(const Environment& env, const PlannerSettings& settings, PlannerFamily family,
                       std::size_t concurrent) {
   if (family == PlannerFamily::kOmpl) return;
-  check_memory_demands(run_memory_demands(env.problem, settings, family == PlannerFamily::kBatchInformed),
+  check_memory_demands(run_memory_demands(env.problem, settings, family == PlannerFamily::kBatchInformed,
+                                          family != PlannerFamily::kInformedRrt),
                        memory_limit_bytes(settings), concurrent);
 }
 
