@@ -34,8 +34,8 @@ double MetricCache::estimated_bytes(const MetricField& base, int res) {
   return (node_values + cell_values) * sizeof(double);
 }
 
-bool MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds,
-                        int res, CascadeDeflation deflation, const StopCondition* stop) {
+bool MetricCache::build(const MetricField& base, const CollisionAdaptiveMetric* carm, const Bounds& bounds, int res,
+                        CascadeDeflation deflation, const StopCondition* stop) {
   // Asked every 4096 nodes or cells: cheap next to as many metric evaluations.
   const auto should_stop = [stop](std::size_t item) { return stop != nullptr && (item & 4095u) == 4095u && (*stop)(); };
   // A stopped build leaves the coarsest complete cache (res = 2: its bounds hold, they are only

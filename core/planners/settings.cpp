@@ -17,7 +17,8 @@ void CommonSettings::validate() const {
     throw InputError("cascade_bound_segments", "must be in [0, 16]");
   if (cache_resolution < 2) throw InputError("cache_resolution", "must be at least 2");
   if (memory_limit_mb < 0)
-    throw InputError("memory_limit_mb", "must be 0 (half the physical memory) or more, got " + std::to_string(memory_limit_mb));
+    throw InputError("memory_limit_mb",
+                     "must be 0 (half the physical memory) or more, got " + std::to_string(memory_limit_mb));
   if (!(carm.sigma > 0.0) || !std::isfinite(carm.sigma)) throw InputError("carm.sigma", "must be positive");
   if (!(carm.alpha >= 0.0) || !std::isfinite(carm.alpha)) throw InputError("carm.alpha", "must be non-negative");
   if (carm.update_every < 1) throw InputError("carm.update_every", "must be at least 1");

@@ -434,9 +434,10 @@ std::vector<VolumeMismatchRow> run_volume_mismatch(const VolumeMismatchConfig& c
     for (const auto& r : rows) csv += csv_line(volume_mismatch_fields(r));
     write_file_atomically((dir / "volume_mismatch.csv").string(), csv);
     write_file_atomically((dir / "campaign.yaml").string(), identity);
-    write_file_atomically((dir / "metadata.yaml").string(), "program: \"" + program_version() + "\"\nbuild: \"" +
-                                                                build_description() + "\"\ncpu: \"" + cpu_model() +
-                                                                "\"\nthreads: 1\npeak_resident_kb: " + std::to_string(peak_resident_kb()) + "\n" + identity);
+    write_file_atomically((dir / "metadata.yaml").string(),
+                          "program: \"" + program_version() + "\"\nbuild: \"" + build_description() + "\"\ncpu: \"" +
+                              cpu_model() + "\"\nthreads: 1\npeak_resident_kb: " + std::to_string(peak_resident_kb()) +
+                              "\n" + identity);
     log << "results written to " << out_dir << "\n";
   }
   return rows;
