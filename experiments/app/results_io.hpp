@@ -83,5 +83,10 @@ std::string cpu_model();
 std::string host_name();
 // The current time in UTC, ISO 8601 to the second (2026-12-21T04:01:49Z).
 std::string utc_timestamp();
+// The peak resident memory of this process so far (getrusage's ru_maxrss, kB on Linux), written
+// into every metadata.yaml as peak_resident_kb: for a campaign, of the process that ran this
+// invocation's trials (a resumed campaign's earlier processes are not counted); for a merge, of
+// the merge. -1 when getrusage fails.
+long peak_resident_kb();
 
 }  // namespace ritstar
