@@ -10,6 +10,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(RITSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RITSTAR_SANITIZE_THREAD "Build with ThreadSanitizer (needs RITSTAR_PARALLEL_BACKEND=threads)" OFF)
+# core/model/parallel.hpp's backend: oneTBB, or plain std::thread for the ThreadSanitizer build
+# (Debian's oneTBB is not instrumented, so TSan would report races through every TBB task).
+# Both give bit-identical results.
+set(RITSTAR_PARALLEL_BACKEND "tbb" CACHE STRING "Threads of the engine: tbb or threads")
+set_property(CACHE RITSTAR_PARALLEL_BACKEND PROPERTY STRINGS tbb threads)
+if(NOT RITSTAR_PARALLEL_BACKEND MATCHES "^(tbb|threads)$")
+  message(FATAL_ERROR "RITSTAR_PARALLEL_BACKEND is '${RITSTAR_PARALLEL_BACKEND}': use tbb or threads")
+endif()
 option(RITSTAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RITSTAR_BUILD_BENCH "Build the Google Benchmark executable" ON)
 
@@ -25,10 +34,23 @@ if(RITSTAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(RITSTAR_SANITIZE_THREAD)
+  if(RITSTAR_SANITIZE)
+    message(FATAL_ERROR "RITSTAR_SANITIZE_THREAD and RITSTAR_SANITIZE cannot be combined")
+  endif()
+  if(NOT RITSTAR_PARALLEL_BACKEND STREQUAL "threads")
+    message(FATAL_ERROR "RITSTAR_SANITIZE_THREAD needs RITSTAR_PARALLEL_BACKEND=threads: TSan cannot see "
+                        "the synchronisation of an uninstrumented oneTBB")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 
 # Dependencies: Debian 12 packages only, nothing downloaded at configure time.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(TBB REQUIRED)
+if(RITSTAR_PARALLEL_BACKEND STREQUAL "tbb")
+  find_package(TBB REQUIRED)
+endif()
 find_package(embree 3.13 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -73,4 +95,10 @@ if(RITSTAR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  # What scripts/ci/tsan.sh runs, as one target so that make builds it all in parallel (a list of
+  # --target names is built one after another).
+  if(RITSTAR_SANITIZE_THREAD)
+    add_custom_target(ritstar_tsan_pass)
+    add_dependencies(ritstar_tsan_pass ritstar test_parallel test_planner test_k_nearest_connection test_runner)
+  endif()
 endif()

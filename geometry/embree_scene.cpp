@@ -7,7 +7,10 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include "core/model/parallel.hpp"
 
 namespace ritstar {
 
@@ -178,7 +181,11 @@ void run_point_query(RTCScene scene, PointQueryState& state, double radius) noex
 }  // namespace
 
 EmbreeScene::EmbreeScene() : impl_(std::make_unique<Impl>()) {
-  impl_->device = rtcNewDevice(nullptr);
+  // Debian's Embree runs its BVH builds on oneTBB. In the std::thread build (the
+  // ThreadSanitizer build, core/model/parallel.hpp) the device gets one thread, so no
+  // uninstrumented TBB worker thread takes part and TSan sees every thread that touches our data.
+  const bool one_thread = std::string_view(parallel_backend()) == "threads";
+  impl_->device = rtcNewDevice(one_thread ? "threads=1" : nullptr);
   if (impl_->device == nullptr) throw std::runtime_error("Embree: cannot create a device");
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);

@@ -29,8 +29,8 @@ WINGS = [
 
 # Third-party headers (by include prefix) and the only files of ours that may include them.
 WRAPPERS = {
-    "tbb/": ["core/model/parallel.cpp"],
-    "oneapi/tbb": ["core/model/parallel.cpp"],
+    "tbb/": ["core/model/parallel_tbb.cpp"],
+    "oneapi/tbb": ["core/model/parallel_tbb.cpp"],
     "nanoflann": ["core/search/neighbours.cpp"],
     "embree3/": ["geometry/embree_scene.cpp"],
     "yaml-cpp/": ["experiments/scenes/yaml_document.cpp"],

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "core/model/error.hpp"
+#include "core/model/parallel.hpp"
 #include "experiments/scenes/key_value.hpp"
 #include "experiments/scenes/text_file.hpp"
 
@@ -248,7 +249,10 @@ std::string trace_csv(const PlanResult& result) {
 
 std::string program_version() { return std::string("ritstar 0.1.0 (git ") + RITSTAR_GIT_REVISION + ")"; }
 
-std::string build_description() { return std::string(RITSTAR_BUILD_TYPE) + " " + RITSTAR_BUILD_FLAGS; }
+// The parallel backend too: a run of the std::thread (ThreadSanitizer) build says so.
+std::string build_description() {
+  return std::string(RITSTAR_BUILD_TYPE) + " " + RITSTAR_BUILD_FLAGS + " parallel=" + parallel_backend();
+}
 
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");

@@ -1,3 +1,4 @@
+// The oneTBB backend of core/model/parallel.hpp (RITSTAR_PARALLEL_BACKEND=tbb, the default).
 #include "core/model/parallel.hpp"
 
 #include <tbb/blocked_range.h>
@@ -9,6 +10,8 @@
 namespace ritstar {
 
 int hardware_threads() noexcept { return tbb::info::default_concurrency(); }
+
+const char* parallel_backend() noexcept { return "tbb"; }
 
 void parallel_for_each_index(std::size_t count, int threads,
                              const std::function<void(std::size_t)>& body) {
