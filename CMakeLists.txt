@@ -99,6 +99,6 @@ if(RITSTAR_BUILD_TESTS)
   # --target names is built one after another).
   if(RITSTAR_SANITIZE_THREAD)
     add_custom_target(ritstar_tsan_pass)
-    add_dependencies(ritstar_tsan_pass ritstar test_parallel test_planner test_k_nearest_connection test_runner)
+    add_dependencies(ritstar_tsan_pass ritstar test_parallel test_carm test_planner test_k_nearest_connection)
   endif()
 endif()

@@ -5,7 +5,7 @@
 # through every TBB task. Our code does not link TBB in this build; Embree still loads libtbb for
 # its BVH builds and gets a one-thread device (geometry/embree_scene.cpp), so no TBB worker thread
 # takes part. It runs the tests that use threads inside a run (edge preparation, CARM sums,
-# re-costing) and parallel campaigns, then parallel campaigns of the program with two planner
+# re-costing), then parallel campaigns of the program with two planner
 # threads per trial; any report fails (halt_on_error, exit code 66). The campaigns' non-timing
 # columns must equal the TBB Release build's (build/ritstar, scripts/test.sh's first pass): the
 # two backends give bit-identical trials.
@@ -35,16 +35,19 @@ fi
 export TSAN_OPTIONS="halt_on_error=1 exitcode=66 second_deadlock_stack=1"
 export RITSTAR_DATA_DIR="$PWD/experiments/environments"
 build-tsan/tests/test_parallel
-# Threads inside a run, on RIT*/BIT* (the planners with a threads setting): edge batches, CARM's
-# interpolated and exact sums, the re-costing after an update, path refinement.
-build-tsan/tests/test_planner \
-  --gtest_filter='Planners/EveryPlanner.SameResultsAtOneAndTwoThreadsInsideARun/*:Planners/EveryPlanner.RefinedRunsAreBitIdenticalForASeedAndAtAnyThreadCount/*'
-build-tsan/tests/test_k_nearest_connection --gtest_filter='*SameSeedGivesTheSameRunAtOneAndTwoThreads*'
-# Parallel campaigns through the runner, at 1 and 2 threads.
-build-tsan/tests/test_runner --gtest_filter='BenchRunner.BitIdenticalAcrossRunsAndThreadCounts'
-
-# The program: two trials at a time, two planner threads in each, on the point robots (the
-# issue's command) and on both manipulators (their checkers prepare collisions in parallel).
+# CARM's exact sums over a pool of two workers against one thread.
+build-tsan/tests/test_carm --gtest_filter='Carm.ExactSumsAreTheSameOnTwoWorkers'
+# Threads inside a run, on RIT*/BIT* (the planners with a threads setting): edge batches through
+# the SIMD cascade, CARM's updates, the re-costing after an update, path refinement. RIT*'s
+# SameResultsAtOneAndTwoThreadsInsideARun is left to the Release pass: under TSan it takes
+# 5 minutes (exact CARM sums over every collision point), and the same code runs in its refined
+# test here, in test_carm above and in the campaigns below.
+build-tsan/tests/test_planner --gtest_filter='Planners/EveryPlanner.SameResultsAtOneAndTwoThreadsInsideARun/bit:Planners/EveryPlanner.RefinedRunsAreBitIdenticalForASeedAndAtAnyThreadCount/rit:Planners/EveryPlanner.RefinedRunsAreBitIdenticalForASeedAndAtAnyThreadCount/bit'
+build-tsan/tests/test_k_nearest_connection --gtest_filter='*SameSeedGivesTheSameRunAtOneAndTwoThreads/rit:*SameSeedGivesTheSameRunAtOneAndTwoThreads/bit'
+# Parallel campaigns, through the program (test_runner's campaign at 1 and 2 threads runs the same
+# runner code for three times as long, so it stays in the Release pass): two trials at a time, two
+# planner threads in each, on the point robots (the issue's command) and on both manipulators
+# (their checkers prepare collisions in parallel).
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 campaign() {  # campaign BINARY DIR

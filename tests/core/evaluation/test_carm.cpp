@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/evaluation/carm.hpp"
+#include "core/model/parallel.hpp"
 #include "core/model/rng.hpp"
 #include "kernels/interpolation.hpp"
 
@@ -223,6 +224,32 @@ TEST(Carm, ExactModeChangeIsSupNormOverTheCollisionPoints) {
       EXPECT_NEAR(change, expected, 1e-12) << "d=" << d << " update " << update;
       EXPECT_TRUE(carm.exact());
       EXPECT_TRUE(carm.node_scale().empty());  // no res^d node field in exact mode
+    }
+  }
+}
+
+// The exact mode's sums over the centres split into fixed chunks over a pool of workers
+// (CollisionAdaptiveMetric::update with ParallelWorkers): the same change, the same cell bounds
+// and the same scales as on one thread, bit for bit. More than one chunk of 64 centres, and a
+// remainder. The ThreadSanitizer pass runs this (scripts/ci/tsan.sh).
+TEST(Carm, ExactSumsAreTheSameOnTwoWorkers) {
+  RandomStream rng(21, StreamId::kTesting);
+  const auto g = make_grid(3, 6);
+  CollisionAdaptiveMetric one(3, settings_with(0.3, 4.0, true));
+  CollisionAdaptiveMetric two(3, settings_with(0.3, 4.0, true));
+  ParallelWorkers workers(2);
+  for (int update = 0; update < 3; ++update) {
+    for (int p = 0; p < 70; ++p) {
+      const std::vector<double> x = random_point(rng, *g, 0.1);
+      one.record_collision(x.data());
+      two.record_collision(x.data());
+    }
+    EXPECT_EQ(one.update(g->grid), two.update(g->grid, &workers)) << "update " << update;
+    EXPECT_EQ(one.cell_scale_lower(), two.cell_scale_lower());
+    EXPECT_EQ(one.cell_scale_upper(), two.cell_scale_upper());
+    for (int q = 0; q < 20; ++q) {
+      const std::vector<double> x = random_point(rng, *g, 0.0);
+      EXPECT_EQ(one.scale(x.data()), two.scale(x.data()));
     }
   }
 }
