@@ -62,7 +62,9 @@ int hardware_threads() noexcept {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-const char* parallel_backend() noexcept { return "threads"; }
+const char* parallel_backend() noexcept {
+  return "threads";
+}
 
 void parallel_for_each_index(std::size_t count, int threads, const std::function<void(std::size_t)>& body) {
   const int concurrency = threads > 0 ? threads : hardware_threads();
