@@ -10,6 +10,10 @@
 # columns must equal the TBB Release build's (build/ritstar, scripts/test.sh's first pass): the
 # two backends give bit-identical trials.
 #
+# Cost, cold (`CCACHE_DISABLE=1 /usr/bin/time bash scripts/ci/tsan.sh`, build-tsan/ removed first):
+# 335 s user + 48 s sys of CPU, build and runs together (1110 s of wall time on the shared 2-core
+# machine at a load of 8 to 13, so about 3 to 4 minutes on 2 free cores).
+#
 # usage: bash scripts/ci/tsan.sh   (after the Release pass; builds build-tsan/)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
