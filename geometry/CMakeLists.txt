@@ -8,6 +8,7 @@ add_library(ritstar_geometry STATIC
   urdf_model.cpp
   robot_kinematics.cpp
   inertia_metric.cpp
-  manipulator_checker.cpp)
+  manipulator_checker.cpp
+  moveit_scene.cpp)
 target_include_directories(ritstar_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ritstar_geometry PUBLIC ritstar_model PRIVATE embree urdfdom::urdfdom_model)

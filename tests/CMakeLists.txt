@@ -82,6 +82,7 @@ ritstar_add_test(core/planners/informed_trees/test_apt_star.cpp LINK ritstar_pla
 # geometry/: on the model wing alone.
 ritstar_add_test(geometry/test_mesh.cpp LINK ritstar_geometry)
 ritstar_add_test(geometry/test_embree_scene.cpp LINK ritstar_geometry)
+ritstar_add_test(geometry/test_moveit_scene.cpp LINK ritstar_geometry)
 ritstar_add_test(geometry/test_point_robot.cpp LINK ritstar_geometry)
 ritstar_add_test(geometry/test_urdf_model.cpp LINK ritstar_geometry SOURCE_DIR)
 ritstar_add_test(geometry/test_robot_kinematics.cpp LINK ritstar_geometry SOURCE_DIR)
@@ -103,6 +104,8 @@ ritstar_add_test(experiments/app/test_budgets.cpp LINK ritstar_app)
 ritstar_add_test(experiments/app/test_volume_mismatch.cpp LINK ritstar_app SOURCE_DIR BINARY)
 ritstar_add_test(experiments/app/test_ompl_bridge.cpp LINK ritstar_app BINARY)
 ritstar_add_test(experiments/app/test_cli.cpp LINK ritstar_app SOURCE_DIR BINARY)
+# MoveIt scene files and URDFs with mesh collision geometry, end to end through the binary.
+ritstar_add_test(experiments/app/test_imported_scenes.cpp LINK ritstar_app SOURCE_DIR BINARY)
 # Every key of every shipped scene and config renamed in turn is refused (in-process, seconds).
 ritstar_add_test(experiments/app/test_strict_keys.cpp LINK ritstar_app SOURCE_DIR)
 

@@ -14,6 +14,7 @@
 #include "experiments/scenes/key_value.hpp"
 #include "experiments/scenes/yaml_document.hpp"
 #include "geometry/embree_scene.hpp"
+#include "geometry/moveit_scene.hpp"
 #include "core/model/metric_fields.hpp"
 #include "geometry/point_robot.hpp"
 
@@ -193,6 +194,37 @@ std::unique_ptr<MetricField> make_metric(const YamlNode& scene, int dim, const K
   }
 }
 
+constexpr const char* kObstacleForms =
+    "an obstacle is `box: {min, max}`, `mesh: {file, scale, translate}` or `moveit_scene: {file, segments, "
+    "translate}`";
+
+// A MoveIt planning-scene file (geometry/moveit_scene.hpp: the format, and the conservative
+// tessellation of its curved shapes): every shape one closed solid of the Embree scene, so the
+// inside test counts crossings per shape and overlapping shapes of one object stay solid.
+void add_moveit_scene(const YamlNode& entry, const std::string& path, int dim, EmbreeScene& embree, Environment& env) {
+  entry.require_known_keys({"file", "segments", "translate"});
+  if (dim != 3) throw InputError(entry.where(), "MoveIt scenes are 3-D: use them in 3-D or robot scenes");
+  fs::path file = entry["file"].as_string();
+  if (file.is_relative()) file = fs::path(path).parent_path() / file;
+  long segments = 32;
+  if (entry.has("segments")) {
+    segments = entry["segments"].as_integer();
+    if (segments < 4 || segments > 1024) throw InputError(entry["segments"].where(), "must be in [4, 1024]");
+  }
+  Eigen::Vector3d translate = Eigen::Vector3d::Zero();
+  if (entry.has("translate")) {
+    const std::vector<double> t = coordinates(entry["translate"], 3);
+    translate = Eigen::Vector3d(t[0], t[1], t[2]);
+  }
+  const MoveItScene scene = read_moveit_scene(file.string());
+  if (scene.shapes.empty()) throw InputError(file.string(), "the MoveIt scene has no shapes");
+  for (MoveItShape shape : scene.shapes) {
+    shape.pose.pretranslate(translate);
+    embree.add_mesh(moveit_shape_mesh(shape, static_cast<int>(segments)));
+  }
+  env.mesh_files.push_back(file.string());
+}
+
 // The scene's `obstacles:` list into the Embree scene. Boxes have dim coordinates (2-D rectangles
 // become prisms through the plane z = 0); manipulator scenes pass dim = 3 (world coordinates).
 void add_obstacles(const YamlNode& scene, const std::string& path, int dim, EmbreeScene& embree, Environment& env) {
@@ -201,9 +233,8 @@ void add_obstacles(const YamlNode& scene, const std::string& path, int dim, Embr
     if (!obstacles.is_sequence()) throw InputError(obstacles.where(), "expected a list of obstacles");
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       const YamlNode item = obstacles.at(i);
-      item.require_known_keys({"box", "mesh"});
-      if (item.size() != 1)
-        throw InputError(item.where(), "an obstacle is either `box: {min, max}` or `mesh: {file, scale, translate}`");
+      item.require_known_keys({"box", "mesh", "moveit_scene"});
+      if (item.size() != 1) throw InputError(item.where(), kObstacleForms);
       if (item.has("box")) {
         const YamlNode box = item["box"];
         box.require_known_keys({"min", "max"});
@@ -231,8 +262,10 @@ void add_obstacles(const YamlNode& scene, const std::string& path, int dim, Embr
         transform_mesh(triangles, scale, translate);
         embree.add_mesh(triangles);
         env.mesh_files.push_back(file.string());
+      } else if (item.has("moveit_scene")) {
+        add_moveit_scene(item["moveit_scene"], path, dim, embree, env);
       } else {
-        throw InputError(item.where(), "an obstacle is either `box: {min, max}` or `mesh: {file, scale, translate}`");
+        throw InputError(item.where(), kObstacleForms);
       }
     }
   }
