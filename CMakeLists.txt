@@ -33,6 +33,8 @@ find_package(embree 3.13 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
+# COLLADA (.dae) meshes of URDF collision elements, through geometry/mesh.cpp only.
+find_package(assimp REQUIRED)
 find_package(hwy REQUIRED)
 # Optional: OMPL's own planners (ompl_*) for validation, experiments/app/ompl_bridge.cpp. Debian's
 # libompl-dev exposes OMPL_INCLUDE_DIRS / OMPL_LIBRARIES (no imported target).

@@ -9,6 +9,7 @@ add_library(ritstar_geometry STATIC
   robot_kinematics.cpp
   inertia_metric.cpp
   manipulator_checker.cpp
-  moveit_scene.cpp)
+  moveit_scene.cpp
+  sphere_cover.cpp)
 target_include_directories(ritstar_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ritstar_geometry PUBLIC ritstar_model PRIVATE embree urdfdom::urdfdom_model)
+target_link_libraries(ritstar_geometry PUBLIC ritstar_model PRIVATE embree urdfdom::urdfdom_model assimp::assimp)

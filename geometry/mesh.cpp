@@ -8,6 +8,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
 #include "core/model/error.hpp"
 
 namespace ritstar {
@@ -116,22 +120,64 @@ TriangleMesh load_stl(const std::string& path, const std::string& bytes) {
     }
     return mesh;
   }
-  std::istringstream in(bytes);
-  std::string word;
+  // ASCII: `vertex x y z` records (three per facet), each on one line; the rest is structure.
+  std::istringstream lines(bytes);
+  std::string line;
+  std::size_t line_number = 0;
   std::vector<unsigned> pending;
-  while (in >> word) {
-    if (word != "vertex") continue;
-    std::array<float, 3> v{};
-    if (!(in >> v[0] >> v[1] >> v[2])) throw InputError(path, "ASCII STL vertex needs three numbers");
-    check_finite(path, v, mesh.vertices.size());
-    pending.push_back(static_cast<unsigned>(mesh.vertices.size()));
-    mesh.vertices.push_back(v);
-    if (pending.size() == 3) {
-      mesh.triangles.push_back({pending[0], pending[1], pending[2]});
-      pending.clear();
+  while (std::getline(lines, line)) {
+    ++line_number;
+    std::istringstream in(line);
+    std::string word;
+    while (in >> word) {
+      if (word == "endfacet" && !pending.empty())
+        throw InputError(path, "line " + std::to_string(line_number) + ": a facet with fewer than three vertices");
+      if (word != "vertex") continue;
+      std::array<float, 3> v{};
+      if (!(in >> v[0] >> v[1] >> v[2]))
+        throw InputError(path, "line " + std::to_string(line_number) + ": an ASCII STL vertex needs three numbers");
+      check_finite(path, v, line_number);
+      pending.push_back(static_cast<unsigned>(mesh.vertices.size()));
+      mesh.vertices.push_back(v);
+      if (pending.size() == 3) {
+        mesh.triangles.push_back({pending[0], pending[1], pending[2]});
+        pending.clear();
+      }
     }
   }
-  if (!pending.empty()) throw InputError(path, "ASCII STL facet with fewer than three vertices");
+  if (!pending.empty()) throw InputError(path, "ASCII STL facet with fewer than three vertices at the end of the file");
+  return mesh;
+}
+
+// COLLADA through assimp (Debian's libassimp-dev; third_party_notes/assimp.md), the only user of
+// it. Every mesh of the file is taken with its node transform applied (aiProcess_PreTransformVertices),
+// polygons triangulated. The file's <unit> scale is applied as assimp applies it; its up axis is
+// not turned into assimp's Y-up (AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION), so the coordinates
+// stay those of the file, as ROS's URDF tools read them.
+TriangleMesh load_with_assimp(const std::string& path) {
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  // Points and lines are dropped: only triangles bound a solid.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices |
+                                                     aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0)
+    throw InputError(path, std::string("cannot read the mesh: ") + importer.GetErrorString());
+  TriangleMesh mesh;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh& part = *scene->mMeshes[m];
+    const unsigned offset = static_cast<unsigned>(mesh.vertices.size());
+    for (unsigned v = 0; v < part.mNumVertices; ++v) {
+      const std::array<float, 3> p{part.mVertices[v].x, part.mVertices[v].y, part.mVertices[v].z};
+      check_finite(path, p, v);
+      mesh.vertices.push_back(p);
+    }
+    for (unsigned f = 0; f < part.mNumFaces; ++f) {
+      const aiFace& face = part.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      mesh.triangles.push_back({offset + face.mIndices[0], offset + face.mIndices[1], offset + face.mIndices[2]});
+    }
+  }
   return mesh;
 }
 
@@ -139,7 +185,13 @@ TriangleMesh load_stl(const std::string& path, const std::string& bytes) {
 
 TriangleMesh load_mesh(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext != "obj" && ext != "stl") throw InputError(path, "unsupported mesh format (expected .obj or .stl)");
+  if (ext == "dae") {
+    if (!std::ifstream(path)) throw InputError(path, "cannot open mesh file");
+    TriangleMesh mesh = load_with_assimp(path);
+    if (mesh.triangles.empty()) throw InputError(path, "mesh has no triangles");
+    return mesh;
+  }
+  if (ext != "obj" && ext != "stl") throw InputError(path, "unsupported mesh format (expected .obj, .stl or .dae)");
   std::ifstream file(path, std::ios::binary);
   if (!file) throw InputError(path, "cannot open mesh file");
   std::ostringstream buffer;

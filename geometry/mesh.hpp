@@ -1,5 +1,5 @@
 #pragma once
-// Triangle meshes: boxes, and OBJ / STL files (ASCII and binary STL).
+// Triangle meshes: boxes, and OBJ / STL (ASCII and binary) / COLLADA files.
 #include <array>
 #include <string>
 #include <vector>
@@ -14,10 +14,12 @@ struct TriangleMesh {
 // The 12 outward-facing triangles of the axis-aligned box [lo, hi].
 TriangleMesh make_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi);
 
-// Loads an OBJ (v / f records; polygons are fanned into triangles; other records are ignored)
-// or an STL file, chosen by extension (.obj, .stl, case-insensitive). Throws InputError naming
-// the file for a missing or unreadable file, a malformed record, an index out of range, a
-// non-finite coordinate or a mesh without triangles.
+// Loads an OBJ (v / f records; polygons are fanned into triangles; other records are ignored),
+// an STL file (ASCII or binary) or a COLLADA file (.dae, through assimp: every mesh with its node
+// transform and the file's unit scale, in the file's own axes), chosen by extension
+// (case-insensitive). Throws InputError naming the file (and the line, for OBJ and ASCII STL) for
+// a missing or unreadable file, a malformed record, an index out of range, a non-finite coordinate
+// or a mesh without triangles; for COLLADA, assimp's message.
 TriangleMesh load_mesh(const std::string& path);
 
 // Applies x -> scale * x + translation to every vertex.

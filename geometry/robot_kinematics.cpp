@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "core/model/error.hpp"
+#include "geometry/sphere_cover.hpp"
 
 namespace ritstar {
 namespace {
@@ -141,6 +142,7 @@ void KinematicTree::build(const RobotModel& model, const KinematicOptions& optio
   // Collision geometry: spheres (capsules become sphere chains) and, on the root body, boxes.
   const double tol = options.chain_tolerance;
   if (!(tol > 0.0)) throw InputError(source, "the sphere-chain tolerance must be positive");
+  if (options.mesh_spheres < 1) throw InputError(source, "the mesh sphere count must be at least 1");
   for (std::size_t l = 0; l < model.links.size(); ++l) {
     const int b = link_body_[l];
     if (b < 0) continue;
@@ -169,6 +171,32 @@ void KinematicTree::build(const RobotModel& model, const KinematicOptions& optio
         const double s = n > 1 ? c.length / (n - 1) : 0.0;
         const double radius = std::sqrt(r * r + 0.25 * s * s);
         for (int k = 0; k < n; ++k) add_sphere(n > 1 ? Eigen::Vector3d(a + (e - a) * (static_cast<double>(k) / (n - 1))) : a, radius);
+      } else if (c.shape == RobotShape::kMesh) {
+        // The cover's spheres are grouped by overlap (union-find), so each group's union is
+        // connected, as the checker's one inside test per group needs; a mesh with parts apart
+        // gives several groups.
+        const std::vector<CoverSphere> cover = cover_mesh_with_spheres(c.mesh, options.mesh_spheres);
+        std::vector<int> root(cover.size());
+        for (std::size_t i = 0; i < cover.size(); ++i) root[i] = static_cast<int>(i);
+        const auto find = [&](int i) {
+          while (root[static_cast<std::size_t>(i)] != i) i = root[static_cast<std::size_t>(i)];
+          return i;
+        };
+        for (std::size_t i = 0; i < cover.size(); ++i)
+          for (std::size_t j = i + 1; j < cover.size(); ++j)
+            if ((cover[i].centre - cover[j].centre).norm() <= cover[i].radius + cover[j].radius)
+              root[static_cast<std::size_t>(find(static_cast<int>(j)))] = find(static_cast<int>(i));
+        std::vector<int> component_group(cover.size(), -1);
+        --group_count_;  // the element's groups are its components
+        for (std::size_t i = 0; i < cover.size(); ++i) {
+          int& g = component_group[static_cast<std::size_t>(find(static_cast<int>(i)))];
+          if (g < 0) g = group_count_++;
+          sphere_body_.push_back(b);
+          const Eigen::Vector3d centre = t * cover[i].centre;
+          sphere_local_.insert(sphere_local_.end(), {centre.x(), centre.y(), centre.z()});
+          sphere_radius_.push_back(cover[i].radius + options.margin);
+          sphere_group_.push_back(g);
+        }
       } else {
         if (b != 0)
           throw InputError(source + ": link " + model.links[l].name,

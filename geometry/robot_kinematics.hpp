@@ -27,6 +27,10 @@ struct KinematicOptions {
   // A capsule becomes a chain of spheres whose radius exceeds the (margined) capsule radius by at
   // most this fraction; the spacing follows (see sphere_chain in the .cpp).
   double chain_tolerance = 0.1;
+  // A mesh collision element becomes this many spheres (cover_mesh_with_spheres,
+  // geometry/sphere_cover.hpp: every point of every triangle inside one; fewer only for a mesh
+  // with fewer pieces), each radius plus the margin.
+  int mesh_spheres = 32;
 };
 
 // A world-frame oriented box of a body that never moves.

@@ -4,7 +4,9 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -50,7 +52,79 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
 
 bool finite_pose(const Eigen::Isometry3d& t) { return t.matrix().allFinite(); }
 
-RobotCollision convert_collision(const urdf::Collision& c, const std::string& source, const std::string& link) {
+// What mesh resolution needs beside the collision element: the URDF text (for line numbers) and
+// the search paths.
+struct MeshContext {
+  const std::string& xml;
+  const UrdfOptions& options;
+};
+
+std::vector<std::string> split_path_list(const char* list) {
+  std::vector<std::string> out;
+  if (list == nullptr) return out;
+  std::string item;
+  for (const char* p = list;; ++p) {
+    if (*p == ':' || *p == '\0') {
+      if (!item.empty()) out.push_back(item);
+      item.clear();
+      if (*p == '\0') break;
+    } else {
+      item += *p;
+    }
+  }
+  return out;
+}
+
+// "line N" of the first `filename="uri"` (or single-quoted) in the URDF text, or "" when absent.
+std::string line_of_filename(const std::string& xml, const std::string& uri) {
+  for (const std::string& attribute : {"filename=\"" + uri + "\"", "filename='" + uri + "'"}) {
+    const auto at = xml.find(attribute);
+    if (at != std::string::npos)
+      return "line " + std::to_string(1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  }
+  return "";
+}
+
+// The mesh file a URDF filename names (the rules are in urdf_model.hpp); throws with the places tried.
+std::string resolve_mesh_file(const std::string& uri, const UrdfOptions& options, const std::string& where) {
+  namespace fs = std::filesystem;
+  const std::string package_scheme = "package://", file_scheme = "file://";
+  if (uri.rfind(file_scheme, 0) == 0) return uri.substr(file_scheme.size());
+  if (uri.rfind(package_scheme, 0) != 0) {
+    const fs::path p(uri);
+    return p.is_absolute() ? p.string() : (fs::path(options.base_directory) / p).string();
+  }
+  const std::string rest = uri.substr(package_scheme.size());
+  const auto slash = rest.find('/');
+  if (slash == std::string::npos || slash == 0)
+    throw InputError(where, "mesh '" + uri + "': expected package://<package>/<path>");
+  const std::string package = rest.substr(0, slash), inside = rest.substr(slash + 1);
+  std::vector<std::string> roots = options.package_paths;
+  for (const char* variable : {"RITSTAR_PACKAGE_PATH", "ROS_PACKAGE_PATH"})
+    for (const std::string& root : split_path_list(std::getenv(variable))) roots.push_back(root);
+  std::vector<fs::path> candidates;
+  for (const std::string& root : roots) {
+    candidates.push_back(fs::path(root) / package / inside);
+    if (fs::path(root).filename() == package) candidates.push_back(fs::path(root) / inside);
+  }
+  std::error_code ec;
+  for (fs::path dir = fs::absolute(options.base_directory, ec); !dir.empty(); dir = dir.parent_path()) {
+    if (dir.filename() == package) candidates.push_back(dir / inside);
+    if (dir == dir.parent_path()) break;
+  }
+  std::string tried;
+  for (const fs::path& candidate : candidates) {
+    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    tried += (tried.empty() ? "" : ", ") + candidate.string();
+  }
+  throw InputError(where, "mesh '" + uri + "' not found (tried: " + (tried.empty() ? "no place" : tried) +
+                              "; package roots come from the scene's robot.package_paths, $RITSTAR_PACKAGE_PATH "
+                              "and $ROS_PACKAGE_PATH, and a folder named '" +
+                              package + "' above the URDF)");
+}
+
+RobotCollision convert_collision(const urdf::Collision& c, const std::string& source, const std::string& link,
+                                 const MeshContext& context) {
   const std::string where = source + ": link " + link;
   if (!c.geometry) throw InputError(where, "a <collision> without <geometry>");
   RobotCollision out;
@@ -82,14 +156,29 @@ RobotCollision convert_collision(const urdf::Collision& c, const std::string& so
       if (!(out.size.minCoeff() > 0.0) || !out.size.allFinite()) throw InputError(where, "box sizes must be positive");
       break;
     }
-    case urdf::Geometry::MESH:
-      throw InputError(where, "mesh collision geometry is not supported: approximate the link with <sphere> and "
-                              "<cylinder> elements (read as capsules), or <box> on links that never move");
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
+      const std::string line = line_of_filename(context.xml, m.filename);
+      const std::string mesh_where = source + (line.empty() ? "" : ": " + line) + ": link " + link;
+      const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+      if (!scale.allFinite() || !(scale.cwiseAbs().minCoeff() > 0.0))
+        throw InputError(mesh_where, "mesh scale must be finite and non-zero");
+      out.shape = RobotShape::kMesh;
+      out.mesh_file = resolve_mesh_file(m.filename, context.options, mesh_where);
+      try {
+        out.mesh = load_mesh(out.mesh_file);
+      } catch (const InputError& e) {
+        throw InputError(mesh_where, std::string("collision mesh: ") + e.what());
+      }
+      for (auto& v : out.mesh.vertices)
+        for (int k = 0; k < 3; ++k) v[k] = static_cast<float>(scale[k] * v[k]);
+      break;
+    }
   }
   return out;
 }
 
-RobotModel convert(const urdf::ModelInterface& model, const std::string& source) {
+RobotModel convert(const urdf::ModelInterface& model, const std::string& source, const MeshContext& context) {
   RobotModel out;
   out.name = model.getName();
   out.source = source;
@@ -119,8 +208,9 @@ RobotModel convert(const urdf::ModelInterface& model, const std::string& source)
       l.inertial.inertia = frame.linear() * inertia * frame.linear().transpose();
     }
     for (const auto& c : link->collision_array)
-      if (c) l.collisions.push_back(convert_collision(*c, source, name));
-    if (link->collision_array.empty() && link->collision) l.collisions.push_back(convert_collision(*link->collision, source, name));
+      if (c) l.collisions.push_back(convert_collision(*c, source, name, context));
+    if (link->collision_array.empty() && link->collision)
+      l.collisions.push_back(convert_collision(*link->collision, source, name, context));
     out.links.push_back(std::move(l));
   }
   for (const auto& [name, joint] : model.joints_) {
@@ -176,7 +266,7 @@ RobotModel convert(const urdf::ModelInterface& model, const std::string& source)
 
 }  // namespace
 
-RobotModel parse_urdf_string(const std::string& xml, const std::string& source) {
+RobotModel parse_urdf_string(const std::string& xml, const std::string& source, const UrdfOptions& options) {
   // console_bridge's handler is process-wide: serialise parses that swap it.
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
@@ -191,15 +281,18 @@ RobotModel parse_urdf_string(const std::string& xml, const std::string& source) 
   }
   console_bridge::useOutputHandler(previous);
   if (!model) throw InputError(source, "not a valid URDF" + (handler.messages.empty() ? std::string() : ": " + handler.messages));
-  return convert(*model, source);
+  return convert(*model, source, MeshContext{xml, options});
 }
 
-RobotModel load_urdf_file(const std::string& path) {
+RobotModel load_urdf_file(const std::string& path, const UrdfOptions& options) {
   std::ifstream in(path);
   if (!in || std::filesystem::is_directory(path)) throw InputError(path, "cannot read the URDF file");
   std::stringstream text;
   text << in.rdbuf();
-  return parse_urdf_string(text.str(), path);
+  UrdfOptions with_folder = options;
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  with_folder.base_directory = (folder.empty() ? std::filesystem::path(".") : folder).string();
+  return parse_urdf_string(text.str(), path, with_folder);
 }
 
 }  // namespace ritstar

@@ -4,10 +4,13 @@
 // way as the shipped ones. What the loader supports is documented in experiments/README.md
 // ("Robot section"): revolute, prismatic and fixed joints (continuous joints only when the scene
 // fixes them, since the planner needs position bounds); spheres, cylinders (read as capsules, which
-// contain them) and boxes (on links that never move) as collision geometry; meshes are rejected.
+// contain them), boxes (on links that never move) and meshes (STL, OBJ, COLLADA; KinematicTree
+// covers them with spheres, geometry/sphere_cover.hpp) as collision geometry.
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
+
+#include "geometry/mesh.hpp"
 
 namespace ritstar {
 
@@ -19,7 +22,7 @@ struct RobotInertial {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about the COM, axes of the link frame
 };
 
-enum class RobotShape { kSphere, kCapsule, kBox };
+enum class RobotShape { kSphere, kCapsule, kBox, kMesh };
 
 struct RobotCollision {
   RobotShape shape = RobotShape::kSphere;
@@ -27,6 +30,8 @@ struct RobotCollision {
   double radius = 0.0;  // sphere, capsule
   double length = 0.0;  // capsule: segment length along the origin's z axis (URDF cylinder convention)
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full edge lengths
+  TriangleMesh mesh;      // mesh: the triangles, scaled, in the origin's frame
+  std::string mesh_file;  // mesh: the file it was read from (resolved), for messages
 };
 
 struct RobotLink {
@@ -61,13 +66,28 @@ struct RobotModel {
   int joint_index(const std::string& name) const noexcept;
 };
 
+// Where a collision <mesh filename="..."> is found (documented in experiments/README.md, "What the
+// URDF loader supports"):
+//   - `package://NAME/REST`: in order, for each root of package_paths, then of the
+//     colon-separated $RITSTAR_PACKAGE_PATH, then of $ROS_PACKAGE_PATH: ROOT/NAME/REST, or ROOT/REST
+//     when ROOT's own folder is named NAME; then the URDF's folder and its ancestors: DIR/REST for
+//     the nearest DIR named NAME. The first file that exists is taken.
+//   - `file:///absolute/path`, an absolute path: as written.
+//   - a relative path: relative to base_directory (the URDF's folder).
+struct UrdfOptions {
+  std::vector<std::string> package_paths;
+  std::string base_directory = ".";  // load_urdf_file sets it to the URDF's folder
+};
+
 // Reads a URDF file. Throws InputError naming the file for a missing or unreadable file, malformed
 // XML or URDF (urdfdom's own message is passed on: an unknown parent link, a revolute or prismatic
 // joint without <limit>, ...), a limit with lower > upper, a non-positive or non-finite mass, an
-// inertia tensor that is not symmetric positive definite, a non-positive geometry size, or a mesh
-// collision geometry.
-RobotModel load_urdf_file(const std::string& path);
+// inertia tensor that is not symmetric positive definite, a non-positive geometry size, a collision
+// mesh that is not found (the places tried are listed) or cannot be read (the mesh loader's message,
+// with the mesh file and line), or a zero or non-finite mesh scale; a mesh's message also names the
+// URDF line of its filename.
+RobotModel load_urdf_file(const std::string& path, const UrdfOptions& options = {});
 // The same for URDF text; source names it in messages.
-RobotModel parse_urdf_string(const std::string& xml, const std::string& source);
+RobotModel parse_urdf_string(const std::string& xml, const std::string& source, const UrdfOptions& options = {});
 
 }  // namespace ritstar

@@ -36,6 +36,7 @@ WRAPPERS = {
     "yaml-cpp/": ["experiments/scenes/yaml_document.cpp"],
     "urdf_parser/": ["geometry/urdf_model.cpp"],
     "urdf_model/": ["geometry/urdf_model.cpp"],
+    "assimp/": ["geometry/mesh.cpp"],
     "ompl/": ["experiments/app/ompl_bridge.cpp"],
     "hwy/": ["kernels/simd_"],
 }

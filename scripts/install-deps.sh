@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libtbb-dev libembree-dev libnanoflann-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev libhwy-dev
   liburdfdom-dev liborocos-kdl-dev
+  libassimp-dev  # COLLADA meshes of URDF collision elements (geometry/mesh.cpp)
   libompl-dev ompl-demos
   python3 python3-matplotlib
 )

@@ -83,6 +83,7 @@ ritstar_add_test(core/planners/informed_trees/test_apt_star.cpp LINK ritstar_pla
 ritstar_add_test(geometry/test_mesh.cpp LINK ritstar_geometry)
 ritstar_add_test(geometry/test_embree_scene.cpp LINK ritstar_geometry)
 ritstar_add_test(geometry/test_moveit_scene.cpp LINK ritstar_geometry)
+ritstar_add_test(geometry/test_sphere_cover.cpp LINK ritstar_geometry SOURCE_DIR)
 ritstar_add_test(geometry/test_point_robot.cpp LINK ritstar_geometry)
 ritstar_add_test(geometry/test_urdf_model.cpp LINK ritstar_geometry SOURCE_DIR)
 ritstar_add_test(geometry/test_robot_kinematics.cpp LINK ritstar_geometry SOURCE_DIR)

@@ -41,13 +41,30 @@ Eigen::Isometry3d read_pose(const YamlNode& node) {
 void load_robot_scene(const YamlNode& scene, const std::string& path, const KeyValues& metric_overrides,
                       std::unique_ptr<EmbreeScene> obstacles, Environment& env) {
   const YamlNode robot = scene["robot"];
-  robot.require_known_keys(
-      {"urdf", "base", "fixed_joints", "armature", "metric", "collision_margin", "joints", "ignore_self_collision"});
+  robot.require_known_keys({"urdf", "base", "fixed_joints", "armature", "metric", "collision_margin", "joints",
+                            "ignore_self_collision", "package_paths", "mesh_spheres"});
   fs::path urdf = robot["urdf"].as_string();
   if (urdf.is_relative()) urdf = fs::path(path).parent_path() / urdf;
-  auto model = std::make_shared<RobotModel>(load_urdf_file(urdf.string()));
+  // Roots for the URDF's package:// mesh names, relative to the scene file (geometry/urdf_model.hpp
+  // has the search order).
+  UrdfOptions urdf_options;
+  if (robot.has("package_paths")) {
+    const YamlNode roots = robot["package_paths"];
+    if (!roots.is_sequence()) throw InputError(roots.where(), "expected a list of folders");
+    for (std::size_t i = 0; i < roots.size(); ++i) {
+      fs::path root = roots.at(i).as_string();
+      if (root.is_relative()) root = fs::path(path).parent_path() / root;
+      urdf_options.package_paths.push_back(root.string());
+    }
+  }
+  auto model = std::make_shared<RobotModel>(load_urdf_file(urdf.string(), urdf_options));
 
   KinematicOptions options;
+  if (robot.has("mesh_spheres")) {
+    const long count = robot["mesh_spheres"].as_integer();
+    if (count < 1 || count > 4096) throw InputError(robot["mesh_spheres"].where(), "must be in [1, 4096]");
+    options.mesh_spheres = static_cast<int>(count);
+  }
   if (robot.has("base")) options.base = read_pose(robot["base"]);
   if (robot.has("fixed_joints")) {
     const YamlNode fixed = robot["fixed_joints"];

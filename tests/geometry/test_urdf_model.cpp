@@ -1,10 +1,13 @@
 // URDF loading (geometry/urdf_model.hpp): the shipped robots, and bad models rejected with an
 // InputError that names the file and the problem.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -93,11 +96,108 @@ TEST_F(BadUrdf, NonPositiveInertia) {
   expect_error(two_links("1", "ixx='1' ixy='2' ixz='0' iyy='1' iyz='0' izz='1'"), "positive definite");
 }
 
-TEST_F(BadUrdf, MeshCollisionAndMalformedXml) {
-  expect_error(robot(link("a") + link("b", std::string(kInertial) + "<collision><geometry><mesh filename='x.stl'/></geometry></collision>"),
+TEST_F(BadUrdf, MissingMeshAndMalformedXml) {
+  expect_error(robot(link("a") + link("b", std::string(kInertial) +
+                                               "<collision><geometry><mesh filename='x.stl'/></geometry></collision>"),
                      revolute("a", "b", kLimit)),
-               "mesh");
+               "bad.urdf: line 1: link b: collision mesh: ./x.stl: cannot open mesh file");
   expect_error("<robot name='r'><link name='a'>", "not a valid URDF");
+}
+
+// ---------------------------------------------------------------- collision meshes
+
+const std::string kMeshArm = std::string(RITSTAR_SOURCE_DIR) + "/experiments/examples/mesh_arm";
+
+TEST(UrdfMeshes, LoadsStlColladaAndObjWithRelativeAndPackagePaths) {
+  const RobotModel arm = load_urdf_file(kMeshArm + "/mesh_arm.urdf");
+  const auto bounds = [&](const std::string& link) {
+    const RobotCollision& c = arm.links[static_cast<std::size_t>(arm.link_index(link))].collisions.at(0);
+    EXPECT_EQ(c.shape, RobotShape::kMesh) << link;
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e9f), hi = -lo;
+    for (const auto& v : c.mesh.vertices)
+      lo = lo.cwiseMin(Eigen::Vector3f(v[0], v[1], v[2])), hi = hi.cwiseMax(Eigen::Vector3f(v[0], v[1], v[2]));
+    EXPECT_EQ(c.mesh.triangles.size(), 12u) << link;
+    return std::make_pair(lo, hi);
+  };
+  // The STL by a relative path, in metres.
+  EXPECT_NEAR(bounds("upper_arm").second.x(), 0.5f, 1e-6f);
+  // The COLLADA file through package://mesh_arm (the folder above the URDF), written in millimetres
+  // with <unit meter="0.001">: read in metres, in the file's own axes (its Z_UP is not turned).
+  const auto forearm = bounds("forearm");
+  EXPECT_NEAR(forearm.second.x(), 0.4f, 1e-6f);
+  EXPECT_NEAR(forearm.second.z(), 0.03f, 1e-6f);
+  EXPECT_NEAR(bounds("hand").second.x(), 0.06f, 1e-6f);
+}
+
+TEST(UrdfMeshes, PackageRootsFromOptionsAndEnvironment) {
+  // A copy of the arm in a folder not named after the package: package://mesh_arm resolves only
+  // through a root that holds a folder mesh_arm/.
+  namespace fs = std::filesystem;
+  const fs::path scratch = fs::temp_directory_path() / ("ritstar_urdf_roots_" + std::to_string(::getpid()));
+  fs::remove_all(scratch);
+  fs::create_directories(scratch / "robot");
+  fs::copy(kMeshArm + "/mesh_arm.urdf", scratch / "robot" / "arm.urdf");
+  fs::copy(kMeshArm + "/meshes", scratch / "robot" / "meshes");
+  const std::string urdf = (scratch / "robot" / "arm.urdf").string();
+  try {
+    load_urdf_file(urdf);
+    ADD_FAILURE() << "package://mesh_arm resolved without a root";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh 'package://mesh_arm/meshes/forearm.dae' not found"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("link forearm"), std::string::npos) << e.what();
+  }
+  const std::string root = (fs::path(kMeshArm).parent_path()).string();  // holds mesh_arm/
+  UrdfOptions options;
+  options.package_paths = {"/nonexistent", root};
+  EXPECT_EQ(load_urdf_file(urdf, options).links.size(), 4u);
+  ::setenv("RITSTAR_PACKAGE_PATH", ("/nonexistent:" + root).c_str(), 1);
+  EXPECT_EQ(load_urdf_file(urdf).links.size(), 4u);
+  ::unsetenv("RITSTAR_PACKAGE_PATH");
+  // A root that is the package folder itself.
+  options.package_paths = {kMeshArm};
+  EXPECT_EQ(load_urdf_file(urdf, options).links.size(), 4u);
+  fs::remove_all(scratch);
+}
+
+TEST(UrdfMeshes, MalformedMeshesNameTheUrdfLineAndTheMeshFileAndLine) {
+  namespace fs = std::filesystem;
+  const fs::path scratch = fs::temp_directory_path() / ("ritstar_urdf_bad_mesh_" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  std::ofstream(scratch / "bad.stl")
+      << "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 oops 0\n";
+  std::ofstream(scratch / "bad.dae") << "<COLLADA><library_geometries><geometry";
+  for (const auto& [mesh, fragment] : std::vector<std::pair<std::string, std::string>>{
+           {"bad.stl", "bad.stl: line 5: an ASCII STL vertex needs three numbers"},
+           {"bad.dae", "bad.dae: cannot read the mesh: "},
+           {"bad.ply", "unsupported mesh format"}}) {
+    std::ofstream(scratch / "r.urdf")
+        << "<robot name='r'>\n<link name='a'/>\n<link name='b'>\n<collision><geometry>\n<mesh filename='" << mesh
+        << "'/>\n</geometry></collision></link>\n"
+        << "<joint name='j' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/>" << kLimit
+        << "</joint></robot>\n";
+    if (mesh == "bad.ply") std::ofstream(scratch / "bad.ply") << "ply\n";
+    try {
+      load_urdf_file((scratch / "r.urdf").string());
+      ADD_FAILURE() << mesh << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("r.urdf: line 5: link b: collision mesh: "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  }
+  fs::remove_all(scratch);
+}
+
+TEST(UrdfMeshes, KinematicTreeCoversEachMeshWithTheConfiguredSphereCount) {
+  const RobotModel arm = load_urdf_file(kMeshArm + "/mesh_arm.urdf");
+  KinematicOptions options;
+  options.mesh_spheres = 10;
+  const KinematicTree tree(arm, options);
+  EXPECT_EQ(tree.dof(), 2);
+  // The base's sphere, and 10 per mesh (upper arm, forearm, hand).
+  EXPECT_EQ(tree.sphere_count(), 1 + 3 * 10);
+  options.mesh_spheres = 0;
+  EXPECT_THROW(KinematicTree(arm, options), InputError);
 }
 
 }  // namespace

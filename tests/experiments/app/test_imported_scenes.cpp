@@ -1,6 +1,7 @@
 // Scenes and robots brought from elsewhere, through the `ritstar` program as a user meets it:
-// MoveIt planning-scene files as obstacles (experiments/examples/moveit/) plan end to end, and
-// malformed ones are refused with the file and line, exit code 2 and no output.
+// MoveIt planning-scene files as obstacles (experiments/examples/moveit/) and a robot whose links
+// are STL, COLLADA and OBJ meshes (experiments/examples/mesh_arm/) plan end to end, and malformed
+// ones are refused with the file and line, exit code 2 and no output.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -131,6 +132,58 @@ TEST_F(ImportedScenes, MalformedMoveItScenesNameTheFileAndLine) {
                         "bounds: {lower: [0, 0], upper: [1, 1]}\nstart: [0.1, 0.1]\ngoal: [0.9, 0.9]\n"
                         "obstacles:\n  - moveit_scene: {file: bad.scene}\n"),
                   "MoveIt scenes are 3-D");
+}
+
+TEST_F(ImportedScenes, RobotWithMeshLinksPlans) {
+  const std::string scene = (kExamples / "mesh_arm" / "mesh_arm.yaml").string();
+  plan(scene);
+  // The pillar is in the way of the straight joint-space motion: with the elbow held straight the
+  // planner finds no path (the meshes' spheres collide with it), so the spheres are where the
+  // meshes are.
+  const std::string text = slurp(scene);
+  const std::string urdf = (kExamples / "mesh_arm" / "mesh_arm.urdf").string();
+  std::string fixed = text;
+  fixed.replace(fixed.find("urdf: mesh_arm.urdf"), std::string("urdf: mesh_arm.urdf").size(),
+                "urdf: " + urdf + "\n  fixed_joints: {elbow: 0.0}");
+  fixed.replace(fixed.find("start: [-1.2, 0.3]"), std::string("start: [-1.2, 0.3]").size(), "start: [-1.2]");
+  fixed.replace(fixed.find("goal: [1.2, -0.3]"), std::string("goal: [1.2, -0.3]").size(), "goal: [1.2]");
+  const std::string out = (dir_ / "out").string();
+  const Outcome o = test_support::run_ritstar("plan --scene " + write("fixed.yaml", fixed) +
+                                              " --planner rit --seed 3 --max-batches 5 --out " + out);
+  EXPECT_EQ(o.exit_code, 1) << o.err;  // the program's answer for "no solution"
+  EXPECT_EQ(trial_row(slurp(out + "/trials.csv"))["success"], "0") << o.out;
+}
+
+TEST_F(ImportedScenes, MalformedRobotMeshesNameTheFileAndLine) {
+  const fs::path arm = kExamples / "mesh_arm";
+  // The arm's URDF, with one mesh replaced.
+  const auto robot_with = [&](const std::string& mesh_uri) {
+    std::string urdf = slurp((arm / "mesh_arm.urdf").string());
+    const std::string original = "meshes/upper_arm.stl";
+    urdf.replace(urdf.find(original), original.size(), mesh_uri);
+    write("arm.urdf", urdf);
+    return write("arm.yaml", "robot:\n  urdf: arm.urdf\n  package_paths: [" + kExamples.string() +
+                                 "]\nstart: [-1.2, 0.3]\ngoal: [1.2, -0.3]\n");
+  };
+  fs::copy(arm / "meshes", dir_ / "meshes");
+  const std::string urdf = (dir_ / "arm.urdf").string();
+  write("meshes/bad.stl", "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0\n");
+  expect_rejected(robot_with("meshes/bad.stl"),
+                  urdf + ": line 19: link upper_arm: collision mesh: " + (dir_ / "meshes" / "bad.stl").string() +
+                      ": line 5: an ASCII STL vertex needs three numbers");
+  write("meshes/bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+  expect_rejected(robot_with("meshes/bad.obj"), "bad.obj: line 3: face index 7 out of range");
+  write("meshes/bad.dae", "<COLLADA version=\"1.4.1\"><library_geometries><geometry id=\"g\"><mesh>");
+  expect_rejected(robot_with("meshes/bad.dae"), urdf + ": line 19: link upper_arm: collision mesh: " +
+                                                    (dir_ / "meshes" / "bad.dae").string() + ": cannot read the mesh");
+  expect_rejected(robot_with("package://nowhere/meshes/upper_arm.stl"),
+                  urdf + ": line 19: link upper_arm: mesh 'package://nowhere/meshes/upper_arm.stl' not found");
+  // The scene's own keys.
+  std::string scene = slurp((arm / "mesh_arm.yaml").string());
+  scene.replace(scene.find("mesh_spheres: 24"), std::string("mesh_spheres: 24").size(), "mesh_spheres: 0");
+  scene.replace(scene.find("urdf: mesh_arm.urdf"), std::string("urdf: mesh_arm.urdf").size(),
+                "urdf: " + (arm / "mesh_arm.urdf").string());
+  expect_rejected(write("zero.yaml", scene), "robot.mesh_spheres (line 7): must be in [1, 4096]");
 }
 
 }  // namespace
