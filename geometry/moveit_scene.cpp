@@ -24,11 +24,6 @@ class SceneReader {
   std::string where() const { return source_ + ": line " + std::to_string(line_); }
   [[noreturn]] void fail(const std::string& problem) const { throw InputError(where(), problem); }
   int line() const noexcept { return line_; }
-  bool at_end() {
-    skip_space();
-    return pos_ >= text_.size();
-  }
-
   // The rest of the current line (getline), without its newline.
   std::string rest_of_line() {
     std::string out;
@@ -184,7 +179,9 @@ MoveItScene parse_moveit_scene(const std::string& text, const std::string& sourc
   MoveItScene scene;
   scene.object_poses = uses_object_poses(text);
   SceneReader in(text, source);
-  if (in.at_end()) throw InputError(source, "an empty scene file (a MoveIt scene starts with its name line)");
+  // The name line may be empty (a scene without a name): it is read whole, as MoveIt's getline does.
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(source, "an empty scene file (a MoveIt scene starts with its name line)");
   scene.name = trimmed(in.rest_of_line());
   while (true) {
     const std::string marker = in.token("`* <object id>` or the `.` terminator");

@@ -122,6 +122,14 @@ TEST(MoveItScene, ReadsTheOlderLayoutWithWorldShapePoses) {
   EXPECT_DOUBLE_EQ(scene.shapes[1].length, 0.5);
 }
 
+TEST(MoveItScene, AnEmptyNameLineIsTheName) {
+  // MoveIt writes an unnamed scene's name as an empty first line.
+  const MoveItScene scene = parse_moveit_scene("\n* o\n1\nsphere\n0.1\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n", "unnamed.scene");
+  EXPECT_EQ(scene.name, "");
+  ASSERT_EQ(scene.shapes.size(), 1u);
+  EXPECT_EQ(scene.shapes[0].object, "o");
+}
+
 // The message of the InputError that parsing `text` throws.
 std::string error_of(const std::string& text) {
   try {
