@@ -12,4 +12,4 @@ add_library(ritstar_geometry STATIC
   moveit_scene.cpp
   sphere_cover.cpp)
 target_include_directories(ritstar_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(ritstar_geometry PUBLIC ritstar_model PRIVATE embree urdfdom::urdfdom_model assimp::assimp)
+target_link_libraries(ritstar_geometry PUBLIC ritstar_model PRIVATE embree urdfdom::urdfdom_model tinyxml assimp::assimp)

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -280,7 +281,14 @@ RobotModel parse_urdf_string(const std::string& xml, const std::string& source, 
     handler.messages += (handler.messages.empty() ? "" : "; ") + std::string(e.what());
   }
   console_bridge::useOutputHandler(previous);
-  if (!model) throw InputError(source, "not a valid URDF" + (handler.messages.empty() ? std::string() : ": " + handler.messages));
+  if (!model) {
+    // urdfdom does not say where malformed XML breaks; TinyXML (its parser) does.
+    TiXmlDocument document;
+    document.Parse(xml.c_str());
+    const std::string where =
+        document.Error() && document.ErrorRow() > 0 ? source + ": line " + std::to_string(document.ErrorRow()) : source;
+    throw InputError(where, "not a valid URDF" + (handler.messages.empty() ? std::string() : ": " + handler.messages));
+  }
   return convert(*model, source, MeshContext{xml, options});
 }
 

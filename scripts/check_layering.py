@@ -37,6 +37,7 @@ WRAPPERS = {
     "urdf_parser/": ["geometry/urdf_model.cpp"],
     "urdf_model/": ["geometry/urdf_model.cpp"],
     "assimp/": ["geometry/mesh.cpp"],
+    "tinyxml": ["geometry/urdf_model.cpp"],
     "ompl/": ["experiments/app/ompl_bridge.cpp"],
     "hwy/": ["kernels/simd_"],
 }

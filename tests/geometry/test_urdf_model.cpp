@@ -102,6 +102,8 @@ TEST_F(BadUrdf, MissingMeshAndMalformedXml) {
                      revolute("a", "b", kLimit)),
                "bad.urdf: line 1: link b: collision mesh: ./x.stl: cannot open mesh file");
   expect_error("<robot name='r'><link name='a'>", "not a valid URDF");
+  expect_error("<robot name='r'>\n<link name='a'/>\n<link name='b'>\n<joint name='j'\n</robot>\n",
+               "bad.urdf: line 5: not a valid URDF");  // where TinyXML stops reading the joint tag
 }
 
 // ---------------------------------------------------------------- collision meshes

@@ -178,6 +178,8 @@ TEST_F(ImportedScenes, MalformedRobotMeshesNameTheFileAndLine) {
                                                     (dir_ / "meshes" / "bad.dae").string() + ": cannot read the mesh");
   expect_rejected(robot_with("package://nowhere/meshes/upper_arm.stl"),
                   urdf + ": line 19: link upper_arm: mesh 'package://nowhere/meshes/upper_arm.stl' not found");
+  // Malformed XML: TinyXML's line (urdfdom itself names none).
+  expect_rejected(robot_with("meshes/upper_arm.stl\"/><broken"), urdf + ": line 19: not a valid URDF");
   // The scene's own keys.
   std::string scene = slurp((arm / "mesh_arm.yaml").string());
   scene.replace(scene.find("mesh_spheres: 24"), std::string("mesh_spheres: 24").size(), "mesh_spheres: 0");
