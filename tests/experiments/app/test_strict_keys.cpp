@@ -71,12 +71,15 @@ std::string read_text(const fs::path& path) {
   return text.str();
 }
 
-std::vector<fs::path> shipped(const std::string& folder) {
+std::vector<fs::path> shipped_in(const fs::path& folder) {
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(RITSTAR_SOURCE_DIR) / folder))
+  for (const auto& entry : fs::directory_iterator(folder))
     if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   return files;
+}
+std::vector<fs::path> shipped(const std::string& folder) {
+  return shipped_in(fs::path(RITSTAR_SOURCE_DIR) / folder);
 }
 
 // Loads and validates a scene as a run does (the file, then the planner defaults it sets).
@@ -123,6 +126,19 @@ TEST(StrictKeys, EveryKeyOfEveryShippedSceneIsRead) {
   const auto scenes = shipped("experiments/environments");
   ASSERT_GE(scenes.size(), 5u);
   for (const fs::path& scene : scenes) expect_every_key_refused(scene, dir.path(), load_scene);
+}
+
+// The examples' scenes refer to files beside them (MoveIt scenes, a URDF and its meshes): each
+// example folder is copied whole, and its scenes renamed in place.
+TEST(StrictKeys, EveryKeyOfEveryExampleSceneIsRead) {
+  const test_support::ScratchDir dir("ritstar_strict");
+  int checked = 0;
+  for (const char* example : {"moveit", "mesh_arm"}) {
+    const fs::path copy = dir.path() / example;
+    fs::copy(fs::path(RITSTAR_SOURCE_DIR) / "experiments" / "examples" / example, copy, fs::copy_options::recursive);
+    for (const fs::path& scene : shipped_in(copy)) expect_every_key_refused(scene, copy, load_scene), ++checked;
+  }
+  EXPECT_EQ(checked, 2);
 }
 
 TEST(StrictKeys, EveryKeyOfEveryShippedConfigIsRead) {
