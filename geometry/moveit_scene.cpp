@@ -233,16 +233,27 @@ struct MeshBuilder {
     if (n.dot(vertices[a] - inside) < 0.0) std::swap(b, c);
     triangles.push_back({a, b, c});
   }
-  TriangleMesh finish(const Eigen::Isometry3d& pose) const {
-    TriangleMesh mesh;
-    for (const Eigen::Vector3d& v : vertices) {
-      const Eigen::Vector3d w = pose * v;
-      mesh.vertices.push_back({static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())});
-    }
-    mesh.triangles = triangles;
-    return mesh;
-  }
+  TriangleMesh finish(const Eigen::Isometry3d& pose) const;
 };
+
+// The mesh moved by `pose` (its float vertices transformed in double).
+TriangleMesh posed(TriangleMesh mesh, const Eigen::Isometry3d& pose) {
+  for (auto& v : mesh.vertices) {
+    const Eigen::Vector3d w = pose * Eigen::Vector3d(v[0], v[1], v[2]);
+    v = {static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())};
+  }
+  return mesh;
+}
+
+TriangleMesh MeshBuilder::finish(const Eigen::Isometry3d& pose) const {
+  TriangleMesh mesh;
+  mesh.triangles = triangles;
+  for (const Eigen::Vector3d& v : vertices) {
+    const Eigen::Vector3d w = pose * v;  // in double, before the rounding to float
+    mesh.vertices.push_back({static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())});
+  }
+  return mesh;
+}
 
 }  // namespace
 
@@ -253,21 +264,10 @@ TriangleMesh moveit_shape_mesh(const MoveItShape& shape, int segments) {
   switch (shape.kind) {
     case MoveItShapeKind::kBox: {
       const Eigen::Vector3d h = 0.5 * shape.size;
-      TriangleMesh box = make_box({-h.x(), -h.y(), -h.z()}, {h.x(), h.y(), h.z()});
-      for (auto& v : box.vertices) {
-        const Eigen::Vector3d w = shape.pose * Eigen::Vector3d(v[0], v[1], v[2]);
-        v = {static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())};
-      }
-      return box;
+      return posed(make_box({-h.x(), -h.y(), -h.z()}, {h.x(), h.y(), h.z()}), shape.pose);
     }
-    case MoveItShapeKind::kMesh: {
-      TriangleMesh mesh = shape.mesh;
-      for (auto& v : mesh.vertices) {
-        const Eigen::Vector3d w = shape.pose * Eigen::Vector3d(v[0], v[1], v[2]);
-        v = {static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())};
-      }
-      return mesh;
-    }
+    case MoveItShapeKind::kMesh:
+      return posed(shape.mesh, shape.pose);
     case MoveItShapeKind::kCylinder:
     case MoveItShapeKind::kCone: {
       // The regular n-gon whose edges touch the circle of radius r: its vertices are r / cos(pi / n)

@@ -175,7 +175,12 @@ void KinematicTree::build(const RobotModel& model, const KinematicOptions& optio
         // The cover's spheres are grouped by overlap (union-find), so each group's union is
         // connected, as the checker's one inside test per group needs; a mesh with parts apart
         // gives several groups.
-        const std::vector<CoverSphere> cover = cover_mesh_with_spheres(c.mesh, options.mesh_spheres);
+        std::vector<CoverSphere> cover;
+        try {
+          cover = cover_mesh_with_spheres(c.mesh, options.mesh_spheres);
+        } catch (const InputError& e) {
+          throw InputError(source + ": link " + model.links[l].name + " (" + c.mesh_file + ")", e.what());
+        }
         std::vector<int> root(cover.size());
         for (std::size_t i = 0; i < cover.size(); ++i) root[i] = static_cast<int>(i);
         const auto find = [&](int i) {
