@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/model/error.hpp"
 #include "core/model/rng.hpp"
@@ -141,30 +143,24 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(MoveItScene, MalformedFilesNameTheFileAndLine) {
-  const std::string plane = "s\n* floor\n1\nplane\n0 0 1 0\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n";
-  EXPECT_NE(error_of(plane).find("bad.scene: line 4: object 'floor' has a plane, which is not supported"),
-            std::string::npos)
-      << error_of(plane);
-  const std::string unknown = "s\n* o\n1\ntorus\n1 2\n.\n";
-  EXPECT_NE(error_of(unknown).find("line 4: unknown shape type 'torus'"), std::string::npos) << error_of(unknown);
-  const std::string bad_number = "s\n* o\n1\nbox\n0.1 x 0.3\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n";
-  EXPECT_NE(error_of(bad_number).find("line 5: expected the y size of box in object 'o', got 'x'"), std::string::npos)
-      << error_of(bad_number);
-  const std::string negative = "s\n* o\n1\nsphere\n-1\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n";
-  EXPECT_NE(error_of(negative).find("line 5: the radius of sphere in object 'o' must be positive"), std::string::npos)
-      << error_of(negative);
-  const std::string index = "s\n* o\n1\nmesh\n3 1\n0 0 0\n1 0 0\n0 1 0\n0 1 3\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n";
-  EXPECT_NE(error_of(index).find("line 9: triangle 0 of mesh in object 'o' uses vertex 3"), std::string::npos)
-      << error_of(index);
-  const std::string zero_quaternion = "s\n* o\n1\nsphere\n1\n0 0 0\n0 0 0 0\n0 0 0 0\n.\n";
-  EXPECT_NE(error_of(zero_quaternion).find("line 7: the shape pose of sphere in object 'o' has a zero quaternion"),
-            std::string::npos)
-      << error_of(zero_quaternion);
-  const std::string unterminated = "s\n* o\n1\nsphere\n1\n0 0 0\n0 0 0 1\n0 0 0 0\n";
-  EXPECT_NE(error_of(unterminated).find("no `.` terminator"), std::string::npos) << error_of(unterminated);
-  const std::string marker = "s\n+ o\n.\n";
-  EXPECT_NE(error_of(marker).find("line 2: expected `* <object id>` or the `.` terminator, got '+'"), std::string::npos)
-      << error_of(marker);
+  // Each file with its one mistake, and what the message must say.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"s\n* floor\n1\nplane\n0 0 1 0\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n",
+       "bad.scene: line 4: object 'floor' has a plane, which is not supported"},
+      {"s\n* o\n1\ntorus\n1 2\n.\n", "line 4: unknown shape type 'torus'"},
+      {"s\n* o\n1\nbox\n0.1 x 0.3\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n",
+       "line 5: expected the y size of box in object 'o', got 'x'"},
+      {"s\n* o\n1\nsphere\n-1\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n",
+       "line 5: the radius of sphere in object 'o' must be positive"},
+      {"s\n* o\n1\nmesh\n3 1\n0 0 0\n1 0 0\n0 1 0\n0 1 3\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n",
+       "line 9: triangle 0 of mesh in object 'o' uses vertex 3"},
+      {"s\n* o\n1\nsphere\n1\n0 0 0\n0 0 0 0\n0 0 0 0\n.\n",
+       "line 7: the shape pose of sphere in object 'o' has a zero quaternion"},
+      {"s\n* o\n1\nsphere\n1\n0 0 0\n0 0 0 1\n0 0 0 0\n", "no `.` terminator"},
+      {"s\n+ o\n.\n", "line 2: expected `* <object id>` or the `.` terminator, got '+'"},
+  };
+  for (const auto& [text, message] : cases)
+    EXPECT_NE(error_of(text).find(message), std::string::npos) << error_of(text);
   EXPECT_NE(error_of("").find("bad.scene: an empty scene file"), std::string::npos);
   EXPECT_THROW(read_moveit_scene("/nonexistent/x.scene"), InputError);
 }
