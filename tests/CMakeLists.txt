@@ -83,6 +83,8 @@ ritstar_add_test(core/planners/informed_trees/test_apt_star.cpp LINK ritstar_pla
 # geometry/: on the model wing alone.
 ritstar_add_test(geometry/test_mesh.cpp LINK ritstar_geometry)
 ritstar_add_test(geometry/test_embree_scene.cpp LINK ritstar_geometry)
+ritstar_add_test(geometry/test_moveit_scene.cpp LINK ritstar_geometry)
+ritstar_add_test(geometry/test_sphere_cover.cpp LINK ritstar_geometry SOURCE_DIR)
 ritstar_add_test(geometry/test_point_robot.cpp LINK ritstar_geometry)
 ritstar_add_test(geometry/test_urdf_model.cpp LINK ritstar_geometry SOURCE_DIR)
 ritstar_add_test(geometry/test_robot_kinematics.cpp LINK ritstar_geometry SOURCE_DIR)
@@ -108,6 +110,8 @@ ritstar_add_test(experiments/app/test_outputs.cpp LINK ritstar_app SOURCE_DIR BI
 # Memory refusals, the time limit in set-up, 10^5 boxes and a 10^6-triangle mesh, a campaign
 # killed five times, a filesystem filling up mid-campaign (issue 14; about a minute in all).
 ritstar_add_test(experiments/app/test_resources.cpp LINK ritstar_app BINARY COST 400)
+# MoveIt scene files and URDFs with mesh collision geometry, end to end through the binary.
+ritstar_add_test(experiments/app/test_imported_scenes.cpp LINK ritstar_app SOURCE_DIR BINARY)
 # Every key of every shipped scene and config renamed in turn is refused (in-process, seconds).
 ritstar_add_test(experiments/app/test_strict_keys.cpp LINK ritstar_app SOURCE_DIR)
 
