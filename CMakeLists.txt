@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -41,18 +42,18 @@ option(RITSTAR_WITH_OMPL "Build the OMPL validation planners ompl_* (needs libom
 if(RITSTAR_WITH_OMPL AND NOT ompl_FOUND)
   message(FATAL_ERROR "RITSTAR_WITH_OMPL is ON but OMPL was not found: install libompl-dev")
 endif()
-# Link libompl alone: Debian 12's OMPL_LIBRARIES also names Boost development symlinks
-# (libboost_serialization.so, ...) that libompl-dev does not install; libompl.so carries its own
-# Boost and ODE dependencies, and the bridge uses neither directly.
+# OMPL as one imported target, ritstar::ompl_library (cmake/ritstar_ompl_library.cmake), which the
+# installed package configuration defines the same way on the consumer's machine.
 if(RITSTAR_WITH_OMPL)
-  find_library(RITSTAR_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/ritstar_ompl_library.cmake)
 endif()
 
 # Where the shipped environment files live; the binary also honours RITSTAR_DATA_DIR at run time.
 set(RITSTAR_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/experiments/environments")
 
 # The folder names are the architecture: kernels <- core <- geometry <- experiments, and inside
-# core model <- evaluation <- search <- planners (docs/architecture.md). Each wing is a library
+# core model <- evaluation <- search <- planners; ompl_adapter (the OMPL wrapper) builds on core
+# (docs/architecture.md). Each wing is a library
 # that links only the wings below it; since they share one include root, the build also runs
 # scripts/check_layering.py, which refuses an include into a higher wing (or of a third-party
 # header outside the one file that wraps it) before anything compiles.
@@ -63,7 +64,12 @@ add_custom_target(ritstar_layering ALL
 add_subdirectory(kernels)
 add_subdirectory(core)
 add_subdirectory(geometry)
+if(RITSTAR_WITH_OMPL)
+  add_subdirectory(ompl_adapter)
+endif()
 add_subdirectory(experiments)
+
+include(cmake/install.cmake)
 
 if(RITSTAR_BUILD_BENCH)
   find_package(benchmark REQUIRED)

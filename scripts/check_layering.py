@@ -13,7 +13,7 @@ import re
 import sys
 
 # Each wing and the wings its files may include, lowest first (kernels <- core <- geometry <-
-# experiments; inside core: model <- evaluation <- search <- planners).
+# experiments; inside core: model <- evaluation <- search <- planners; core <- ompl_adapter).
 WINGS = [
     ("kernels", {"kernels"}),
     ("core/model", {"kernels", "core/model"}),
@@ -22,6 +22,9 @@ WINGS = [
     ("core/planners", {"kernels", "core/model", "core/evaluation", "core/search", "core/planners"}),
     ("geometry", {"kernels", "core/model", "geometry"}),
     ("experiments/scenes", {"kernels", "core/model", "geometry", "experiments/scenes"}),
+    # Our one OMPL wrapper, both directions: OMPL's planners on our problems (ompl_bridge) and RIT*
+    # as an OMPL planner (rit_star). It plans with core and knows nothing of geometry or the app.
+    ("ompl_adapter", {"kernels", "core/model", "core/evaluation", "core/search", "core/planners", "ompl_adapter"}),
     ("experiments/app", None),  # the program: everything
     ("bench", None),
     ("tests", None),
@@ -36,7 +39,8 @@ WRAPPERS = {
     "yaml-cpp/": ["experiments/scenes/yaml_document.cpp"],
     "urdf_parser/": ["geometry/urdf_model.cpp"],
     "urdf_model/": ["geometry/urdf_model.cpp"],
-    "ompl/": ["experiments/app/ompl_bridge.cpp"],
+    # The adapter wraps OMPL; its tests and the outside-project example are OMPL users.
+    "ompl/": ["ompl_adapter/", "tests/ompl_adapter/"],
     "hwy/": ["kernels/simd_"],
 }
 # Tests may include test-only libraries; they never include the wrapped ones above but through us.
@@ -53,7 +57,7 @@ def wing_of(path):
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else "."
     problems = []
-    for top in ("kernels", "core", "geometry", "experiments", "bench", "tests"):
+    for top in ("kernels", "core", "geometry", "ompl_adapter", "experiments", "bench", "tests"):
         for dirpath, _, files in os.walk(os.path.join(root, top)):
             for name in files:
                 if not name.endswith((".cpp", ".hpp", ".h", ".cc")):

@@ -46,6 +46,8 @@ ritstar_add_test(kernels/test_hyperspheroid.cpp LINK ritstar_kernels Eigen3::Eig
 ritstar_add_test(core/model/test_rng.cpp LINK ritstar_model)
 ritstar_add_test(core/model/test_metric.cpp LINK ritstar_model)
 ritstar_add_test(core/model/test_metric_fields.cpp LINK ritstar_model)
+# The one text rule, and the scene reader's YAML scalars following it (hence the scenes wing).
+ritstar_add_test(core/model/test_key_value.cpp LINK ritstar_scenes)
 ritstar_add_test(core/evaluation/test_metric_cache.cpp LINK ritstar_evaluation)
 ritstar_add_test(core/evaluation/test_carm.cpp LINK ritstar_evaluation)
 ritstar_add_test(core/evaluation/test_edge_evaluator.cpp LINK ritstar_evaluation)
@@ -94,7 +96,6 @@ target_link_libraries(test_robot_kinematics PRIVATE ${orocos_kdl_LIBRARIES})
 
 # experiments/scenes/: the manipulator scenes, with the metric cache and cascade on their metric.
 ritstar_add_test(experiments/scenes/test_robot_environment.cpp LINK ritstar_scenes ritstar_evaluation)
-ritstar_add_test(experiments/scenes/test_key_value.cpp LINK ritstar_scenes)
 
 # experiments/app/: the program, through its library and through the binary.
 ritstar_add_test(experiments/app/test_planners.cpp LINK ritstar_app)
@@ -105,6 +106,18 @@ ritstar_add_test(experiments/app/test_ompl_bridge.cpp LINK ritstar_app BINARY)
 ritstar_add_test(experiments/app/test_cli.cpp LINK ritstar_app SOURCE_DIR BINARY)
 # Every key of every shipped scene and config renamed in turn is refused (in-process, seconds).
 ritstar_add_test(experiments/app/test_strict_keys.cpp LINK ritstar_app SOURCE_DIR)
+
+# ompl_adapter/: RIT* as an OMPL planner, through OMPL's API as its users call it (Release pass
+# only: scripts/test.sh builds the sanitizer pass without OMPL). The comparison with `ritstar plan`
+# takes the scene and its resolved settings from the app.
+if(RITSTAR_WITH_OMPL)
+  ritstar_add_test(ompl_adapter/test_rit_star.cpp LINK ritstar_ompl ritstar_app)
+  ritstar_add_test(ompl_adapter/test_ompl_benchmark.cpp LINK ritstar_ompl COST 20)
+  # Debian's ompl-demos installs it (scripts/install-deps.sh).
+  find_program(RITSTAR_OMPL_BENCHMARK_STATISTICS NAMES ompl_benchmark_statistics ompl_benchmark_statistics.py REQUIRED)
+  target_compile_definitions(test_ompl_benchmark PRIVATE
+    RITSTAR_OMPL_BENCHMARK_STATISTICS="${RITSTAR_OMPL_BENCHMARK_STATISTICS}")
+endif()
 
 # CI runs every campaign config of experiments/configs/ in quick mode, and renders its report.
 add_test(NAME ConfigsQuick

@@ -55,6 +55,9 @@ struct ProgressPoint {
   std::uint64_t iterations = 0;                                // batches started
   std::uint64_t collision_checks = 0;
   bool refined = false;  // the path is a refinement of the planner's (refine != none)
+  // The new reported path, for the improvement callback only (an OMPL planner hands it to its
+  // problem definition); null in PlanResult::progress.
+  const Path* path = nullptr;
 };
 
 // Called with each improvement of the reported solution while a planner runs.

@@ -1,10 +1,11 @@
-# The planners: the Planner interface, the settings (common + one aggregate per family), the
-# registry of planners by name, the per-run kit every search derives from (RunContext),
-# RIT*/BIT*, Informed RRT*, and the asymmetric bidirectional informed trees (AIT*, EIT*, APT*)
-# in informed_trees/.
+# The planners: the Planner interface, the settings (common + one aggregate per family) and their
+# key = value table (setting_keys), the registry of planners by name, the per-run kit every search
+# derives from (RunContext), RIT*/BIT*, Informed RRT*, and the asymmetric bidirectional informed
+# trees (AIT*, EIT*, APT*) in informed_trees/.
 add_library(ritstar_planners STATIC
   planner.cpp
   settings.cpp
+  setting_keys.cpp
   registry.cpp
   run_context.cpp
   batch_informed_trees.cpp

@@ -607,7 +607,9 @@ void Search::process_batch() {
   }
   constexpr std::uint64_t kAboveEveryId = std::uint64_t{1} << 32;
   while (true) {
-    if ((++pops_ & 63u) == 0 && time_up()) return;
+    // The budget every 64 edges; a caller's stop request (an OMPL planner's termination
+    // condition, PlannerSettings::stop_requested) between every two edge evaluations.
+    if (((++pops_ & 63u) == 0 || s_.stop_requested) && time_up()) return;
     // Expand vertices while the best vertex could still beat the best edge (BIT*).
     while (true) {
       while (!vertex_queue_.empty() && (vertex_queue_.top().generation != generation_[vertex_queue_.top().id] ||
@@ -752,7 +754,12 @@ PlanResult Search::run() {
     query_new_samples();
     process_batch();             // lines 7-15
     count_idle_expansions();
-    if (stopped_) break;
+    if (stopped_) {
+      // A recorder of the last tree (an OMPL planner's getPlannerData) wants the interrupted one.
+      if (s_.snapshots != nullptr && s_.snapshots->keeps_last_only())
+        s_.snapshots->record(batch_, c_best_, tree_, carm(), sampler_.whitening(), problem_.bounds);
+      break;
+    }
     if (s_.carm.enabled && batch_ % static_cast<std::uint32_t>(s_.carm.update_every) == 0 && carm().recorded() > 0 &&
         !carm().frozen()) {
       carm_update();  // line 16

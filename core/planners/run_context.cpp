@@ -36,7 +36,7 @@ bool RunContext::check_state(const double* x) {
 }
 
 bool RunContext::time_up() {
-  if (!stopped_ && clock_.elapsed() >= s_.time_limit_s) stopped_ = true;
+  if (!stopped_ && (clock_.elapsed() >= s_.time_limit_s || (s_.stop_requested && s_.stop_requested()))) stopped_ = true;
   return stopped_;
 }
 

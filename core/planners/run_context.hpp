@@ -48,7 +48,8 @@ class RunContext {
   template <class SamplerFor, class OnInvalid, class OnValid>
   void draw_valid_samples(int count, double cost, SamplerFor&& sampler_for, OnInvalid&& on_invalid,
                           OnValid&& on_valid);
-  // The time budget: true from the first call at or past time_limit on.
+  // The time budget: true from the first call at or past time_limit on, or at which the caller's
+  // stop_requested() (PlannerSettings) returned true.
   bool time_up();
   // When the goal's cost-to-come (infinite while it is not in the tree) beats c_best: the new
   // c_best, and the tree's path to it offered to the solution record, which refines it unless

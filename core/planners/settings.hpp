@@ -6,6 +6,8 @@
 // planners shares one list of settings). Each aggregate's validate() throws InputError naming the
 // setting (its key in experiments/app/planners.cpp, which translates them to key = value and
 // writes the ones a planner uses into every result).
+#include <functional>
+
 #include "core/evaluation/carm.hpp"
 #include "core/evaluation/metric_cache.hpp"
 #include "core/evaluation/path_cost.hpp"
@@ -17,7 +19,7 @@ namespace ritstar {
 class SnapshotRecorder;
 
 // A planner family: the planners built by one implementation. kOmpl are the OMPL bridge's
-// planners (experiments/app/ompl_bridge.hpp), registered by the app, not by core.
+// planners (ompl_adapter/ompl_bridge.hpp), registered by the app, not by core.
 enum class PlannerFamily { kBatchInformed, kInformedRrt, kAit, kEit, kApt, kOmpl };
 
 // The aggregates of PlannerSettings; each aggregate names its own as kPart.
@@ -253,6 +255,11 @@ struct PlannerSettings : CommonSettings {
   // --snapshots N`), BIT*/RIT* hand this recorder their tree, informed set and CARM field at the
   // end of each batch (core/search/snapshot_recorder.hpp). Borrowed; null records nothing.
   SnapshotRecorder* snapshots = nullptr;
+  // Not a setting either: when set, the run stops at the first call that returns true, as at its
+  // time limit. Every planner polls it with its budget; RIT*/BIT* also between every two edge
+  // evaluations (an OMPL planner's termination condition, ompl_adapter/rit_star.hpp). It must be
+  // cheap and must not throw.
+  std::function<bool()> stop_requested;
 
   // Validates the aggregates the family uses (family_uses), the common settings first; throws
   // InputError naming the setting. The aggregates it does not use are not read, so their values

@@ -71,8 +71,9 @@ bool SolutionTracker::offer(Path path, double elapsed_s, const Counters& counter
   }
   result_.final_cost = base_cost;
   result_.path = std::move(path);
-  const ProgressPoint point{elapsed_s, base_cost, counters.batches, counters.collision_checks, refined};
+  ProgressPoint point{elapsed_s, base_cost, counters.batches, counters.collision_checks, refined, nullptr};
   result_.progress.push_back(point);
+  point.path = &result_.path;
   if (callback_) callback_(point);
   return true;
 }

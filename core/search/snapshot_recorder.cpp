@@ -10,6 +10,12 @@ SnapshotRecorder::SnapshotRecorder(int every, int field_resolution)
   if (field_resolution < 2) throw InputError("snapshot field resolution", "must be at least 2");
 }
 
+SnapshotRecorder SnapshotRecorder::last_tree() {
+  SnapshotRecorder recorder(1);
+  recorder.last_only_ = true;
+  return recorder;
+}
+
 void SnapshotRecorder::record(std::uint32_t batch, double c_best, const StateTree& tree,
                               const CollisionAdaptiveMetric& carm, const MatrixX& whitening, const Bounds& bounds) {
   if (batch != 1 && batch % static_cast<std::uint32_t>(every_) != 0) return;
@@ -26,6 +32,10 @@ void SnapshotRecorder::record(std::uint32_t batch, double c_best, const StateTre
     s.status[i] = tree.status(i);
   }
   s.carm_updates = carm.updates();
+  if (last_only_) {
+    snapshots_.assign(1, std::move(s));
+    return;
+  }
   if (s.dim == 2) {
     s.field_res = field_resolution_;
     const int n = field_resolution_;

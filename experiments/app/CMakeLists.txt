@@ -1,5 +1,5 @@
-# The `ritstar` program: the settings key table, the runner, campaigns, result files, reports,
-# OMPL logs and the OMPL bridge, the volume-mismatch study, and main.
+# The `ritstar` program: the planners by name and their settings, the runner, campaigns, result
+# files, reports, OMPL logs, the volume-mismatch study, and main.
 # The git revision for metadata.yaml, refreshed at every build (a configure-time value went stale
 # with every commit): generated/git_revision.hpp, included by results_io.cpp only.
 set(RITSTAR_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -25,17 +25,16 @@ target_compile_definitions(ritstar_app PRIVATE
   RITSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   RITSTAR_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   RITSTAR_BUILD_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${RITSTAR_BUILD_TYPE_UPPER}}")
-# The OMPL bridge: the only translation unit that includes OMPL (as system headers, so OMPL's and
-# Boost's own warnings stay out of ours); RITSTAR_HAVE_OMPL tells the registry and the tests.
+# The OMPL bridge's planners (ompl_*) come from our OMPL wrapper (ompl_adapter/); RITSTAR_HAVE_OMPL
+# tells the registry and the tests.
 if(RITSTAR_WITH_OMPL)
-  target_sources(ritstar_app PRIVATE ompl_bridge.cpp)
-  target_include_directories(ritstar_app SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(ritstar_app PRIVATE ${RITSTAR_OMPL_LIBRARY})
+  target_link_libraries(ritstar_app PUBLIC ritstar_ompl)
   target_compile_definitions(ritstar_app PUBLIC RITSTAR_HAVE_OMPL)
 endif()
 
 add_executable(ritstar ritstar_main.cpp)
 target_link_libraries(ritstar PRIVATE ritstar_app)
+target_compile_definitions(ritstar PRIVATE RITSTAR_VERSION="${PROJECT_VERSION}")
 # The quick start runs build/ritstar directly.
 set_target_properties(ritstar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS ritstar RUNTIME DESTINATION bin)

@@ -3,7 +3,7 @@
 #include <optional>
 
 #include "core/model/error.hpp"
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 #include "experiments/scenes/yaml_document.hpp"
 
 namespace ritstar {

@@ -11,7 +11,7 @@
 #include <system_error>
 
 #include "core/model/error.hpp"
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 #include "experiments/scenes/text_file.hpp"
 
 #include "git_revision.hpp"  // generated at build time (experiments/app/git_revision.cmake)

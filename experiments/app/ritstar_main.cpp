@@ -10,7 +10,7 @@
 
 #include "core/model/error.hpp"
 #include "experiments/scenes/environment.hpp"
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 #include "experiments/app/planners.hpp"
 #include "experiments/app/campaign.hpp"
 #include "experiments/app/ompl_log.hpp"
@@ -38,7 +38,7 @@ constexpr const char* kUsage =
     "  generate-random-world  print the scene file of a 2-D random world\n"
     "  fk                     world positions of a robot's links along a planned path.csv\n"
     "\n"
-    "`ritstar <command> --help` describes each command's options.\n";
+    "`ritstar <command> --help` describes each command's options; `ritstar --version` prints the version.\n";
 
 constexpr const char* kFkHelp =
     "usage: ritstar fk (--env NAME | --scene FILE) --path PATH_CSV [--link LINK]...\n"
@@ -387,6 +387,12 @@ int main(int argc, char** argv) {
   try {
     if (command == "--help" || command == "-h" || command == "help") {
       std::cout << kUsage;
+      return 0;
+    }
+    // The package version (CMake's project(VERSION), which ritstarConfigVersion.cmake carries too).
+    if (command == "--version" || command == "version") {
+      if (argc != 2) throw InputError(command, "takes no arguments");
+      std::cout << "ritstar " << RITSTAR_VERSION << "\n";
       return 0;
     }
     Arguments args(argc, argv, 2);

@@ -18,7 +18,7 @@
 #include "core/search/planning_support.hpp"
 #include "core/search/snapshot_recorder.hpp"
 #include "experiments/app/planners.hpp"
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 #include "experiments/scenes/text_file.hpp"
 
 namespace ritstar {

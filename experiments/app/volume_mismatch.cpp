@@ -16,7 +16,7 @@
 #include "experiments/app/campaign.hpp"
 #include "experiments/app/results_io.hpp"
 #include "experiments/app/runner.hpp"
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 #include "experiments/scenes/text_file.hpp"
 #include "experiments/scenes/yaml_document.hpp"
 

@@ -1,8 +1,7 @@
-# Scenes: YAML documents, key = value parsing (the one number rule), the one file reader, and the environments (point-robot scenes and
+# Scenes: YAML documents, the one file reader, and the environments (point-robot scenes and
 # manipulator scenes) they become. Knows problems and geometry, not planners.
 add_library(ritstar_scenes STATIC
   yaml_document.cpp
-  key_value.cpp
   text_file.cpp
   environment.cpp
   robot_environment.cpp)

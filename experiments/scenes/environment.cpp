@@ -11,7 +11,7 @@
 #include "core/model/error.hpp"
 #include "core/model/rng.hpp"
 #include "experiments/scenes/robot_environment.hpp"
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 #include "experiments/scenes/yaml_document.hpp"
 #include "geometry/embree_scene.hpp"
 #include "core/model/metric_fields.hpp"

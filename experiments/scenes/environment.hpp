@@ -6,12 +6,11 @@
 #include <utility>
 #include <vector>
 
+#include "core/model/key_value.hpp"
 #include "core/model/problem.hpp"
 #include "geometry/mesh.hpp"
 
 namespace ritstar {
-
-using KeyValues = std::vector<std::pair<std::string, std::string>>;
 
 struct BoxObstacle {
   std::vector<double> lower, upper;  // dim values each

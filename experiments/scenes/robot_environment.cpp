@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/model/error.hpp"
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 #include "geometry/inertia_metric.hpp"
 #include "core/model/metric_fields.hpp"
 #include "geometry/manipulator_checker.hpp"

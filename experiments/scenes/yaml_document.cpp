@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "core/model/error.hpp"
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 #include "experiments/scenes/text_file.hpp"
 
 namespace ritstar {

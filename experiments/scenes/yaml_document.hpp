@@ -34,7 +34,7 @@ class YamlNode {
   void require_known_keys(const std::vector<std::string>& known) const;
 
   std::string as_string() const;
-  // The rules of experiments/scenes/key_value.hpp, with where() in the message.
+  // The rules of core/model/key_value.hpp, with where() in the message.
   double as_double() const;      // finite numbers only
   long as_integer() const;
   bool as_bool() const;          // true/1/yes/on, false/0/no/off

@@ -1,4 +1,4 @@
-// The OMPL bridge (experiments/app/ompl_bridge.hpp). With OMPL: every ompl_* planner solves free space
+// The OMPL bridge (ompl_adapter/ompl_bridge.hpp). With OMPL: every ompl_* planner solves free space
 // and a few-box scene, its path passes our exact check and an independent slab test, its reported
 // cost is our base-metric path cost, its progress and counters are recorded, both budgets stop it
 // and one seed gives one result on any thread. Without OMPL: the names fail with exit code 2 and
@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "core/model/error.hpp"
-#include "experiments/app/ompl_bridge.hpp"
+#include "ompl_adapter/ompl_bridge.hpp"
 #include "experiments/app/planners.hpp"
 #include "tests/support/binary_runner.hpp"
 

@@ -1,4 +1,4 @@
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 
 #include <algorithm>
 #include <cmath>

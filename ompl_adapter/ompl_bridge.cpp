@@ -2,7 +2,7 @@
 // libompl-dev) plans; our engine supplies the space, the validity and motion checks, the edge cost
 // and heuristics of the objective, the informed sampler and the random stream, and re-checks and
 // re-costs every path OMPL reports exactly as it does for our own planners (SolutionTracker).
-#include "experiments/app/ompl_bridge.hpp"
+#include "ompl_adapter/ompl_bridge.hpp"
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/OptimizationObjective.h>
@@ -39,8 +39,8 @@
 namespace ritstar {
 namespace {
 
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
+namespace ob = ::ompl::base;
+namespace og = ::ompl::geometric;
 
 enum class Kind { kBit, kAbit, kAit, kInformedRrt };
 
@@ -253,13 +253,13 @@ class SeededInformedRrtStar final : public og::InformedRRTstar {
 void configure_ompl_once() {
   static std::once_flag once;
   std::call_once(once, [] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
     // OMPL seeds each ompl::RNG instance from one process-wide generator. Our planners draw
     // nothing from it (see ScaledInformedSampler, SeededInformedRrtStar); what remains are the
     // GNAT nearest-neighbour structures' pivot choices, which change the search tree's shape and
     // speed but not the exact neighbour sets. Fixing the global seed before the first RNG makes
     // even those repeat for the same sequence of runs in one process (e.g. --threads 1).
-    ompl::RNG::setSeed(60u);
+    ::ompl::RNG::setSeed(60u);
   });
 }
 

@@ -1,13 +1,17 @@
 #pragma once
-// The text forms of `--set key=value`, command-line flags, scene and config values and the fields
-// of result files that every reader of experiments/ shares, so one rule decides what a number, an
-// integer, a boolean and a list are. The read_* functions apply the rule; the parse_* ones add the
+// The text forms of `--set key=value`, command-line flags, scene and config values, OMPL planner
+// parameters (ompl_adapter/) and the fields of result files that every reader shares, so one rule
+// decides what a number, an integer, a boolean and a list are. The read_* functions apply the rule; the parse_* ones add the
 // error, naming what the caller names (`where`: a flag, "--set key", "file: key (line N)").
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ritstar {
+
+// key = value pairs in the order given (settings, scene defaults, overrides).
+using KeyValues = std::vector<std::pair<std::string, std::string>>;
 
 // The fields of one line separated by `separator`, empty ones kept, but no field after a trailing
 // separator ("a,,b" has three fields, "a,b," two): the fields of a CSV line and of a list value.

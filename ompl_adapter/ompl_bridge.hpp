@@ -5,7 +5,7 @@
 // metric, with the sqrt(lambda_min)-scaled Euclidean heuristic of Remark 1 -- so that our planners
 // and OMPL's are timed in one run on the same seeds.
 //
-// This header is free of OMPL. experiments/app/ompl_bridge.cpp is the project's only OMPL include and
+// This header is free of OMPL. ompl_adapter/ompl_bridge.cpp is the project's only OMPL include and
 // is compiled only when CMake's RITSTAR_WITH_OMPL is on, which also defines RITSTAR_HAVE_OMPL;
 // swapping OMPL for another library touches that one file.
 #include <array>
