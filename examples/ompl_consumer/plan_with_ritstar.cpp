@@ -5,6 +5,7 @@
 #include <iostream>
 namespace ob = ompl::base;
 int main() {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   space->setBounds(0.0, 1.0);
   ompl::geometric::SimpleSetup setup(space);
@@ -17,7 +18,7 @@ int main() {
   goal = std::vector<double>{0.9, 0.9};
   setup.setStartAndGoalStates(start, goal);
   auto planner = std::make_shared<ritstar::ompl::RITstar>(setup.getSpaceInformation());
-  planner->params().setParam("max_batches", "20");  // any `ritstar list` key; the default runs until the time is up
+  planner->params().setParam("max_batches", "20");  // any `ritstar list` key; by default it plans until the time is up
   setup.setPlanner(planner);
   if (setup.solve(10.0) != ob::PlannerStatus::EXACT_SOLUTION) return 1;
   std::cout << "RIT* cost " << setup.getSolutionPath().cost(setup.getOptimizationObjective()).value() << "\n";
