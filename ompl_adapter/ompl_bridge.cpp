@@ -1,4 +1,4 @@
-// The OMPL bridge (see ompl_bridge.hpp): the project's only OMPL include. OMPL 1.5.2 (Debian's
+// The OMPL bridge (see ompl_bridge.hpp), in our one OMPL wing. OMPL 1.5.2 (Debian's
 // libompl-dev) plans; our engine supplies the space, the validity and motion checks, the edge cost
 // and heuristics of the objective, the informed sampler and the random stream, and re-checks and
 // re-costs every path OMPL reports exactly as it does for our own planners (SolutionTracker).

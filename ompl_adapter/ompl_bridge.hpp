@@ -5,9 +5,9 @@
 // metric, with the sqrt(lambda_min)-scaled Euclidean heuristic of Remark 1 -- so that our planners
 // and OMPL's are timed in one run on the same seeds.
 //
-// This header is free of OMPL. ompl_adapter/ompl_bridge.cpp is the project's only OMPL include and
-// is compiled only when CMake's RITSTAR_WITH_OMPL is on, which also defines RITSTAR_HAVE_OMPL;
-// swapping OMPL for another library touches that one file.
+// This header is free of OMPL, so that the app includes it in every build. ompl_adapter/ is the
+// project's only wing that includes OMPL (this bridge, and RIT* as an OMPL planner in rit_star.hpp)
+// and is built only when CMake's RITSTAR_WITH_OMPL is on, which also defines RITSTAR_HAVE_OMPL.
 #include <array>
 #include <memory>
 #include <string>

@@ -2,8 +2,8 @@
 // The planners core builds, by name: each one's family (which settings it reads, family_uses),
 // its default settings and its factory. RIT* and its ablations are settings of the one
 // batch-informed planner (core/planners/batch_informed_trees.hpp), the baselines keep their
-// papers' defaults (Sec. V-A). Settings as key = value text stay in the app
-// (experiments/app/planners.hpp), which adds the OMPL bridge's planners to this list.
+// papers' defaults (Sec. V-A). Settings as key = value text are core/planners/setting_keys.hpp; the
+// app (experiments/app/planners.hpp) adds the OMPL bridge's planners to this list.
 #include <memory>
 #include <string>
 #include <string_view>

@@ -82,7 +82,8 @@ SettingEntry choice(std::string key, std::string description, Field<Access> fiel
   std::string expected, range;
   for (std::size_t i = 0; i < names.size(); ++i) {
     expected += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + std::string(names[i].first);
-    range += (i == 0 ? "" : ",") + std::string(names[i].first);
+    if (i > 0) range += ',';
+    range += names[i].first;
   }
   return {std::move(key), std::move(description), field.part, {},
           [a = field.access, names](const PlannerSettings& s) {

@@ -4,8 +4,8 @@
 // family's own parameters sit in its own aggregate, and PlannerSettings is the common settings plus
 // every family's aggregate, so that one value configures any planner (a campaign over several
 // planners shares one list of settings). Each aggregate's validate() throws InputError naming the
-// setting (its key in experiments/app/planners.cpp, which translates them to key = value and
-// writes the ones a planner uses into every result).
+// setting (its key in core/planners/setting_keys.cpp, which translates them to key = value for the
+// command line, the results files and OMPL's planner parameters).
 #include <functional>
 
 #include "core/evaluation/carm.hpp"

@@ -241,7 +241,7 @@ void add_obstacles(const YamlNode& scene, const std::string& path, int dim, Embr
 void read_planner_defaults(const YamlNode& scene, Environment& env) {
   if (!scene.has("planner")) return;
   const YamlNode planner = scene["planner"];
-  // Its keys are the settings table's (experiments/app/planners.cpp), checked when a run
+  // Its keys are the settings table's (core/planners/setting_keys.cpp), checked when a run
   // resolves them; the place of each goes with it for that message.
   if (!planner.is_map()) throw InputError(planner.where(), "expected a mapping of settings to values");
   for (const std::string& key : planner.keys()) {
