@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ompl_adapter/rit_star.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 
@@ -61,7 +62,7 @@ std::string run_benchmark(unsigned int d, const std::filesystem::path& dir) {
   benchmark.addPlanner(std::make_shared<og::BITstar>(si));
   benchmark.addPlanner(std::make_shared<og::ABITstar>(si));
   benchmark.addPlanner(std::make_shared<og::AITstar>(si));
-  ::ompl::tools::Benchmark::Request request(/*maxTime=*/0.2, /*maxMem=*/4096.0, /*runCount=*/2,
+  ::ompl::tools::Benchmark::Request request(/*maxTime=*/0.3, /*maxMem=*/4096.0, /*runCount=*/2,
                                             /*timeBetweenUpdates=*/0.05, /*displayProgress=*/false,
                                             /*saveConsoleOutput=*/false, /*simplify=*/false);
   benchmark.benchmark(request);
@@ -78,9 +79,8 @@ std::string run_benchmark(unsigned int d, const std::filesystem::path& dir) {
 
 TEST(OmplBenchmark, RunsRitStarBesideOmplsInformedTreesAndLoadsTheLog) {
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_ERROR);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ritstar_ompl_benchmark";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const ritstar::test_support::ScratchDir scratch("ritstar_ompl_benchmark");
+  const std::filesystem::path& dir = scratch.path();
   std::vector<std::string> logs = {run_benchmark(2, dir), run_benchmark(6, dir)};
 
   // ompl_benchmark_statistics loads both logs into one database; a query counts each planner's runs.
