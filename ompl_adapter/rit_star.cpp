@@ -124,6 +124,22 @@ std::shared_ptr<const MetricField> objective_metric(const ob::OptimizationObject
   return nullptr;
 }
 
+// The last tree for getPlannerData(), and the batch count for the "iterations" progress property
+// as each batch ends (OMPL's Benchmark reads it from its own thread while the run goes on).
+class LastTreeRecorder final : public SnapshotRecorder {
+ public:
+  explicit LastTreeRecorder(std::atomic<std::uint64_t>& iterations)
+      : SnapshotRecorder(SnapshotRecorder::last_tree()), iterations_(iterations) {}
+  void record(std::uint32_t batch, double c_best, const StateTree& tree, const CollisionAdaptiveMetric& carm,
+              const MatrixX& whitening, const Bounds& bounds) override {
+    SnapshotRecorder::record(batch, c_best, tree, carm, whitening, bounds);
+    iterations_ = batch;
+  }
+
+ private:
+  std::atomic<std::uint64_t>& iterations_;
+};
+
 // The metric cache has res^d nodes (Sec. IV-C): the scenes' res = 32 in 2-D and 3-D, res = 3 in
 // 6-D and 14-D (experiments/environments). Unless set, RITstar keeps res^d <= 32^2 nodes: res = 32
 // in 2-D, 10 in 3-D, 3 in 6-D, 2 from 11-D on.
@@ -145,7 +161,7 @@ PlannerSettings rit_defaults() {
 RITstar::RITstar(const ob::SpaceInformationPtr& si, const std::string& name)
     : ob::Planner(si, name),
       settings_(rit_defaults()),
-      last_tree_(std::make_unique<SnapshotRecorder>(SnapshotRecorder::last_tree())) {
+      last_tree_(std::make_unique<LastTreeRecorder>(iterations_)) {
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.optimizingPaths = true;
   specs_.approximateSolutions = false;
@@ -228,7 +244,7 @@ void RITstar::clear() {
   best_cost_ = std::numeric_limits<double>::infinity();
   state_checks_ = 0;
   edge_checks_ = 0;
-  last_tree_ = std::make_unique<SnapshotRecorder>(SnapshotRecorder::last_tree());
+  last_tree_ = std::make_unique<LastTreeRecorder>(iterations_);
   free_data_states();
 }
 

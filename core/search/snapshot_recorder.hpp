@@ -34,14 +34,17 @@ class SnapshotRecorder {
  public:
   // every >= 1: keep batch 1 and every batch divisible by `every`.
   explicit SnapshotRecorder(int every, int field_resolution = 64);
+  virtual ~SnapshotRecorder() = default;
   // A recorder that keeps one snapshot, the tree of the last batch (also of a batch the run's stop
   // interrupted), without the 2-D field: what an OMPL planner's getPlannerData() returns
   // (ompl_adapter/rit_star.cpp).
   static SnapshotRecorder last_tree();
   bool keeps_last_only() const noexcept { return last_only_; }
 
-  void record(std::uint32_t batch, double c_best, const StateTree& tree, const CollisionAdaptiveMetric& carm,
-              const MatrixX& whitening, const Bounds& bounds);
+  // Virtual so that a recorder can also follow the batches as they end (the OMPL planner's
+  // "iterations" progress property); one call per batch.
+  virtual void record(std::uint32_t batch, double c_best, const StateTree& tree, const CollisionAdaptiveMetric& carm,
+                      const MatrixX& whitening, const Bounds& bounds);
   const std::vector<SearchSnapshot>& snapshots() const noexcept { return snapshots_; }
 
  private:
