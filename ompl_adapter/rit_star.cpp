@@ -159,9 +159,7 @@ PlannerSettings rit_defaults() {
 }  // namespace
 
 RITstar::RITstar(const ob::SpaceInformationPtr& si, const std::string& name)
-    : ob::Planner(si, name),
-      settings_(rit_defaults()),
-      last_tree_(std::make_unique<LastTreeRecorder>(iterations_)) {
+    : ob::Planner(si, name), settings_(rit_defaults()), last_tree_(std::make_unique<LastTreeRecorder>(iterations_)) {
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.optimizingPaths = true;
   specs_.approximateSolutions = false;

@@ -111,7 +111,7 @@ ritstar_add_test(experiments/app/test_strict_keys.cpp LINK ritstar_app SOURCE_DI
 # only: scripts/test.sh builds the sanitizer pass without OMPL). The comparison with `ritstar plan`
 # takes the scene and its resolved settings from the app.
 if(RITSTAR_WITH_OMPL)
-  ritstar_add_test(ompl_adapter/test_rit_star.cpp LINK ritstar_ompl ritstar_app)
+  ritstar_add_test(ompl_adapter/test_rit_star.cpp LINK ritstar_ompl ritstar_app BINARY)
   ritstar_add_test(ompl_adapter/test_ompl_benchmark.cpp LINK ritstar_ompl COST 20)
   # Debian's ompl-demos installs it (scripts/install-deps.sh).
   find_program(RITSTAR_OMPL_BENCHMARK_STATISTICS NAMES ompl_benchmark_statistics ompl_benchmark_statistics.py REQUIRED)

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <memory>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@
 #include "experiments/scenes/environment.hpp"
 #include "ompl_adapter/riemannian_objective.hpp"
 #include "ompl_adapter/rit_star.hpp"
+#include "tests/support/binary_runner.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 
@@ -133,7 +136,8 @@ class RitStarThroughOmpl : public ::testing::Test {
 
 TEST_F(RitStarThroughOmpl, GivesThePathAndCostOfRitstarPlan) {
   constexpr std::uint64_t kSeed = 61;
-  // What `ritstar plan` runs (experiments/app/runner.cpp): the registry's planner on the problem.
+  // What `ritstar plan` runs (experiments/app/runner.cpp): the registry's planner on the problem;
+  // the program itself is run below.
   const ritstar::PlanResult ours =
       ritstar::make_planner(ritstar::find_planner("rit"), settings_)->solve(env_->problem, kSeed);
   ASSERT_TRUE(ours.success);
@@ -149,6 +153,25 @@ TEST_F(RitStarThroughOmpl, GivesThePathAndCostOfRitstarPlan) {
   EXPECT_NEAR(cost, ours.final_cost, 1e-12 * ours.final_cost);
   EXPECT_NEAR(planner->bestCost().value(), ours.final_cost, 1e-12 * ours.final_cost);
   EXPECT_EQ(planner->numIterations(), ours.counters.batches);
+
+  // And the program itself: its path.csv (17 significant digits, so each value reads back exactly)
+  // holds the same waypoints.
+  const ritstar::test_support::ScratchDir out("rit_star_plan");
+  const auto run = ritstar::test_support::run_ritstar(
+      "plan --env random_world_2d --planner rit --seed 61 --max-batches 20 --set carm.enabled=false --out " +
+      out.path().string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::istringstream csv(ritstar::test_support::slurp((out.path() / "path.csv").string()));
+  std::string line;
+  std::getline(csv, line);  // q0,q1
+  std::size_t row = 0;
+  for (; std::getline(csv, line); ++row) {
+    ASSERT_LT(row, path->getStateCount());
+    const auto comma = line.find(',');
+    EXPECT_EQ(std::stod(line.substr(0, comma)), coords(path->getState(row))[0]) << row;
+    EXPECT_EQ(std::stod(line.substr(comma + 1)), coords(path->getState(row))[1]) << row;
+  }
+  EXPECT_EQ(row, path->getStateCount());
 }
 
 TEST_F(RitStarThroughOmpl, NamesEverySettingAsAParameter) {
