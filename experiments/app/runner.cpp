@@ -21,7 +21,7 @@
 #include "core/search/snapshot_recorder.hpp"
 #include "experiments/app/directory_lock.hpp"
 #include "experiments/app/planners.hpp"
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 #include "experiments/scenes/text_file.hpp"
 
 namespace ritstar {

@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "core/model/error.hpp"
-#include "experiments/scenes/key_value.hpp"
+#include "core/model/key_value.hpp"
 #include "experiments/scenes/text_file.hpp"
 
 namespace ritstar {
@@ -99,7 +99,7 @@ std::string YamlNode::as_string() const {
   return impl_->node.Scalar();
 }
 
-// The scalars follow the one rule of experiments/scenes/key_value, with the node's place as context.
+// The scalars follow the one rule of core/model/key_value, with the node's place as context.
 double YamlNode::as_double() const { return parse_finite_number(where(), as_string()); }
 
 long YamlNode::as_integer() const { return parse_integer(where(), as_string()); }
