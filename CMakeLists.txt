@@ -12,6 +12,9 @@ endif()
 option(RITSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RITSTAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RITSTAR_BUILD_BENCH "Build the Google Benchmark executable" ON)
+# The libFuzzer targets of the input readers (tests/fuzz/, run by scripts/ci/fuzz.sh): a clang
+# build of those programs alone, under AddressSanitizer and UndefinedBehaviorSanitizer.
+option(RITSTAR_FUZZ "Build the libFuzzer targets (clang; no tests or benchmarks)" OFF)
 
 # Warnings are part of the build contract: -Wall -Wextra must stay silent.
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -23,6 +26,16 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_options(-ffp-contract=off)
 if(RITSTAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RITSTAR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RITSTAR_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Every library carries libFuzzer's coverage instrumentation (fuzzer-no-link); the fuzz programs
+  # alone link the fuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -65,6 +78,10 @@ add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(experiments)
 
+if(RITSTAR_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 if(RITSTAR_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

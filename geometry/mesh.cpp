@@ -137,14 +137,9 @@ TriangleMesh load_stl(const std::string& path, const std::string& bytes) {
 
 }  // namespace
 
-TriangleMesh load_mesh(const std::string& path) {
+TriangleMesh parse_mesh(const std::string& bytes, const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != "obj" && ext != "stl") throw InputError(path, "unsupported mesh format (expected .obj or .stl)");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, "cannot open mesh file");
-  std::ostringstream buffer;
-  buffer << file.rdbuf();
-  const std::string bytes = buffer.str();
   TriangleMesh mesh;
   if (ext == "obj") {
     std::istringstream in(bytes);
@@ -154,6 +149,16 @@ TriangleMesh load_mesh(const std::string& path) {
   }
   if (mesh.triangles.empty()) throw InputError(path, "mesh has no triangles");
   return mesh;
+}
+
+TriangleMesh load_mesh(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext != "obj" && ext != "stl") throw InputError(path, "unsupported mesh format (expected .obj or .stl)");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path, "cannot open mesh file");
+  std::ostringstream buffer;
+  buffer << file.rdbuf();
+  return parse_mesh(buffer.str(), path);
 }
 
 }  // namespace ritstar

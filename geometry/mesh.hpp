@@ -19,6 +19,9 @@ TriangleMesh make_box(const std::array<double, 3>& lo, const std::array<double, 
 // the file for a missing or unreadable file, a malformed record, an index out of range, a
 // non-finite coordinate or a mesh without triangles.
 TriangleMesh load_mesh(const std::string& path);
+// The same for a file's bytes already in memory (the fuzz targets, tests/fuzz/): the format is
+// chosen by path's extension, and path names the input in messages.
+TriangleMesh parse_mesh(const std::string& bytes, const std::string& path);
 
 // Applies x -> scale * x + translation to every vertex.
 void transform_mesh(TriangleMesh& mesh, double scale, const std::array<double, 3>& translation);

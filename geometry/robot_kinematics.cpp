@@ -5,6 +5,9 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <iomanip>
+#include <sstream>
+#include <string>
 
 #include "core/model/error.hpp"
 
@@ -13,6 +16,15 @@ namespace {
 
 // Fixed-size scratch for the recursions (no allocation per call).
 constexpr int kMaxBodies = 64;
+// The most spheres one capsule's chain may have (the shipped robots' capsules need a few each);
+// a longer, thinner cylinder is refused.
+constexpr int kMaxChainSpheres = 1000;
+
+std::string format_value(double value) {
+  std::ostringstream out;
+  out << std::setprecision(6) << value;
+  return out.str();
+}
 
 Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& a, double angle) noexcept {
   // Rodrigues: R = c I + s [a]x + (1 - c) a a^T.
@@ -165,7 +177,16 @@ void KinematicTree::build(const RobotModel& model, const KinematicOptions& optio
         const Eigen::Vector3d a = t * Eigen::Vector3d(0, 0, -0.5 * c.length);
         const Eigen::Vector3d e = t * Eigen::Vector3d(0, 0, 0.5 * c.length);
         const double s_max = 2.0 * r * std::sqrt((1.0 + tol) * (1.0 + tol) - 1.0);
-        const int n = c.length > 0.0 ? static_cast<int>(std::ceil(c.length / s_max)) + 1 : 1;
+        // Counted in double first: a long thin cylinder would need more spheres than an int holds
+        // (or than the checker can afford per state), which a URDF is refused for, not truncated.
+        const double chain = c.length > 0.0 ? std::ceil(c.length / s_max) + 1.0 : 1.0;
+        if (!(chain <= kMaxChainSpheres))
+          throw InputError(source + ": link " + model.links[l].name,
+                           "a cylinder of length " + format_value(c.length) + " and radius " + format_value(r) +
+                               " needs a chain of " + format_value(chain) + " spheres, more than " +
+                               std::to_string(kMaxChainSpheres) + ": its length may be at most " +
+                               format_value((kMaxChainSpheres - 1) * s_max));
+        const int n = static_cast<int>(chain);
         const double s = n > 1 ? c.length / (n - 1) : 0.0;
         const double radius = std::sqrt(r * r + 0.25 * s * s);
         for (int k = 0; k < n; ++k) add_sphere(n > 1 ? Eigen::Vector3d(a + (e - a) * (static_cast<double>(k) / (n - 1))) : a, radius);

@@ -8,6 +8,7 @@ packages=(
   liburdfdom-dev liborocos-kdl-dev
   libompl-dev ompl-demos
   python3 python3-matplotlib
+  clang-14 libclang-rt-14-dev  # scripts/ci/fuzz.sh: clang and its libFuzzer/ASan/UBSan runtimes
 )
 missing=()
 for p in "${packages[@]}"; do

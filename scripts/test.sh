@@ -30,3 +30,5 @@ cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j"$jobs" \
   -E "^Planners/EveryPlanner[.].*/(informed_rrt|ait|eit|apt|rit_euclidean_sampling|rit_no_cascade|rit_no_carm)( |\$)|Ompl|ConfigsQuick|^Planners/TowardsTheReference[.]|^ReferenceOptimum[.](UnderAFullSpdMetric|BoundsThePlanners)|^AdmissibleInformedBound[.]ContainsTheInformedSetOfA(Conformal|Diagonal)Field|^DescendantResorting[.](NoVertexBelowTheBestCostIsLeftUnexpanded|SameResultsAtAnyThreadCount)$"
+
+bash scripts/ci/fuzz.sh

@@ -110,3 +110,6 @@ ritstar_add_test(experiments/app/test_strict_keys.cpp LINK ritstar_app SOURCE_DI
 add_test(NAME ConfigsQuick
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/app/run_configs_quick.sh $<TARGET_FILE:ritstar> ${PROJECT_SOURCE_DIR})
 set_tests_properties(ConfigsQuick PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RITSTAR_DATA_DIR}" TIMEOUT 1200)
+
+# The fuzz targets' replay programs on their seeds and regression inputs (tests/fuzz/).
+add_subdirectory(fuzz)

@@ -4,6 +4,7 @@
 
 #include "core/model/error.hpp"
 #include "experiments/scenes/key_value.hpp"
+#include "experiments/scenes/text_file.hpp"
 #include "experiments/scenes/yaml_document.hpp"
 
 namespace ritstar {
@@ -73,12 +74,14 @@ const std::vector<std::string>& paper_columns() {
   return columns;
 }
 
-void load_config_file(const std::string& path, bool quick, const ConfigHeader& header,
-                      const std::function<void(const YamlNode&)>& read_budget_block,
-                      const std::vector<std::string>& budget_keys,
-                      const std::function<bool(const std::string&, const YamlNode&)>& read_key,
-                      const std::vector<std::string>& own_keys) {
-  const YamlNode root = YamlNode::load_file(path);
+namespace {
+
+// load_config_file on a parsed document.
+void read_config_document(const YamlNode& root, bool quick, const ConfigHeader& header,
+                          const std::function<void(const YamlNode&)>& read_budget_block,
+                          const std::vector<std::string>& budget_keys,
+                          const std::function<bool(const std::string&, const YamlNode&)>& read_key,
+                          const std::vector<std::string>& own_keys) {
   std::vector<std::string> known = {"name", "description", "report", "protocol", "quick"};
   known.insert(known.end(), own_keys.begin(), own_keys.end());
   root.require_known_keys(known);
@@ -97,7 +100,21 @@ void load_config_file(const std::string& path, bool quick, const ConfigHeader& h
   }
 }
 
+}  // namespace
+
+void load_config_file(const std::string& path, bool quick, const ConfigHeader& header,
+                      const std::function<void(const YamlNode&)>& read_budget_block,
+                      const std::vector<std::string>& budget_keys,
+                      const std::function<bool(const std::string&, const YamlNode&)>& read_key,
+                      const std::vector<std::string>& own_keys) {
+  read_config_document(YamlNode::load_file(path), quick, header, read_budget_block, budget_keys, read_key, own_keys);
+}
+
 CampaignSpec load_campaign_config(const std::string& path, bool quick) {
+  return parse_campaign_config(read_text_file(path), path, quick);
+}
+
+CampaignSpec parse_campaign_config(const std::string& text, const std::string& path, bool quick) {
   CampaignSpec spec;
   spec.config_file = path;
   spec.quick = quick;
@@ -129,9 +146,9 @@ CampaignSpec load_campaign_config(const std::string& path, bool quick) {
     }
     return true;
   };
-  load_config_file(path, quick, {spec.name, spec.description, spec.report},
-                   [&spec](const YamlNode& budget) { read_budget(budget, spec); }, kBudgetKeys, read_key,
-                   {"envs", "planners", "variants", "paper"});
+  read_config_document(YamlNode::parse(text, path), quick, {spec.name, spec.description, spec.report},
+                       [&spec](const YamlNode& budget) { read_budget(budget, spec); }, kBudgetKeys, read_key,
+                       {"envs", "planners", "variants", "paper"});
   if (spec.envs.empty()) throw InputError(path + ": envs", "name at least one environment");
   if (spec.variants.empty()) throw InputError(path + ": planners", "name at least one planner or variant");
   if (paper) read_paper(*paper, spec);

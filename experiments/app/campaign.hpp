@@ -49,6 +49,9 @@ struct CampaignSpec {
 // Reads a config file; with quick, its `quick:` block scales trials and budgets down.
 // Throws InputError naming the file and the key.
 CampaignSpec load_campaign_config(const std::string& path, bool quick);
+// The same for a config file's text already in memory (the fuzz targets, tests/fuzz/); path names
+// it in messages.
+CampaignSpec parse_campaign_config(const std::string& text, const std::string& path, bool quick);
 
 // The part every config file (experiments/configs/*.yaml) shares, campaigns and the
 // volume-mismatch study alike: name, description and report, a `protocol:` block and a `quick:`

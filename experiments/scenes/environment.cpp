@@ -12,6 +12,7 @@
 #include "core/model/rng.hpp"
 #include "experiments/scenes/robot_environment.hpp"
 #include "experiments/scenes/key_value.hpp"
+#include "experiments/scenes/text_file.hpp"
 #include "experiments/scenes/yaml_document.hpp"
 #include "geometry/embree_scene.hpp"
 #include "core/model/metric_fields.hpp"
@@ -253,7 +254,12 @@ void read_planner_defaults(const YamlNode& scene, Environment& env) {
 }  // namespace
 
 std::unique_ptr<Environment> load_scene_file(const std::string& path, const KeyValues& metric_overrides) {
-  const YamlNode scene = YamlNode::load_file(path);
+  return load_scene_text(read_text_file(path), path, metric_overrides);
+}
+
+std::unique_ptr<Environment> load_scene_text(const std::string& text, const std::string& path,
+                                             const KeyValues& metric_overrides) {
+  const YamlNode scene = YamlNode::parse(text, path);
   auto env = std::make_unique<Environment>();
   env->file = path;
   env->name = scene.has("name") ? scene["name"].as_string() : fs::path(path).stem().string();

@@ -46,6 +46,10 @@ std::vector<std::string> builtin_environment_names();
 // Loads a scene file. metric_overrides holds `metric.<key>` = value pairs that replace the file's
 // metric fields (e.g. metric.beta=2). Throws InputError naming the file and the key.
 std::unique_ptr<Environment> load_scene_file(const std::string& path, const KeyValues& metric_overrides = {});
+// The same for a scene file's text already in memory (the fuzz targets, tests/fuzz/): path names
+// it in messages and is where its relative URDF and mesh paths start.
+std::unique_ptr<Environment> load_scene_text(const std::string& text, const std::string& path,
+                                             const KeyValues& metric_overrides = {});
 // Loads a built-in environment by name; throws InputError("--env", ...) for an unknown name.
 std::unique_ptr<Environment> load_builtin_environment(const std::string& name, const KeyValues& metric_overrides = {});
 

@@ -10,8 +10,10 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/model/error.hpp"
 #include "core/model/rng.hpp"
 #include "geometry/robot_kinematics.hpp"
 #include "geometry/urdf_model.hpp"
@@ -23,6 +25,38 @@ namespace ritstar {
 namespace {
 
 using namespace test_support;
+
+// ---------------------------------------------------------------- collision spheres
+
+// One revolute arm whose link is a cylinder of the given radius and length (URDF text).
+std::string one_cylinder_arm(const std::string& radius, const std::string& length) {
+  const std::string cylinder = "<cylinder radius='" + radius + "' length='" + length + "'/>";
+  return "<robot name='one_arm'><link name='base'/><link name='arm'>"
+         "<inertial><mass value='1'/><inertia ixx='0.1' ixy='0' ixz='0' iyy='0.1' iyz='0' izz='0.1'/></inertial>"
+         "<collision><geometry>" +
+         cylinder +
+         "</geometry></collision></link><joint name='shoulder' type='revolute'><parent link='base'/>"
+         "<child link='arm'/><axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>";
+}
+
+// Found by tests/fuzz/fuzz_urdf (regression inputs in tests/fuzz/corpus/urdf/): the sphere count of
+// a capsule's chain overflowed an int, or was hundreds of millions (a hang, then std::bad_alloc).
+TEST(Kinematics, ACylinderNeedingTooLongASphereChainIsRefused) {
+  for (const auto& [radius, length] : {std::pair<std::string, std::string>{"0.0734", "5e7"}, {"1e-300", "1e300"}}) {
+    const RobotModel model = parse_urdf_string(one_cylinder_arm(radius, length), "arm.urdf");
+    try {
+      const KinematicTree tree(model, KinematicOptions{});
+      ADD_FAILURE() << "a " << length << " m cylinder was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.input(), "arm.urdf: link arm");
+      EXPECT_NE(e.problem().find("more than 1000"), std::string::npos) << e.problem();
+    }
+  }
+  // A long thin rod that fits: 1 m of radius 1 cm.
+  const KinematicTree rod(parse_urdf_string(one_cylinder_arm("0.01", "1"), "arm.urdf"), KinematicOptions{});
+  EXPECT_GT(rod.sphere_count(), 100);
+  EXPECT_LE(rod.sphere_count(), 1000);
+}
 
 // ---------------------------------------------------------------- forward kinematics
 
