@@ -95,6 +95,8 @@ target_link_libraries(test_robot_kinematics PRIVATE ${orocos_kdl_LIBRARIES})
 # experiments/scenes/: the manipulator scenes, with the metric cache and cascade on their metric.
 ritstar_add_test(experiments/scenes/test_robot_environment.cpp LINK ritstar_scenes ritstar_evaluation)
 ritstar_add_test(experiments/scenes/test_key_value.cpp LINK ritstar_scenes)
+# What the fuzzing of the scene loader found (tests/fuzz/), refused in-process.
+ritstar_add_test(experiments/scenes/test_scene_inputs.cpp LINK ritstar_scenes SOURCE_DIR)
 
 # experiments/app/: the program, through its library and through the binary.
 ritstar_add_test(experiments/app/test_planners.cpp LINK ritstar_app)

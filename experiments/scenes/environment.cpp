@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -194,6 +195,13 @@ std::unique_ptr<MetricField> make_metric(const YamlNode& scene, int dim, const K
   }
 }
 
+// Embree's scene is single precision: a coordinate beyond float's range would become an infinite
+// vertex, and the obstacle would silently vanish from the collision checks (found while fuzzing the
+// scene loader, tests/fuzz/: a box from -1e308 to 1e308 across the scene let a path through).
+bool fits_in_float(double c) { return std::abs(c) <= static_cast<double>(std::numeric_limits<float>::max()); }
+constexpr const char* kBeyondFloat =
+    "coordinates beyond the collision scene's single-precision range (|x| <= 3.4e38)";
+
 // The scene's `obstacles:` list into the Embree scene. Boxes have dim coordinates (2-D rectangles
 // become prisms through the plane z = 0); manipulator scenes pass dim = 3 (world coordinates).
 void add_obstacles(const YamlNode& scene, const std::string& path, int dim, EmbreeScene& embree, Environment& env) {
@@ -212,6 +220,9 @@ void add_obstacles(const YamlNode& scene, const std::string& path, int dim, Embr
         for (int k = 0; k < dim; ++k)
           if (!(b.upper[static_cast<std::size_t>(k)] > b.lower[static_cast<std::size_t>(k)]))
             throw InputError(box.where(), "a box needs max > min along every axis");
+        for (const std::vector<double>* corner : {&b.lower, &b.upper})
+          for (double c : *corner)
+            if (!fits_in_float(c)) throw InputError(box.where(), kBeyondFloat);
         // 2-D rectangles become prisms through the plane z = 0.
         std::array<double, 3> lo{b.lower[0], b.lower[1], dim == 3 ? b.lower[2] : -1.0};
         std::array<double, 3> hi{b.upper[0], b.upper[1], dim == 3 ? b.upper[2] : 1.0};
@@ -224,11 +235,17 @@ void add_obstacles(const YamlNode& scene, const std::string& path, int dim, Embr
         if (file.is_relative()) file = fs::path(path).parent_path() / file;
         TriangleMesh triangles = load_mesh(file.string());
         const double scale = mesh.has("scale") ? mesh["scale"].as_double() : 1.0;
+        if (scale == 0.0) throw InputError(mesh["scale"].where(), "must not be 0 (the mesh would collapse to a point)");
         std::array<double, 3> translate{0.0, 0.0, 0.0};
         if (mesh.has("translate")) {
           const std::vector<double> t = coordinates(mesh["translate"], 3);
           translate = {t[0], t[1], t[2]};
         }
+        // Checked in double before transform_mesh rounds to float (as the boxes are).
+        for (const auto& vertex : triangles.vertices)
+          for (int k = 0; k < 3; ++k)
+            if (!fits_in_float(scale * vertex[static_cast<std::size_t>(k)] + translate[static_cast<std::size_t>(k)]))
+              throw InputError(mesh.where(), kBeyondFloat);
         transform_mesh(triangles, scale, translate);
         embree.add_mesh(triangles);
         env.mesh_files.push_back(file.string());

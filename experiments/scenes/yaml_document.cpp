@@ -79,7 +79,17 @@ std::size_t YamlNode::size() const {
 std::vector<std::string> YamlNode::keys() const {
   std::vector<std::string> out;
   if (!impl_->node.IsMap()) return out;
-  for (const auto& item : impl_->node) out.push_back(item.first.as<std::string>());
+  for (const auto& item : impl_->node) {
+    // A list, a mapping or null as a key (`{[a]: 1}`, `? [a, b]`, `~: 1`) is valid YAML but names
+    // nothing: yaml-cpp's own conversion would throw its bad-conversion error, which names
+    // neither the file nor the key (found while fuzzing the scene loader, tests/fuzz/).
+    if (!item.first.IsScalar()) {
+      std::string problem = "expected a name as key";
+      if (item.first.Mark().line >= 0) problem += " (line " + std::to_string(item.first.Mark().line + 1) + ")";
+      throw InputError(section(), problem + ", got a " + (item.first.IsNull() ? "null" : item.first.IsMap() ? "mapping" : "list"));
+    }
+    out.push_back(item.first.Scalar());
+  }
   return out;
 }
 

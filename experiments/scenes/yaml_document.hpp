@@ -26,6 +26,8 @@ class YamlNode {
   // An element of a sequence.
   YamlNode at(std::size_t index) const;
   std::size_t size() const;
+  // The keys of a mapping, in the file's order (none for another node); throws InputError for a
+  // key that is not a single value.
   std::vector<std::string> keys() const;
   // Strict sections: every section reader names the keys it reads, next to the code that reads
   // them, so a misspelt key is refused instead of silently ignored. Throws InputError("file:
