@@ -105,6 +105,12 @@ ritstar_add_test(experiments/app/test_budgets.cpp LINK ritstar_app)
 ritstar_add_test(experiments/app/test_volume_mismatch.cpp LINK ritstar_app SOURCE_DIR BINARY)
 ritstar_add_test(experiments/app/test_ompl_bridge.cpp LINK ritstar_app BINARY)
 ritstar_add_test(experiments/app/test_cli.cpp LINK ritstar_app SOURCE_DIR BINARY)
+# `ritstar plan` on a few hundred mutated shipped scenes (issue 14's black-box fuzzing): exit 0, 1 or
+# 2, a message and no output with 2, no hang. Release pass only: under the sanitizers each run is
+# about ten times slower, and tests/fuzz/ fuzzes the same loaders there.
+if(NOT RITSTAR_SANITIZE)
+  ritstar_add_test(experiments/app/test_mutated_scenes.cpp LINK ritstar_app SOURCE_DIR BINARY COST 200)
+endif()
 # Every key of every shipped scene and config renamed in turn is refused (in-process, seconds).
 ritstar_add_test(experiments/app/test_strict_keys.cpp LINK ritstar_app SOURCE_DIR)
 

@@ -41,8 +41,8 @@ TEST(SceneInputs, ObstaclesBeyondSinglePrecisionAreRefused) {
   EXPECT_NE(std::string(box.what()).find("obstacles[0].box (line 5)"), std::string::npos) << box.what();
   EXPECT_NE(box.problem().find("single-precision"), std::string::npos) << box.problem();
   // The largest float is accepted.
-  EXPECT_NO_THROW(load_scene_text(kSquare + "obstacles:\n  - box: {min: [-3.4e38, 0.1], max: [3.4e38, 0.2]}\n",
-                                  "scene.yaml"));
+  EXPECT_NO_THROW(
+      load_scene_text(kSquare + "obstacles:\n  - box: {min: [-3.4e38, 0.1], max: [3.4e38, 0.2]}\n", "scene.yaml"));
 
   const std::string mesh = "obstacles:\n  - mesh: {file: ../../tests/fuzz/corpus/obj/cube_quads.obj, ";
   const InputError scaled = refusal(kSquare + mesh + "scale: 1e300}\n");
