@@ -12,9 +12,9 @@ root="$PWD"
 jobs="$(nproc)"
 build="$root/build-fuzz"
 
-# Executions per target (initial corpus included), sized to about 10-20 s each on one core of the
-# CI machine (the readers differ a hundredfold in speed; scripts/ci/fuzz.sh's figures are in
-# tests/fuzz/README.md).
+# Executions per target (initial corpus included), sized so that the build and the runs stay within
+# about 4 minutes on CI's 2 cores; the readers differ thirtyfold in speed, and each target's
+# executions per second are printed at the end.
 declare -A runs=([scene]=2500 [campaign_config]=3000 [urdf]=3000 [obj]=30000 [stl]=30000)
 scale="${FUZZ_RUNS_SCALE:-1}"
 
