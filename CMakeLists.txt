@@ -22,6 +22,9 @@ if(NOT RITSTAR_PARALLEL_BACKEND MATCHES "^(tbb|threads)$")
 endif()
 option(RITSTAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RITSTAR_BUILD_BENCH "Build the Google Benchmark executable" ON)
+# The libFuzzer targets of the input readers (tests/fuzz/, run by scripts/ci/fuzz.sh): a clang
+# build of those programs alone, under AddressSanitizer and UndefinedBehaviorSanitizer.
+option(RITSTAR_FUZZ "Build the libFuzzer targets (clang; no tests or benchmarks)" OFF)
 
 # Warnings are part of the build contract: -Wall -Wextra must stay silent.
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -45,6 +48,16 @@ if(RITSTAR_SANITIZE_THREAD)
   endif()
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+endif()
+if(RITSTAR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RITSTAR_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Every library carries libFuzzer's coverage instrumentation (fuzzer-no-link); the fuzz programs
+  # alone link the fuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Dependencies: Debian 12 packages only, nothing downloaded at configure time.
@@ -93,6 +106,10 @@ if(RITSTAR_WITH_OMPL)
 endif()
 add_subdirectory(experiments)
 
+if(RITSTAR_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 include(cmake/install.cmake)
 
 if(RITSTAR_BUILD_BENCH)

@@ -183,6 +183,20 @@ TriangleMesh load_with_assimp(const std::string& path) {
 
 }  // namespace
 
+TriangleMesh parse_mesh(const std::string& bytes, const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext != "obj" && ext != "stl") throw InputError(path, "unsupported mesh format (expected .obj or .stl)");
+  TriangleMesh mesh;
+  if (ext == "obj") {
+    std::istringstream in(bytes);
+    mesh = load_obj(path, in);
+  } else {
+    mesh = load_stl(path, bytes);
+  }
+  if (mesh.triangles.empty()) throw InputError(path, "mesh has no triangles");
+  return mesh;
+}
+
 TriangleMesh load_mesh(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext == "dae") {
@@ -196,16 +210,7 @@ TriangleMesh load_mesh(const std::string& path) {
   if (!file) throw InputError(path, "cannot open mesh file");
   std::ostringstream buffer;
   buffer << file.rdbuf();
-  const std::string bytes = buffer.str();
-  TriangleMesh mesh;
-  if (ext == "obj") {
-    std::istringstream in(bytes);
-    mesh = load_obj(path, in);
-  } else {
-    mesh = load_stl(path, bytes);
-  }
-  if (mesh.triangles.empty()) throw InputError(path, "mesh has no triangles");
-  return mesh;
+  return parse_mesh(buffer.str(), path);
 }
 
 }  // namespace ritstar

@@ -21,6 +21,10 @@ TriangleMesh make_box(const std::array<double, 3>& lo, const std::array<double, 
 // a missing or unreadable file, a malformed record, an index out of range, a non-finite coordinate
 // or a mesh without triangles; for COLLADA, assimp's message.
 TriangleMesh load_mesh(const std::string& path);
+// The same for a file's bytes already in memory (the fuzz targets, tests/fuzz/): the format is
+// chosen by path's extension (.obj or .stl: a .dae file goes through assimp, which reads files only),
+// and path names the input in messages.
+TriangleMesh parse_mesh(const std::string& bytes, const std::string& path);
 
 // Applies x -> scale * x + translation to every vertex.
 void transform_mesh(TriangleMesh& mesh, double scale, const std::array<double, 3>& translation);

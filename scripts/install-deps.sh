@@ -10,6 +10,7 @@ packages=(
   libompl-dev ompl-demos
   python3 python3-matplotlib
   slurm-wlm munge  # scripts/ci/outputs.sh runs the Slurm job-array script on a one-node cluster
+  clang-14 libclang-rt-14-dev  # scripts/ci/fuzz.sh: clang and its libFuzzer/ASan/UBSan runtimes
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -33,3 +33,4 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 bash scripts/ci/outputs.sh build/ritstar
 bash scripts/ci/tsan.sh
 bash scripts/ci/omplplanner.sh build
+bash scripts/ci/fuzz.sh

@@ -99,6 +99,8 @@ target_link_libraries(test_robot_kinematics PRIVATE ${orocos_kdl_LIBRARIES})
 
 # experiments/scenes/: the manipulator scenes, with the metric cache and cascade on their metric.
 ritstar_add_test(experiments/scenes/test_robot_environment.cpp LINK ritstar_scenes ritstar_evaluation)
+# What the fuzzing of the scene loader found (tests/fuzz/), refused in-process.
+ritstar_add_test(experiments/scenes/test_scene_inputs.cpp LINK ritstar_scenes SOURCE_DIR)
 
 # experiments/app/: the program, through its library and through the binary.
 ritstar_add_test(experiments/app/test_planners.cpp LINK ritstar_app)
@@ -113,6 +115,12 @@ ritstar_add_test(experiments/app/test_outputs.cpp LINK ritstar_app SOURCE_DIR BI
 ritstar_add_test(experiments/app/test_resources.cpp LINK ritstar_app BINARY COST 400)
 # MoveIt scene files and URDFs with mesh collision geometry, end to end through the binary.
 ritstar_add_test(experiments/app/test_imported_scenes.cpp LINK ritstar_app SOURCE_DIR BINARY)
+# `ritstar plan` on a few hundred mutated shipped scenes (issue 14's black-box fuzzing): exit 0, 1 or
+# 2, a message and no output with 2, no hang. Release pass only: under the sanitizers each run is
+# about ten times slower, and tests/fuzz/ fuzzes the same loaders there.
+if(NOT RITSTAR_SANITIZE)
+  ritstar_add_test(experiments/app/test_mutated_scenes.cpp LINK ritstar_app SOURCE_DIR BINARY COST 200)
+endif()
 # Every key of every shipped scene and config renamed in turn is refused (in-process, seconds).
 ritstar_add_test(experiments/app/test_strict_keys.cpp LINK ritstar_app SOURCE_DIR)
 
@@ -137,3 +145,6 @@ endif()
 add_test(NAME ConfigsQuick
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/app/run_configs_quick.sh $<TARGET_FILE:ritstar> ${PROJECT_SOURCE_DIR})
 set_tests_properties(ConfigsQuick PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RITSTAR_DATA_DIR}" TIMEOUT 1200)
+
+# The fuzz targets' replay programs on their seeds and regression inputs (tests/fuzz/).
+add_subdirectory(fuzz)
