@@ -192,7 +192,8 @@ bool ManipulatorChecker::is_state_valid(const double* q) const noexcept {
 
 MotionCheck ManipulatorChecker::check_motion(const double* a, const double* b, const MotionCheckSettings& settings,
                                              double* first_hit) const noexcept {
-  if (settings.mode == CollisionMode::kContinuous) return check_continuous(a, b, first_hit);
+    if (settings.mode == CollisionMode::kContinuous) return check_advancing(a, b, 0.0, first_hit);
+  if (settings.mode == CollisionMode::kCertified) return check_advancing(a, b, kCertifiedClearance, first_hit);
   MotionCheck result;
   const int d = dim();
   double length_sq = 0.0;
@@ -223,69 +224,114 @@ MotionCheck ManipulatorChecker::check_motion(const double* a, const double* b, c
   return result;
 }
 
-MotionCheck ManipulatorChecker::check_continuous(const double* a, const double* b, double* first_hit) const noexcept {
+// Conservative advancement (the certified check; kContinuous is the same with a floor of 0).
+//
+// The bound. Along the motion q(t) = a + t (b - a), t in [0, 1], the centre c_s of a sphere on
+// body k moves with dc_s/dt = sum_j (dc_s/dq_j) (b_j - a_j), the sum over the joints j on k's chain
+// (the others do not move it). A revolute joint j turns the subtree about its axis (unit a_j
+// through the origin o_j of body j's frame), so |dc_s/dq_j| = |a_j x (c_s - o_j)| <= |c_s - o_j|,
+// and |c_s - o_j| <= sum over the bodies m from j's child down to k of |origin of m in its parent|
+// (plus the largest travel of each prismatic joint among them) + |centre of s in k's frame|, by the
+// triangle inequality along the chain whatever q is; a prismatic joint translates the subtree
+// along its unit axis, |dc_s/dq_j| = 1. These are KinematicTree::sphere_reach's R_sj, so
+//   |c_s(t') - c_s(t)| <= V_s |t' - t|,   V_s = sum_j R_sj |b_j - a_j|.
+// The distance from a point to a fixed set is 1-Lipschitz, so the clearance of sphere s from the
+// scene (or a box of the fixed base), C_s(t) = dist(c_s(t), scene) - r_s, satisfies
+// C_s(t') >= C_s(t) - V_s |t' - t|; for a sphere pair (x, y) the centre distance changes at a rate
+// of at most V_x + V_y, so C_xy(t') >= C_xy(t) - (V_x + V_y) |t' - t|. Hence a test that measured a
+// clearance C > floor at t stays above floor until t + (C - floor) / V. Each test (sphere against
+// the scene, sphere against a box, sphere pair) keeps its own certified horizon; the motion only
+// stops at the earliest one, where the tests that expired are measured again (forward kinematics
+// at that t, one Embree point query per expired sphere) and the others are left alone, so a sphere
+// far from everything is measured once per edge. The edge is accepted when every horizon passes
+// t = 1 (every clearance stayed above floor along the whole motion, b included) and refused at the
+// first measured clearance <= floor. A sphere wholly inside a closed obstacle has no surface near
+// it, but a starts free (the contract) and no sphere reaches a surface, so none enters a solid.
+// Rounding: the centres are double (errors ~1e-15 m), the distances are computed in double from
+// the scene's float vertices (the triangles the discrete check sees), so a floor of 1e-6 m covers
+// them many times over. A motion that needs more than kMaxAdvances stops (a clearance creeping
+// down towards the floor) is refused, which is conservative.
+MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b, double floor,
+                                                double* first_hit) const noexcept {
+  constexpr int kMaxAdvances = 100000;
   MotionCheck result;
   const int d = dim();
   const std::size_t spheres = static_cast<std::size_t>(tree_.sphere_count());
-  thread_local std::vector<double> q, centres, speed, clearance;
+  thread_local std::vector<double> q, centres, speed, scene_until, box_until, pair_until;
   q.resize(static_cast<std::size_t>(d));
   centres.resize(3 * spheres);
   speed.resize(spheres);
-  clearance.resize(spheres);
   // V_s: the most sphere s can move per unit of the motion's parameter.
   for (std::size_t s = 0; s < spheres; ++s) {
     double v = 0.0;
     for (int j = 0; j < d; ++j) v += tree_.sphere_reach(static_cast<int>(s), j) * std::abs(b[j] - a[j]);
     speed[s] = v;
   }
-  const auto collide = [&](double t) {
+  // Certified horizons (parameter values up to which each test is known to stay above floor);
+  // 0 = to be measured at the current t. 2 stands for "past the end".
+  scene_until.assign(moving_.size(), scene_->geometry_count() ? 0.0 : 2.0);
+  box_until.assign(box_sphere_.size(), 0.0);
+  pair_until.assign(pair_a_.size(), 0.0);
+  const auto refuse = [&](double t, bool at_contact) {
     result.valid = false;
-    if (first_hit != nullptr) {
+    if (first_hit != nullptr && at_contact) {
       for (int i = 0; i < d; ++i) first_hit[i] = a[i] + t * (b[i] - a[i]);
       result.has_hit = true;
     }
     return result;
   };
+  // The horizon a clearance c > floor measured at t certifies for a test whose centres move at
+  // rate v (past the end when nothing moves).
+  const auto horizon = [floor](double t, double c, double v) { return v > 0.0 ? t + (c - floor) / v : 2.0; };
   double t = 0.0;
-  for (int iteration = 0; iteration < 1000000; ++iteration) {
+  for (int advance = 0; advance < kMaxAdvances; ++advance) {
     for (int i = 0; i < d; ++i) q[static_cast<std::size_t>(i)] = a[i] + t * (b[i] - a[i]);
     tree_.sphere_centres(q.data(), 1, centres.data());
     ++result.checks;
     const auto at = [&](int s, int axis) { return centres[static_cast<std::size_t>(axis) * spheres + static_cast<std::size_t>(s)]; };
-    double step = std::numeric_limits<double>::infinity();
+    double next = 2.0;
     const double remaining = 1.0 - t;
-    for (int s : moving_) {
-      const double r = tree_.sphere_radius(s);
-      const double v = speed[static_cast<std::size_t>(s)];
-      // Only distances the rest of the motion could close matter.
-      const double horizon = r + v * remaining + 1e-9;
-      double c = scene_->geometry_count() ? scene_->surface_distance({at(s, 0), at(s, 1), at(s, 2)}, horizon) - r
-                                          : horizon - r;
-      clearance[static_cast<std::size_t>(s)] = c;
-      if (c <= 0.0) return collide(t);
-      if (v > 0.0) step = std::min(step, c / v);
+    for (std::size_t m = 0; m < moving_.size(); ++m) {
+      if (scene_until[m] <= t) {
+        const int s = moving_[m];
+        const double r = tree_.sphere_radius(s);
+        const double v = speed[static_cast<std::size_t>(s)];
+        // Only distances the rest of the motion could close matter: a surface farther than
+        // `reach` certifies the rest of the motion as well as any exact distance would.
+        const double reach = r + floor + v * remaining + 1e-9;
+        const double c = scene_->surface_distance({at(s, 0), at(s, 1), at(s, 2)}, reach) - r;
+        if (c <= floor) return refuse(t, true);
+        scene_until[m] = horizon(t, c, v);
+      }
+      next = std::min(next, scene_until[m]);
     }
     for (std::size_t i = 0; i < box_sphere_.size(); ++i) {
-      const int s = box_sphere_[i];
-      const double p[3] = {at(s, 0), at(s, 1), at(s, 2)};
-      const double c = box_distance(tree_.static_boxes()[static_cast<std::size_t>(box_index_[i])], box_inverse_[static_cast<std::size_t>(box_index_[i])], p) - tree_.sphere_radius(s);
-      if (c <= 0.0) return collide(t);
-      const double v = speed[static_cast<std::size_t>(s)];
-      if (v > 0.0) step = std::min(step, c / v);
+      if (box_until[i] <= t) {
+        const int s = box_sphere_[i];
+        const double p[3] = {at(s, 0), at(s, 1), at(s, 2)};
+        const std::size_t box = static_cast<std::size_t>(box_index_[i]);
+        const double c = box_distance(tree_.static_boxes()[box], box_inverse_[box], p) - tree_.sphere_radius(s);
+        if (c <= floor) return refuse(t, true);
+        box_until[i] = horizon(t, c, speed[static_cast<std::size_t>(s)]);
+      }
+      next = std::min(next, box_until[i]);
     }
     for (std::size_t p = 0; p < pair_a_.size(); ++p) {
-      const int x = pair_a_[p], y = pair_b_[p];
-      const double dx = at(x, 0) - at(y, 0), dy = at(x, 1) - at(y, 1), dz = at(x, 2) - at(y, 2);
-      const double c = std::sqrt(dx * dx + dy * dy + dz * dz) - tree_.sphere_radius(x) - tree_.sphere_radius(y);
-      if (c <= 0.0) return collide(t);
-      const double v = speed[static_cast<std::size_t>(x)] + speed[static_cast<std::size_t>(y)];
-      if (v > 0.0) step = std::min(step, c / v);
+      if (pair_until[p] <= t) {
+        const int x = pair_a_[p], y = pair_b_[p];
+        const double dx = at(x, 0) - at(y, 0), dy = at(x, 1) - at(y, 1), dz = at(x, 2) - at(y, 2);
+        const double c = std::sqrt(dx * dx + dy * dy + dz * dz) - tree_.sphere_radius(x) - tree_.sphere_radius(y);
+        if (c <= floor) return refuse(t, true);
+        pair_until[p] = horizon(t, c, speed[static_cast<std::size_t>(x)] + speed[static_cast<std::size_t>(y)]);
+      }
+      next = std::min(next, pair_until[p]);
     }
-    if (t + step >= 1.0) return result;  // b itself is a valid state by contract
-    if (!(step > 1e-9)) return collide(t);
-    t += step;
+    if (next >= 1.0) return result;
+    // A horizon that rounding cannot move past t would stall the advancement.
+    if (!(next > t)) return refuse(t, true);
+    t = next;
   }
-  return collide(t);
+  return refuse(t, false);
 }
 
 std::string ManipulatorChecker::explain(const double* q) const {

@@ -29,12 +29,14 @@ class ManipulatorChecker final : public ValidityChecker {
   bool is_state_valid(const double* q) const noexcept override;
   // Discrete (Table III): max(n_c, ceil(|b - a| / l_max)) evenly spaced states after a, b included,
   // their sphere centres computed in batches; the first invalid state is the hit.
-  // Continuous: conservative advancement, exact up to grazing contact. At a state with clearance
-  // c_s of every sphere (distance to the nearest triangle, box or other sphere, less the radii),
-  // no sphere moves farther than t sum_j R_sj |b_j - a_j| over a further fraction t of the
-  // motion (KinematicTree::sphere_reach), so the motion advances by the largest t that no
-  // clearance can be used up in; a clearance <= 0 is a collision. A motion that keeps shrinking
-  // the step below 1e-9 (grazing) is reported as a collision, which is conservative.
+  // Certified: conservative advancement (derivation beside check_advancing in the .cpp). Every
+  // sphere's clearance (distance to the nearest triangle, box or other sphere, less the radii) is
+  // bounded from below along the motion by its value at a measured state less V_s |dt|, with V_s =
+  // sum_j R_sj |b_j - a_j| (KinematicTree::sphere_reach); the edge is accepted only when every
+  // clearance stays above kCertifiedClearance from a to b. Continuous: the same with a floor of 0
+  // (exact up to grazing contact, not covering rounding).
+  // Both continuous modes assume a is a valid state (a sphere cannot enter a solid unseen).
+  static constexpr double kCertifiedClearance = 1e-6;  // m
   MotionCheck check_motion(const double* a, const double* b, const MotionCheckSettings& settings,
                            double* first_hit) const noexcept override;
 
@@ -47,7 +49,8 @@ class ManipulatorChecker final : public ValidityChecker {
  private:
   // Tests the spheres of configuration k of a batch of `count` (centres as sphere_centres gives).
   bool state_free(const double* centres, std::size_t count, std::size_t k) const noexcept;
-  MotionCheck check_continuous(const double* a, const double* b, double* first_hit) const noexcept;
+  // Conservative advancement: accepts when every clearance stays above floor along a -> b.
+  MotionCheck check_advancing(const double* a, const double* b, double floor, double* first_hit) const noexcept;
 
   const KinematicTree& tree_;
   Bounds bounds_;

@@ -36,7 +36,7 @@ MotionCheck PointRobotChecker::continuous_result(const double* a, const double* 
 void PointRobotChecker::check_motions(const double* const* a, const double* const* b, int count,
                                       const MotionCheckSettings& settings, MotionCheck* out,
                                       double* first_hits) const noexcept {
-  if (settings.mode != CollisionMode::kContinuous) {
+  if (!tests_whole_motion(settings.mode)) {
     ValidityChecker::check_motions(a, b, count, settings, out, first_hits);
     return;
   }
@@ -77,7 +77,7 @@ void PointRobotChecker::check_motions(const double* const* a, const double* cons
 
 MotionCheck PointRobotChecker::check_motion(const double* a, const double* b, const MotionCheckSettings& settings,
                                             double* first_hit) const noexcept {
-  if (settings.mode == CollisionMode::kContinuous) return continuous_result(a, b, scene_->first_hit(lift(a), lift(b)), first_hit);
+  if (tests_whole_motion(settings.mode)) return continuous_result(a, b, scene_->first_hit(lift(a), lift(b)), first_hit);
   MotionCheck result;
   double length_sq = 0.0;
   for (int i = 0; i < dim_; ++i) length_sq += (b[i] - a[i]) * (b[i] - a[i]);

@@ -66,7 +66,7 @@ struct PlanResult {
   double initial_cost = std::numeric_limits<double>::infinity();  // base metric, a posteriori
   double final_cost = std::numeric_limits<double>::infinity();    // base metric, a posteriori
   double final_internal_cost = std::numeric_limits<double>::infinity();  // planner's own metric
-  bool path_valid_exact = false;  // every segment passes the exact (continuous) check
+  bool path_valid_exact = false;  // every segment passes the certified check
   double wall_s = 0.0;
   Path path;
   Counters counters;

@@ -9,7 +9,15 @@ namespace ritstar {
 enum class CollisionMode {
   kContinuous,  // exact: the whole segment is tested (a ray query for a point robot)
   kDiscrete,    // the paper's mode: states at a fixed resolution along the edge (Table III)
+  // Continuous with a guarantee that covers rounding: an accepted motion keeps a small positive
+  // clearance all along (for a manipulator, conservative advancement refusing at a clearance of at
+  // most ManipulatorChecker::kCertifiedClearance; for a point robot the exact segment query, as
+  // kContinuous). The check every returned path passes (path_is_valid_exact).
+  kCertified,
 };
+
+// True for the modes that test the whole segment rather than states along it.
+constexpr bool tests_whole_motion(CollisionMode mode) noexcept { return mode != CollisionMode::kDiscrete; }
 
 struct MotionCheckSettings {
   CollisionMode mode = CollisionMode::kContinuous;

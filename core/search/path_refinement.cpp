@@ -64,7 +64,7 @@ bool PathRefiner::state_free(const double* x, RefineStats& stats) const {
 bool PathRefiner::segment_free(const double* a, const double* b, RefineStats& stats) const {
   // The exact check, as path_is_valid_exact applies it to every returned path.
   MotionCheckSettings exact;
-  exact.mode = CollisionMode::kContinuous;
+  exact.mode = CollisionMode::kCertified;
   ++stats.collision_checks;
   return problem_.validity->check_motion(a, b, exact, nullptr).valid;
 }

@@ -99,7 +99,7 @@ Path SolutionTracker::offer_and_refine(Path path, const RunClock& clock, double 
 
 bool path_is_valid_exact(const Problem& problem, const Path& path) {
   MotionCheckSettings exact;
-  exact.mode = CollisionMode::kContinuous;
+  exact.mode = CollisionMode::kCertified;
   for (std::size_t i = 0; i < path.size(); ++i)
     if (!problem.validity->is_state_valid(path.at(i))) return false;
   for (std::size_t i = 0; i + 1 < path.size(); ++i)

@@ -109,7 +109,8 @@ class SolutionTracker {
   RandomStream refine_rng_;
 };
 
-// Every waypoint valid and every segment free under the exact (continuous) check.
+// Every waypoint valid and every segment free under the certified check (CollisionMode::kCertified:
+// the exact segment query for a point robot, conservative advancement for a manipulator).
 bool path_is_valid_exact(const Problem& problem, const Path& path);
 
 }  // namespace ritstar

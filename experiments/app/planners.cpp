@@ -177,9 +177,12 @@ const std::vector<SettingEntry>& entries() {
              std::vector<std::pair<const char*, CarmScaleMode>>{{"auto", CarmScaleMode::kAutomatic},
                                                                 {"interpolated", CarmScaleMode::kInterpolated},
                                                                 {"exact", CarmScaleMode::kExact}}),
-      choice("collision.mode", "continuous (exact segment query) or discrete (Table III's n_c and l_max)",
+      choice("collision.mode",
+             "continuous (exact segment query), certified (continuous with a clearance floor covering rounding; "
+             "conservative advancement for manipulators) or discrete (Table III's n_c and l_max)",
              RITSTAR_FIELD(CommonSettings, motion.mode),
              std::vector<std::pair<const char*, CollisionMode>>{{"continuous", CollisionMode::kContinuous},
+                                                                {"certified", CollisionMode::kCertified},
                                                                 {"discrete", CollisionMode::kDiscrete}}),
       integer("collision.checks_per_edge", "n_c, states checked per edge in discrete mode (Table III)",
               RITSTAR_FIELD(CommonSettings, motion.checks_per_edge)),

@@ -132,6 +132,66 @@ TEST(Kinematics, SphereReachBoundsTheSphereSpeed) {
   }
 }
 
+// The certified collision check's displacement bound (ManipulatorChecker::check_advancing): along a
+// straight joint motion a -> b, sphere s travels at most V_s = sum_j R_sj |b_j - a_j|. Checked on
+// random finite motions of the UR10e and of the Tiago Pro with its prismatic torso free (15 DOF):
+// the length of the sampled centre path (which bounds every displacement between two of its
+// states, and is itself bounded by the true path length) never exceeds V_s.
+TEST(Kinematics, SphereDisplacementBoundHoldsOnRandomMotions) {
+  const RobotModel ur = load_urdf_file(robot_file("ur10e_robotiq85.urdf"));
+  // The torso free carries the head, whose boxes the tree refuses on a moving link: drop them.
+  RobotModel tiago = load_urdf_file(robot_file("tiago_pro.urdf"));
+  for (RobotLink& link : tiago.links)
+    std::erase_if(link.collisions, [](const RobotCollision& c) { return c.shape == RobotShape::kBox; });
+  KinematicOptions torso_free = tiago_options();
+  torso_free.fixed_joints.clear();
+  const KinematicTree ur_tree(ur, {}), tiago_tree(tiago, torso_free);
+  ASSERT_EQ(tiago_tree.dof(), 15);
+  RandomStream rng(17, StreamId::kTesting);
+  for (const KinematicTree* tree : {&ur_tree, &tiago_tree}) {
+    const int d = tree->dof();
+    const std::size_t s_count = static_cast<std::size_t>(tree->sphere_count());
+    constexpr int kSamples = 200;
+    std::vector<double> c0(3 * s_count), c1(3 * s_count), q(static_cast<std::size_t>(d));
+    double tightest = 0.0;  // the largest ratio of travelled length to bound seen
+    for (int trial = 0; trial < 40; ++trial) {
+      const auto a = random_configuration(*tree, rng);
+      // Short and long motions alike (a random state in the limits is far from a).
+      auto b = random_configuration(*tree, rng);
+      const double shrink = trial % 2 == 0 ? 1.0 : 0.05;
+      for (int i = 0; i < d; ++i) b[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(i)] + shrink * (b[static_cast<std::size_t>(i)] - a[static_cast<std::size_t>(i)]);
+      std::vector<double> bound(s_count, 0.0), travelled(s_count, 0.0);
+      for (std::size_t s = 0; s < s_count; ++s)
+        for (int j = 0; j < d; ++j)
+          bound[s] += tree->sphere_reach(static_cast<int>(s), j) * std::abs(b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
+      tree->sphere_centres(a.data(), 1, c0.data());
+      const std::vector<double> start = c0;
+      for (int k = 1; k <= kSamples; ++k) {
+        const double t = static_cast<double>(k) / kSamples;
+        for (int i = 0; i < d; ++i)
+          q[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(i)] + t * (b[static_cast<std::size_t>(i)] - a[static_cast<std::size_t>(i)]);
+        tree->sphere_centres(q.data(), 1, c1.data());
+        for (std::size_t s = 0; s < s_count; ++s) {
+          const auto gap = [&](const std::vector<double>& u, const std::vector<double>& v) {
+            return std::sqrt(std::pow(u[s] - v[s], 2) + std::pow(u[s_count + s] - v[s_count + s], 2) +
+                             std::pow(u[2 * s_count + s] - v[2 * s_count + s], 2));
+          };
+          travelled[s] += gap(c1, c0);
+          // Over the first fraction t of the motion, at most t V_s.
+          EXPECT_LE(gap(c1, start), t * bound[s] * (1 + 1e-12) + 1e-12);
+        }
+        std::swap(c0, c1);
+      }
+      for (std::size_t s = 0; s < s_count; ++s) {
+        EXPECT_LE(travelled[s], bound[s] * (1 + 1e-12) + 1e-12) << "sphere " << s << ", trial " << trial;
+        if (bound[s] > 0.0) tightest = std::max(tightest, travelled[s] / bound[s]);
+      }
+    }
+    // Not vacuous: some sphere's path comes within a factor of a few of its bound.
+    EXPECT_GT(tightest, 0.2);
+  }
+}
+
 // ---------------------------------------------------------------- dynamics
 
 // A KDL chain from root_link to tip_link of our model: each URDF joint becomes a segment whose

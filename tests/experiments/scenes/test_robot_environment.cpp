@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -129,6 +130,46 @@ TEST_P(ManipulatorEnvironment, ContinuousCheckIsSoundAgainstFineSampling) {
     EXPECT_TRUE(p.validity->check_motion(a.data(), b.data(), fine, nullptr).valid);
   }
   EXPECT_GT(valid_edges, 5);
+}
+
+// collision.mode=certified (ManipulatorChecker::check_advancing) against a dense discrete check of
+// 10^4 evenly spaced states on random edges with free ends: it never accepts an edge the dense
+// check rejects, and it is not vacuous -- it accepts most of the edges the dense check finds free
+// (it refuses only motions that come within kCertifiedClearance of contact, or that it cannot
+// certify in its step budget). The edges mix short and long motions across the joint limits.
+TEST_P(ManipulatorEnvironment, CertifiedCheckNeverAcceptsWhatDenseSamplingRejects) {
+  auto env = load_builtin_environment(GetParam().name);
+  const Problem& p = env->problem;
+  const int d = p.dim();
+  RandomStream rng(19, StreamId::kTesting);
+  MotionCheckSettings certified, dense;
+  certified.mode = CollisionMode::kCertified;
+  dense.mode = CollisionMode::kDiscrete;
+  dense.checks_per_edge = 10000;
+  dense.max_step = 1e9;  // exactly checks_per_edge states
+  int edges = 0, dense_free = 0, certified_free = 0;
+  for (int trial = 0; trial < 4000 && edges < 80; ++trial) {
+    // a anywhere in the limits, b a fraction of the way to another random state.
+    const double fraction = std::array<double, 3>{0.2, 0.6, 1.0}[static_cast<std::size_t>(trial % 3)];
+    std::vector<double> a(static_cast<std::size_t>(d)), b(static_cast<std::size_t>(d));
+    for (int i = 0; i < d; ++i) {
+      a[static_cast<std::size_t>(i)] = rng.uniform(p.bounds.lower[i], p.bounds.upper[i]);
+      b[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(i)] + fraction * (rng.uniform(p.bounds.lower[i], p.bounds.upper[i]) - a[static_cast<std::size_t>(i)]);
+    }
+    if (!p.validity->is_state_valid(a.data()) || !p.validity->is_state_valid(b.data())) continue;
+    ++edges;
+    const bool accepted = p.validity->check_motion(a.data(), b.data(), certified, nullptr).valid;
+    const bool sampled_free = p.validity->check_motion(a.data(), b.data(), dense, nullptr).valid;
+    dense_free += sampled_free;
+    certified_free += accepted;
+    EXPECT_TRUE(sampled_free || !accepted) << "edge " << edges << " accepted by the certified check";
+  }
+  std::cout << GetParam().name << ": " << edges << " edges, " << dense_free << " free at 10^4 states, "
+            << certified_free << " certified\n";
+  ASSERT_EQ(edges, 80);
+  EXPECT_GE(edges - dense_free, 10);  // the edges include collisions
+  EXPECT_GE(dense_free, 10);
+  EXPECT_GE(certified_free, dense_free * 3 / 4);
 }
 
 // The cascade on diag(M(q)) at the scene's res = 3: with either deflation the L1 and L2 bounds
