@@ -89,6 +89,12 @@ ManipulatorChecker::ManipulatorChecker(const KinematicTree& tree, const Bounds& 
           pair_b_.push_back(t);
           const double reach = tree.sphere_radius(s) + tree.sphere_radius(t);
           pair_reach_sq_.push_back(reach * reach);
+          // A joint above both bodies moves the pair rigidly (see check_advancing): only the
+          // joints above exactly one of them can change their distance.
+          for (int j = 0; j < tree.dof(); ++j) {
+            const bool above_x = tree.is_ancestor(j + 1, x), above_y = tree.is_ancestor(j + 1, y);
+            pair_reach_.push_back(above_x == above_y ? 0.0 : above_x ? tree.sphere_reach(s, j) : tree.sphere_reach(t, j));
+          }
         }
       }
       if (static_cast<int>(pair_a_.size()) == first) continue;
@@ -237,8 +243,11 @@ MotionCheck ManipulatorChecker::check_motion(const double* a, const double* b, c
 //   |c_s(t') - c_s(t)| <= V_s |t' - t|,   V_s = sum_j R_sj |b_j - a_j|.
 // The distance from a point to a fixed set is 1-Lipschitz, so the clearance of sphere s from the
 // scene (or a box of the fixed base), C_s(t) = dist(c_s(t), scene) - r_s, satisfies
-// C_s(t') >= C_s(t) - V_s |t' - t|; for a sphere pair (x, y) the centre distance changes at a rate
-// of at most V_x + V_y, so C_xy(t') >= C_xy(t) - (V_x + V_y) |t' - t|. Hence a test that measured a
+// C_s(t') >= C_s(t) - V_s |t' - t|. For a sphere pair (x, y) with u = c_x - c_y, a revolute joint
+// above both bodies contributes a_j x u to du/dt, which is orthogonal to u, and a prismatic one
+// contributes 0, so d|u|/dt only sees the joints above exactly one of the two:
+//   |d|u|/dt| <= V_xy = sum over j above x only of R_xj |b_j - a_j| + (the same for y),
+// and C_xy(t') >= C_xy(t) - V_xy |t' - t| (V_xy <= V_x + V_y). Hence a test that measured a
 // clearance C > floor at t stays above floor until t + (C - floor) / V. Each test (sphere against
 // the scene, sphere against a box, sphere pair) keeps its own certified horizon; the motion only
 // stops at the earliest one, where the tests that expired are measured again (forward kinematics
@@ -257,7 +266,7 @@ MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b
   MotionCheck result;
   const int d = dim();
   const std::size_t spheres = static_cast<std::size_t>(tree_.sphere_count());
-  thread_local std::vector<double> q, centres, speed, scene_until, box_until, pair_until;
+  thread_local std::vector<double> q, centres, speed, pair_speed, scene_until, box_until, pair_until;
   q.resize(static_cast<std::size_t>(d));
   centres.resize(3 * spheres);
   speed.resize(spheres);
@@ -266,6 +275,13 @@ MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b
     double v = 0.0;
     for (int j = 0; j < d; ++j) v += tree_.sphere_reach(static_cast<int>(s), j) * std::abs(b[j] - a[j]);
     speed[s] = v;
+  }
+  pair_speed.resize(pair_a_.size());
+  for (std::size_t p = 0; p < pair_a_.size(); ++p) {
+    const double* reach = pair_reach_.data() + p * static_cast<std::size_t>(d);
+    double v = 0.0;
+    for (int j = 0; j < d; ++j) v += reach[j] * std::abs(b[j] - a[j]);
+    pair_speed[p] = v;
   }
   // Certified horizons (parameter values up to which each test is known to stay above floor);
   // 0 = to be measured at the current t. 2 stands for "past the end".
@@ -322,7 +338,7 @@ MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b
         const double dx = at(x, 0) - at(y, 0), dy = at(x, 1) - at(y, 1), dz = at(x, 2) - at(y, 2);
         const double c = std::sqrt(dx * dx + dy * dy + dz * dz) - tree_.sphere_radius(x) - tree_.sphere_radius(y);
         if (c <= floor) return refuse(t, true);
-        pair_until[p] = horizon(t, c, speed[static_cast<std::size_t>(x)] + speed[static_cast<std::size_t>(y)]);
+        pair_until[p] = horizon(t, c, pair_speed[p]);
       }
       next = std::min(next, pair_until[p]);
     }

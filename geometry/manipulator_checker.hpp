@@ -65,6 +65,7 @@ class ManipulatorChecker final : public ValidityChecker {
   std::vector<int> group_probe_;   // per group of a moving body: one of its spheres
   std::vector<int> pair_a_, pair_b_;  // self-collision sphere pairs
   std::vector<double> pair_reach_sq_;  // (R_a + R_b)^2
+  std::vector<double> pair_reach_;     // per pair, dof values: how fast a joint can change its distance
   std::vector<int> box_sphere_, box_index_;  // sphere-box tests
   std::vector<Eigen::Isometry3d> box_inverse_;  // world -> box frame
   std::vector<int> body_first_, body_end_;      // sphere range per body
