@@ -94,6 +94,7 @@ ManipulatorChecker::ManipulatorChecker(const KinematicTree& tree, const Bounds& 
           for (int j = 0; j < tree.dof(); ++j) {
             const bool above_x = tree.is_ancestor(j + 1, x), above_y = tree.is_ancestor(j + 1, y);
             pair_reach_.push_back(above_x == above_y ? 0.0 : above_x ? tree.sphere_reach(s, j) : tree.sphere_reach(t, j));
+            pair_side_.push_back(static_cast<char>(above_x == above_y ? 0 : above_x ? 1 : 2));
           }
         }
       }
@@ -104,6 +105,10 @@ ManipulatorChecker::ManipulatorChecker(const KinematicTree& tree, const Bounds& 
       body_pair_end_.push_back(static_cast<int>(pair_a_.size()));
     }
   }
+  joint_below_.assign(static_cast<std::size_t>(tree.dof() * tree.dof()), 0);
+  for (int j = 0; j < tree.dof(); ++j)
+    for (int i = 0; i < tree.dof(); ++i)
+      joint_below_[static_cast<std::size_t>(j * tree.dof() + i)] = i != j && tree.is_ancestor(j + 1, i + 1);
   for (const StaticBox& box : tree.static_boxes()) box_inverse_.push_back(box.pose.inverse());
   for (int b : moving_bodies_) {
     for (std::size_t i = 0; i < tree.static_boxes().size(); ++i) {
@@ -247,8 +252,19 @@ MotionCheck ManipulatorChecker::check_motion(const double* a, const double* b, c
 // above both bodies contributes a_j x u to du/dt, which is orthogonal to u, and a prismatic one
 // contributes 0, so d|u|/dt only sees the joints above exactly one of the two:
 //   |d|u|/dt| <= V_xy = sum over j above x only of R_xj |b_j - a_j| + (the same for y),
-// and C_xy(t') >= C_xy(t) - V_xy |t' - t| (V_xy <= V_x + V_y). Hence a test that measured a
-// clearance C > floor at t stays above floor until t + (C - floor) / V. Each test (sphere against
+// and C_xy(t') >= C_xy(t) - V_xy |t' - t| (V_xy <= V_x + V_y).
+// A tighter bound for one sphere from the measured state t: |dc_s/dq_j| = rho_sj, the distance of
+// c_s from joint j's axis, which the joints above j and j itself leave unchanged (they move the
+// axis and the sphere rigidly, or turn the sphere about the axis); only the joints i strictly
+// below j change it, at a rate of at most W_sj = sum_i R_si |b_i - a_i|. So the speed at t + h is
+// at most V0 + V1 h with V0 = sum_j |b_j - a_j| rho_sj(t) (1 for a prismatic j) and V1 = sum over
+// revolute j of |b_j - a_j| W_sj, and the sphere moves at most V0 h + V1 h^2 / 2 by t + h. A
+// pair's distance likewise changes at a rate of at most V0 + V1 h summed over the joints above
+// exactly one of its spheres (that joint's term for that sphere). Both bounds hold, so a test's
+// horizon is the later of the two (on tiago_bimanual_14d the second saves a fifth of the CPU time;
+// the report in bench/README.md, "Certified collision checking"). Hence a test that measured a
+// clearance C > floor at t stays above floor until t + (C - floor) / V (or until the root h of
+// V0 h + V1 h^2 / 2 = C - floor, if later). Each test (sphere against
 // the scene, sphere against a box, sphere pair) keeps its own certified horizon; the motion only
 // stops at the earliest one, where the tests that expired are measured again (forward kinematics
 // at that t, one Embree point query per expired sphere) and the others are left alone, so a sphere
@@ -266,23 +282,44 @@ MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b
   MotionCheck result;
   const int d = dim();
   const std::size_t spheres = static_cast<std::size_t>(tree_.sphere_count());
-  thread_local std::vector<double> q, centres, speed, pair_speed, scene_until, box_until, pair_until;
+  thread_local std::vector<double> q, centres, speed, pair_speed, growth, scene_until, box_until, pair_until;
+  thread_local std::vector<double> rotations, positions, rate;
+  thread_local std::vector<int> rate_stamp;
+  rotations.resize(9 * static_cast<std::size_t>(tree_.body_count()));
+  positions.resize(3 * static_cast<std::size_t>(tree_.body_count()));
   q.resize(static_cast<std::size_t>(d));
   centres.resize(3 * spheres);
   speed.resize(spheres);
+  const std::size_t du = static_cast<std::size_t>(d);
   // V_s: the most sphere s can move per unit of the motion's parameter.
   for (std::size_t s = 0; s < spheres; ++s) {
     double v = 0.0;
     for (int j = 0; j < d; ++j) v += tree_.sphere_reach(static_cast<int>(s), j) * std::abs(b[j] - a[j]);
     speed[s] = v;
   }
+  // growth[s d + j] = |b_j - a_j| W_sj for a revolute j above s (W_sj = sum over i strictly below j
+  // of R_si |b_i - a_i|): how fast joint j's share of the sphere's speed can grow.
+  growth.assign(spheres * du, 0.0);
+  for (std::size_t s = 0; s < spheres; ++s) {
+    for (int j = 0; j < d; ++j) {
+      if (tree_.joint_is_prismatic(j) || tree_.sphere_reach(static_cast<int>(s), j) == 0.0) continue;
+      double w = 0.0;
+      for (int i = 0; i < d; ++i)
+        if (joint_below_[static_cast<std::size_t>(j * d + i)]) w += tree_.sphere_reach(static_cast<int>(s), i) * std::abs(b[i] - a[i]);
+      growth[s * du + static_cast<std::size_t>(j)] = std::abs(b[j] - a[j]) * w;
+    }
+  }
   pair_speed.resize(pair_a_.size());
   for (std::size_t p = 0; p < pair_a_.size(); ++p) {
-    const double* reach = pair_reach_.data() + p * static_cast<std::size_t>(d);
+    const double* reach = pair_reach_.data() + p * du;
     double v = 0.0;
     for (int j = 0; j < d; ++j) v += reach[j] * std::abs(b[j] - a[j]);
     pair_speed[p] = v;
   }
+  // rate[s d + j] = |b_j - a_j| rho_sj at the current t, filled on demand (rate_stamp[s] = the
+  // advance it was computed at).
+  rate.resize(spheres * du);
+  rate_stamp.assign(spheres, -1);
   // Certified horizons (parameter values up to which each test is known to stay above floor);
   // 0 = to be measured at the current t. 2 stands for "past the end".
   scene_until.assign(moving_.size(), scene_->geometry_count() ? 0.0 : 2.0);
@@ -297,14 +334,69 @@ MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b
     return result;
   };
   // The horizon a clearance c > floor measured at t certifies for a test whose centres move at
-  // rate v (past the end when nothing moves).
+  // rate v (past the end when nothing moves), and the one from a rate v0 + v1 h at t + h.
   const auto horizon = [floor](double t, double c, double v) { return v > 0.0 ? t + (c - floor) / v : 2.0; };
+  const auto growing_horizon = [floor](double t, double c, double v0, double v1) {
+    const double slack = c - floor, denominator = v0 + std::sqrt(v0 * v0 + 2.0 * v1 * slack);
+    return denominator > 0.0 ? t + 2.0 * slack / denominator : 2.0;
+  };
   double t = 0.0;
   for (int advance = 0; advance < kMaxAdvances; ++advance) {
     for (int i = 0; i < d; ++i) q[static_cast<std::size_t>(i)] = a[i] + t * (b[i] - a[i]);
     tree_.sphere_centres(q.data(), 1, centres.data());
+    bool posed = false;  // body poses computed at this t
     ++result.checks;
     const auto at = [&](int s, int axis) { return centres[static_cast<std::size_t>(axis) * spheres + static_cast<std::size_t>(s)]; };
+    // The per-joint rates of sphere s at this t (see above).
+    const auto rates = [&](int s) -> const double* {
+      double* out = rate.data() + static_cast<std::size_t>(s) * du;
+      if (rate_stamp[static_cast<std::size_t>(s)] == advance) return out;
+      rate_stamp[static_cast<std::size_t>(s)] = advance;
+      if (!posed) {
+        tree_.body_poses(q.data(), rotations.data(), positions.data());
+        posed = true;
+      }
+      const Eigen::Vector3d centre(at(s, 0), at(s, 1), at(s, 2));
+      for (int j = 0; j < d; ++j) {
+        double rho = 0.0;
+        if (tree_.sphere_reach(s, j) == 0.0) {
+        } else if (tree_.joint_is_prismatic(j)) {
+          rho = 1.0;
+        } else {
+          const std::size_t body = static_cast<std::size_t>(j) + 1;
+          const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(rotations.data() + 9 * body);
+          const Eigen::Map<const Eigen::Vector3d> origin(positions.data() + 3 * body);
+          rho = (rotation * tree_.joint_axis(j)).cross(centre - origin).norm();
+        }
+        out[j] = std::abs(b[j] - a[j]) * rho;
+      }
+      return out;
+    };
+    // The later of the global horizon and the one from V0 + V1 h at this state.
+    const auto sphere_horizon = [&](int s, double c) {
+      const double global = horizon(t, c, speed[static_cast<std::size_t>(s)]);
+      if (global >= 1.0) return global;
+      const double* r = rates(s);
+      const double* g = growth.data() + static_cast<std::size_t>(s) * du;
+      double v0 = 0.0, v1 = 0.0;
+      for (int j = 0; j < d; ++j) v0 += r[j], v1 += g[j];
+      return std::max(global, growing_horizon(t, c, v0, v1));
+    };
+    // The same for a pair, over the joints above exactly one of its spheres.
+    const auto pair_horizon = [&](std::size_t p, double c) {
+      const double global = horizon(t, c, pair_speed[p]);
+      if (global >= 1.0) return global;
+      const int x = pair_a_[p], y = pair_b_[p];
+      const double *rx = rates(x), *ry = rates(y);
+      const double *gx = growth.data() + static_cast<std::size_t>(x) * du, *gy = growth.data() + static_cast<std::size_t>(y) * du;
+      const char* side = pair_side_.data() + p * du;
+      double v0 = 0.0, v1 = 0.0;
+      for (int j = 0; j < d; ++j) {
+        if (side[j] == 1) v0 += rx[j], v1 += gx[j];
+        if (side[j] == 2) v0 += ry[j], v1 += gy[j];
+      }
+      return std::max(global, growing_horizon(t, c, v0, v1));
+    };
     double next = 2.0;
     const double remaining = 1.0 - t;
     for (std::size_t m = 0; m < moving_.size(); ++m) {
@@ -317,7 +409,7 @@ MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b
         const double reach = r + floor + v * remaining + 1e-9;
         const double c = scene_->surface_distance({at(s, 0), at(s, 1), at(s, 2)}, reach) - r;
         if (c <= floor) return refuse(t, true);
-        scene_until[m] = horizon(t, c, v);
+        scene_until[m] = sphere_horizon(s, c);
       }
       next = std::min(next, scene_until[m]);
     }
@@ -328,7 +420,7 @@ MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b
         const std::size_t box = static_cast<std::size_t>(box_index_[i]);
         const double c = box_distance(tree_.static_boxes()[box], box_inverse_[box], p) - tree_.sphere_radius(s);
         if (c <= floor) return refuse(t, true);
-        box_until[i] = horizon(t, c, speed[static_cast<std::size_t>(s)]);
+        box_until[i] = sphere_horizon(s, c);
       }
       next = std::min(next, box_until[i]);
     }
@@ -338,7 +430,7 @@ MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b
         const double dx = at(x, 0) - at(y, 0), dy = at(x, 1) - at(y, 1), dz = at(x, 2) - at(y, 2);
         const double c = std::sqrt(dx * dx + dy * dy + dz * dz) - tree_.sphere_radius(x) - tree_.sphere_radius(y);
         if (c <= floor) return refuse(t, true);
-        pair_until[p] = horizon(t, c, pair_speed[p]);
+        pair_until[p] = pair_horizon(p, c);
       }
       next = std::min(next, pair_until[p]);
     }

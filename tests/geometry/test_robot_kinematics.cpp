@@ -136,7 +136,8 @@ TEST(Kinematics, SphereReachBoundsTheSphereSpeed) {
 // straight joint motion a -> b, sphere s travels at most V_s = sum_j R_sj |b_j - a_j|. Checked on
 // random finite motions of the UR10e and of the Tiago Pro with its prismatic torso free (15 DOF):
 // the length of the sampled centre path (which bounds every displacement between two of its
-// states, and is itself bounded by the true path length) never exceeds V_s.
+// states, and is itself bounded by the true path length) never exceeds V_s, nor the
+// state-dependent V0 t + V1 t^2 / 2 from a.
 TEST(Kinematics, SphereDisplacementBoundHoldsOnRandomMotions) {
   const RobotModel ur = load_urdf_file(robot_file("ur10e_robotiq85.urdf"));
   // The torso free carries the head, whose boxes the tree refuses on a moving link: drop them.
@@ -164,7 +165,32 @@ TEST(Kinematics, SphereDisplacementBoundHoldsOnRandomMotions) {
       for (std::size_t s = 0; s < s_count; ++s)
         for (int j = 0; j < d; ++j)
           bound[s] += tree->sphere_reach(static_cast<int>(s), j) * std::abs(b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
+      // The state-dependent form: speed at most V0 + V1 t from a (rho_sj: distance of the centre from
+      // joint j's axis at a; W_sj: the reach of the joints strictly below j).
+      std::vector<double> rotations(9 * static_cast<std::size_t>(tree->body_count())), positions(3 * static_cast<std::size_t>(tree->body_count()));
+      tree->body_poses(a.data(), rotations.data(), positions.data());
       tree->sphere_centres(a.data(), 1, c0.data());
+      std::vector<double> v0(s_count, 0.0), v1(s_count, 0.0);
+      for (std::size_t s = 0; s < s_count; ++s) {
+        const Eigen::Vector3d centre(c0[s], c0[s_count + s], c0[2 * s_count + s]);
+        for (int j = 0; j < d; ++j) {
+          const double dq = std::abs(b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
+          if (tree->sphere_reach(static_cast<int>(s), j) == 0.0) continue;
+          if (tree->joint_is_prismatic(j)) {
+            v0[s] += dq;
+            continue;
+          }
+          const std::size_t body = static_cast<std::size_t>(j) + 1;
+          const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(rotations.data() + 9 * body);
+          const Eigen::Map<const Eigen::Vector3d> origin(positions.data() + 3 * body);
+          v0[s] += dq * (rotation * tree->joint_axis(j)).cross(centre - origin).norm();
+          double w = 0.0;
+          for (int i = 0; i < d; ++i)
+            if (i != j && tree->is_ancestor(j + 1, i + 1))
+              w += tree->sphere_reach(static_cast<int>(s), i) * std::abs(b[static_cast<std::size_t>(i)] - a[static_cast<std::size_t>(i)]);
+          v1[s] += dq * w;
+        }
+      }
       const std::vector<double> start = c0;
       for (int k = 1; k <= kSamples; ++k) {
         const double t = static_cast<double>(k) / kSamples;
@@ -179,6 +205,7 @@ TEST(Kinematics, SphereDisplacementBoundHoldsOnRandomMotions) {
           travelled[s] += gap(c1, c0);
           // Over the first fraction t of the motion, at most t V_s.
           EXPECT_LE(gap(c1, start), t * bound[s] * (1 + 1e-12) + 1e-12);
+          EXPECT_LE(travelled[s], (v0[s] * t + 0.5 * v1[s] * t * t) * (1 + 1e-12) + 1e-12);
         }
         std::swap(c0, c1);
       }
