@@ -93,7 +93,9 @@ ManipulatorChecker::ManipulatorChecker(const KinematicTree& tree, const Bounds& 
           // joints above exactly one of them can change their distance.
           for (int j = 0; j < tree.dof(); ++j) {
             const bool above_x = tree.is_ancestor(j + 1, x), above_y = tree.is_ancestor(j + 1, y);
-            pair_reach_.push_back(above_x == above_y ? 0.0 : above_x ? tree.sphere_reach(s, j) : tree.sphere_reach(t, j));
+            pair_reach_.push_back(above_x == above_y ? 0.0
+                                  : above_x          ? tree.sphere_reach(s, j)
+                                                     : tree.sphere_reach(t, j));
             pair_side_.push_back(static_cast<char>(above_x == above_y ? 0 : above_x ? 1 : 2));
           }
         }
@@ -203,7 +205,7 @@ bool ManipulatorChecker::is_state_valid(const double* q) const noexcept {
 
 MotionCheck ManipulatorChecker::check_motion(const double* a, const double* b, const MotionCheckSettings& settings,
                                              double* first_hit) const noexcept {
-    if (settings.mode == CollisionMode::kContinuous) return check_advancing(a, b, 0.0, first_hit);
+  if (settings.mode == CollisionMode::kContinuous) return check_advancing(a, b, 0.0, first_hit);
   if (settings.mode == CollisionMode::kCertified) return check_advancing(a, b, kCertifiedClearance, first_hit);
   MotionCheck result;
   const int d = dim();
@@ -305,7 +307,8 @@ MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b
       if (tree_.joint_is_prismatic(j) || tree_.sphere_reach(static_cast<int>(s), j) == 0.0) continue;
       double w = 0.0;
       for (int i = 0; i < d; ++i)
-        if (joint_below_[static_cast<std::size_t>(j * d + i)]) w += tree_.sphere_reach(static_cast<int>(s), i) * std::abs(b[i] - a[i]);
+        if (joint_below_[static_cast<std::size_t>(j * d + i)])
+          w += tree_.sphere_reach(static_cast<int>(s), i) * std::abs(b[i] - a[i]);
       growth[s * du + static_cast<std::size_t>(j)] = std::abs(b[j] - a[j]) * w;
     }
   }
@@ -388,7 +391,8 @@ MotionCheck ManipulatorChecker::check_advancing(const double* a, const double* b
       if (global >= 1.0) return global;
       const int x = pair_a_[p], y = pair_b_[p];
       const double *rx = rates(x), *ry = rates(y);
-      const double *gx = growth.data() + static_cast<std::size_t>(x) * du, *gy = growth.data() + static_cast<std::size_t>(y) * du;
+      const double *gx = growth.data() + static_cast<std::size_t>(x) * du,
+                   *gy = growth.data() + static_cast<std::size_t>(y) * du;
       const char* side = pair_side_.data() + p * du;
       double v0 = 0.0, v1 = 0.0;
       for (int j = 0; j < d; ++j) {

@@ -66,8 +66,8 @@ class ManipulatorChecker final : public ValidityChecker {
   std::vector<int> pair_a_, pair_b_;  // self-collision sphere pairs
   std::vector<double> pair_reach_sq_;  // (R_a + R_b)^2
   std::vector<double> pair_reach_;     // per pair, dof values: how fast a joint can change its distance
-  std::vector<char> pair_side_;        // per pair, dof values: 1 (2) when the joint is above its first (second) sphere only
-  std::vector<char> joint_below_;      // dof x dof: DOF i moves a body strictly below DOF j's
+  std::vector<char> pair_side_;    // per pair, dof values: 1 (2) when the joint is above its first (second) sphere only
+  std::vector<char> joint_below_;  // dof x dof: DOF i moves a body strictly below DOF j's
   std::vector<int> box_sphere_, box_index_;  // sphere-box tests
   std::vector<Eigen::Isometry3d> box_inverse_;  // world -> box frame
   std::vector<int> body_first_, body_end_;      // sphere range per body

@@ -74,7 +74,9 @@ class KinematicTree {
   // DOF i's joint: its unit axis in the frame of body i + 1 (the body it moves, whose origin lies on
   // the axis) and whether it is prismatic.
   const Eigen::Vector3d& joint_axis(int i) const noexcept { return bodies_[static_cast<std::size_t>(i) + 1].axis; }
-  bool joint_is_prismatic(int i) const noexcept { return bodies_[static_cast<std::size_t>(i) + 1].type == RobotJointType::kPrismatic; }
+  bool joint_is_prismatic(int i) const noexcept {
+    return bodies_[static_cast<std::size_t>(i) + 1].type == RobotJointType::kPrismatic;
+  }
 
   // World poses of all bodies at q (dof values). rotations: 9 per body (row-major), positions: 3.
   void body_poses(const double* q, double* rotations, double* positions) const noexcept;

@@ -17,7 +17,9 @@ enum class CollisionMode {
 };
 
 // True for the modes that test the whole segment rather than states along it.
-constexpr bool tests_whole_motion(CollisionMode mode) noexcept { return mode != CollisionMode::kDiscrete; }
+constexpr bool tests_whole_motion(CollisionMode mode) noexcept {
+  return mode != CollisionMode::kDiscrete;
+}
 
 struct MotionCheckSettings {
   CollisionMode mode = CollisionMode::kContinuous;

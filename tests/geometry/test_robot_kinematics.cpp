@@ -160,14 +160,18 @@ TEST(Kinematics, SphereDisplacementBoundHoldsOnRandomMotions) {
       // Short and long motions alike (a random state in the limits is far from a).
       auto b = random_configuration(*tree, rng);
       const double shrink = trial % 2 == 0 ? 1.0 : 0.05;
-      for (int i = 0; i < d; ++i) b[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(i)] + shrink * (b[static_cast<std::size_t>(i)] - a[static_cast<std::size_t>(i)]);
+      for (int i = 0; i < d; ++i)
+        b[static_cast<std::size_t>(i)] =
+            a[static_cast<std::size_t>(i)] + shrink * (b[static_cast<std::size_t>(i)] - a[static_cast<std::size_t>(i)]);
       std::vector<double> bound(s_count, 0.0), travelled(s_count, 0.0);
       for (std::size_t s = 0; s < s_count; ++s)
         for (int j = 0; j < d; ++j)
-          bound[s] += tree->sphere_reach(static_cast<int>(s), j) * std::abs(b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
+          bound[s] += tree->sphere_reach(static_cast<int>(s), j) *
+                      std::abs(b[static_cast<std::size_t>(j)] - a[static_cast<std::size_t>(j)]);
       // The state-dependent form: speed at most V0 + V1 t from a (rho_sj: distance of the centre from
       // joint j's axis at a; W_sj: the reach of the joints strictly below j).
-      std::vector<double> rotations(9 * static_cast<std::size_t>(tree->body_count())), positions(3 * static_cast<std::size_t>(tree->body_count()));
+      std::vector<double> rotations(9 * static_cast<std::size_t>(tree->body_count())),
+          positions(3 * static_cast<std::size_t>(tree->body_count()));
       tree->body_poses(a.data(), rotations.data(), positions.data());
       tree->sphere_centres(a.data(), 1, c0.data());
       std::vector<double> v0(s_count, 0.0), v1(s_count, 0.0);
@@ -187,7 +191,8 @@ TEST(Kinematics, SphereDisplacementBoundHoldsOnRandomMotions) {
           double w = 0.0;
           for (int i = 0; i < d; ++i)
             if (i != j && tree->is_ancestor(j + 1, i + 1))
-              w += tree->sphere_reach(static_cast<int>(s), i) * std::abs(b[static_cast<std::size_t>(i)] - a[static_cast<std::size_t>(i)]);
+              w += tree->sphere_reach(static_cast<int>(s), i) *
+                   std::abs(b[static_cast<std::size_t>(i)] - a[static_cast<std::size_t>(i)]);
           v1[s] += dq * w;
         }
       }
@@ -195,7 +200,8 @@ TEST(Kinematics, SphereDisplacementBoundHoldsOnRandomMotions) {
       for (int k = 1; k <= kSamples; ++k) {
         const double t = static_cast<double>(k) / kSamples;
         for (int i = 0; i < d; ++i)
-          q[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(i)] + t * (b[static_cast<std::size_t>(i)] - a[static_cast<std::size_t>(i)]);
+          q[static_cast<std::size_t>(i)] =
+              a[static_cast<std::size_t>(i)] + t * (b[static_cast<std::size_t>(i)] - a[static_cast<std::size_t>(i)]);
         tree->sphere_centres(q.data(), 1, c1.data());
         for (std::size_t s = 0; s < s_count; ++s) {
           const auto gap = [&](const std::vector<double>& u, const std::vector<double>& v) {

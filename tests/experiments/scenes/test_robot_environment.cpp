@@ -154,7 +154,9 @@ TEST_P(ManipulatorEnvironment, CertifiedCheckNeverAcceptsWhatDenseSamplingReject
     std::vector<double> a(static_cast<std::size_t>(d)), b(static_cast<std::size_t>(d));
     for (int i = 0; i < d; ++i) {
       a[static_cast<std::size_t>(i)] = rng.uniform(p.bounds.lower[i], p.bounds.upper[i]);
-      b[static_cast<std::size_t>(i)] = a[static_cast<std::size_t>(i)] + fraction * (rng.uniform(p.bounds.lower[i], p.bounds.upper[i]) - a[static_cast<std::size_t>(i)]);
+      b[static_cast<std::size_t>(i)] =
+          a[static_cast<std::size_t>(i)] +
+          fraction * (rng.uniform(p.bounds.lower[i], p.bounds.upper[i]) - a[static_cast<std::size_t>(i)]);
     }
     if (!p.validity->is_state_valid(a.data()) || !p.validity->is_state_valid(b.data())) continue;
     ++edges;
