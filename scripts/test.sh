@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Quick start, second command: install what is missing, build, and run every test -- in Release,
-# then again in a build with AddressSanitizer and UndefinedBehaviorSanitizer.
+# then again in a build with AddressSanitizer and UndefinedBehaviorSanitizer; then the Slurm, TSan,
+# installed-package and libFuzzer passes of scripts/ci/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

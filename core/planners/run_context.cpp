@@ -29,8 +29,11 @@ RunContext::RunContext(const Problem& problem, const PlannerSettings& settings, 
 void RunContext::build_metric_cache() {
   ScopedTimer timer(counters_.time_metric_s);
   // The time limit holds during set-up too (issue 14): a cache whose build outlasts it is given
-  // up, and the run ends at its first time_up() with what it has (nothing).
-  const StopCondition stop = [this] { return clock_.elapsed() >= s_.time_limit_s; };
+  // up, and the run ends at its first time_up() with what it has (nothing). So does a caller's
+  // stop request (an OMPL termination condition), asked from this thread only.
+  const StopCondition stop = [this] {
+    return clock_.elapsed() >= s_.time_limit_s || (s_.stop_requested && s_.stop_requested());
+  };
   if (!metric_.build_cache(&stop)) stopped_ = true;
 }
 

@@ -44,6 +44,20 @@ bool outside_spheres(const ob::State* state, unsigned int d) {
   return true;
 }
 
+// OMPL 1.5's BIT* and ABIT* declare progress properties ("vertices", ...) that walk their GNAT
+// nearest-neighbour structure from Benchmark's progress thread while the planner prunes it: a data
+// race inside OMPL that crashed this test about one run in five (SIGSEGV in
+// NearestNeighborsGNATNoThreadSafety::Node::list under BITstar::currentVertexProgressProperty,
+// beside ImplicitGraph::pruneSamples on the planner's thread). Their planning is untouched; only
+// the racy sampling of their properties is left out. RIT*'s properties are atomics and stay.
+template <class OmplPlanner>
+class WithoutProgressProperties final : public OmplPlanner {
+ public:
+  explicit WithoutProgressProperties(const ob::SpaceInformationPtr& si) : OmplPlanner(si) {
+    this->plannerProgressProperties_.clear();
+  }
+};
+
 std::string run_benchmark(unsigned int d, const std::filesystem::path& dir) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(d);
   space->setBounds(0.0, 1.0);
@@ -59,8 +73,8 @@ std::string run_benchmark(unsigned int d, const std::filesystem::path& dir) {
   auto rit = std::make_shared<ritstar::ompl::RITstar>(si);
   rit->params().setParam("batch_size", "50");  // set by name, as Benchmark's users and MoveIt do
   benchmark.addPlanner(rit);
-  benchmark.addPlanner(std::make_shared<og::BITstar>(si));
-  benchmark.addPlanner(std::make_shared<og::ABITstar>(si));
+  benchmark.addPlanner(std::make_shared<WithoutProgressProperties<og::BITstar>>(si));
+  benchmark.addPlanner(std::make_shared<WithoutProgressProperties<og::ABITstar>>(si));
   benchmark.addPlanner(std::make_shared<og::AITstar>(si));
   ::ompl::tools::Benchmark::Request request(/*maxTime=*/0.3, /*maxMem=*/4096.0, /*runCount=*/2,
                                             /*timeBetweenUpdates=*/0.05, /*displayProgress=*/false,
