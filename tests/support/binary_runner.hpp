@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "tests/support/scratch_dir.hpp"
 
@@ -30,6 +31,15 @@ inline std::string slurp(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The fields of one line of what the program wrote (CSV rows, OMPL log lines; never quoted).
+inline std::vector<std::string> split_fields(const std::string& line, char separator = ',') {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, separator)) fields.push_back(field);
+  return fields;
 }
 
 // `ritstar <arguments>` as a shell command.

@@ -28,14 +28,8 @@ namespace fs = std::filesystem;
 using test_support::Outcome;
 using test_support::run_ritstar;
 using test_support::slurp;
+using test_support::split_fields;
 
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> fields;
-  std::stringstream in(text);
-  std::string field;
-  while (std::getline(in, field, separator)) fields.push_back(field);
-  return fields;
-}
 
 // A CSV file we wrote (never quoted): the header's columns by name, and the rows.
 struct Csv {
@@ -49,10 +43,10 @@ Csv read_csv(const std::string& path) {
   std::stringstream in(slurp(path));
   std::string line;
   std::getline(in, line);
-  const auto header = split(line, ',');
+  const auto header = split_fields(line, ',');
   for (std::size_t i = 0; i < header.size(); ++i) csv.column[header[i]] = i;
   while (std::getline(in, line))
-    if (!line.empty()) csv.rows.push_back(split(line, ','));
+    if (!line.empty()) csv.rows.push_back(split_fields(line, ','));
   return csv;
 }
 
@@ -169,7 +163,7 @@ TEST_F(Outputs, OmplsStatisticsScriptReadsCountsTimeLimitPropertiesAndProgressMe
   std::stringstream in(slurp(answers));
   std::string line;
   while (std::getline(in, line)) {
-    const auto f = split(line, ' ');
+    const auto f = split_fields(line, ' ');
     if (f.size() < 3) continue;
     const std::size_t key_fields = f[0] == "experiment" || f[0] == "samples" ? 2 : 3;
     std::string key;

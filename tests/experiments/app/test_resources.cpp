@@ -34,18 +34,12 @@ namespace fs = std::filesystem;
 using test_support::Outcome;
 using test_support::run_ritstar;
 using test_support::slurp;
+using test_support::split_fields;
 
-std::vector<std::string> split(const std::string& line, char sep = ',') {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string f;
-  while (std::getline(in, f, sep)) fields.push_back(f);
-  return fields;
-}
 
 // A trials.csv row (or a trial file's first line) without its timing fields, by the header.
 std::string untimed(const std::vector<std::string>& columns, const std::string& row) {
-  const auto fields = split(row);
+  const auto fields = split_fields(row);
   std::string kept;
   for (std::size_t i = 0; i < fields.size() && i < columns.size(); ++i)
     if (columns[i] != "t_init_s" && columns[i] != "wall_s" && columns[i].rfind("time_", 0) != 0)
@@ -58,7 +52,7 @@ struct Table {
   std::vector<std::string> rows;  // as written
   std::string field(std::size_t row, const std::string& column) const {
     for (std::size_t i = 0; i < columns.size(); ++i)
-      if (columns[i] == column) return split(rows[row])[i];
+      if (columns[i] == column) return split_fields(rows[row])[i];
     return "";
   }
 };
@@ -68,7 +62,7 @@ Table read_table(const fs::path& file) {
   std::stringstream in(slurp(file.string()));
   std::string line;
   std::getline(in, line);
-  t.columns = split(line);
+  t.columns = split_fields(line);
   while (std::getline(in, line))
     if (!line.empty()) t.rows.push_back(line);
   return t;
