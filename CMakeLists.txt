@@ -72,10 +72,11 @@ find_package(urdfdom REQUIRED)
 # COLLADA (.dae) meshes of URDF collision elements, through geometry/mesh.cpp only.
 find_package(assimp REQUIRED)
 find_package(hwy REQUIRED)
-# Optional: OMPL's own planners (ompl_*) for validation, experiments/app/ompl_bridge.cpp. Debian's
-# libompl-dev exposes OMPL_INCLUDE_DIRS / OMPL_LIBRARIES (no imported target).
+# Optional: ompl_adapter/, OMPL's own planners (ompl_*) on our problems for validation and RIT* as
+# an OMPL planner (ritstar::ompl::RITstar). Debian's libompl-dev exposes OMPL_INCLUDE_DIRS /
+# OMPL_LIBRARIES (no imported target).
 find_package(ompl QUIET)
-option(RITSTAR_WITH_OMPL "Build the OMPL validation planners ompl_* (needs libompl-dev)" ${ompl_FOUND})
+option(RITSTAR_WITH_OMPL "Build ompl_adapter/: the ompl_* planners and RIT* as an OMPL planner (needs libompl-dev)" ${ompl_FOUND})
 if(RITSTAR_WITH_OMPL AND NOT ompl_FOUND)
   message(FATAL_ERROR "RITSTAR_WITH_OMPL is ON but OMPL was not found: install libompl-dev")
 endif()
