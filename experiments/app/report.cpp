@@ -113,6 +113,8 @@ struct Cell {
   std::string text;         // ours
   std::string paper;        // the paper's value, or empty
   std::string detail = {};  // printed after the text, never bold (a median's interval)
+  // A median's 95 % interval (NaN where it has none): a paper value beside it gets its verdict.
+  double lower = NAN, upper = NAN;
 };
 
 // A table with one row per planner label and one column per (environment, metric). The best value
@@ -428,7 +430,7 @@ Layout build_layout(const std::string& title, const std::vector<Group>& groups, 
   }
   if (median) l.caption_note = kMedianNote;
   l.row_names = unique_in_order(groups, false);
-  bool any_paper = false;
+  bool any_paper = false, value_verdicts = false;
   for (const auto& env : envs)
     for (const auto& m : metrics) {
       l.column_names.push_back(env + " " + m.name);
@@ -441,7 +443,15 @@ Layout build_layout(const std::string& title, const std::vector<Group>& groups, 
       for (const auto& m : metrics) {
         Cell cell = g ? m.compute(*g) : Cell{NAN, "-", ""};
         const auto it = paper.find(env + "/" + planner + "/" + m.key);
-        if (it != paper.end()) cell.paper = fixed(it->second, 4);
+        if (it != paper.end()) {
+          cell.paper = fixed(it->second, 4);
+          // Issue 17's rule for a claimed value: it holds when the paper's number lies inside our
+          // interval (value_verdict); only medians carry one.
+          if (!std::isnan(cell.lower)) {
+            cell.paper += ": " + value_verdict(it->second, cell.lower, cell.upper);
+            value_verdicts = true;
+          }
+        }
         any_paper = any_paper || it != paper.end();
         row.push_back(cell);
       }
@@ -449,6 +459,8 @@ Layout build_layout(const std::string& title, const std::vector<Group>& groups, 
     l.cells.push_back(std::move(row));
   }
   if (any_paper) l.caption_note.append(l.caption_note.empty() ? "" : " ").append("In parentheses: the paper's value.");
+  if (value_verdicts)
+    l.caption_note.append(" Beside a median's: holds when it lies inside our 95 % interval, does not hold when outside.");
   return l;
 }
 
@@ -465,7 +477,11 @@ Cell median_cell(const std::vector<double>& values, int digits) {
   const double v = std::isfinite(m.median) ? m.median : NAN;
   const auto bound = [digits](double x) { return std::isinf(x) ? std::string("inf") : fixed(x, digits); };
   Cell cell{v, fixed(v, digits), ""};
-  if (m.rank > 0) cell.detail = "[" + bound(m.lower) + ", " + bound(m.upper) + "]";
+  if (m.rank > 0) {
+    cell.detail = "[" + bound(m.lower) + ", " + bound(m.upper) + "]";
+    cell.lower = m.lower;
+    cell.upper = m.upper;
+  }
   return cell;
 }
 
@@ -666,6 +682,59 @@ void write_robot_frames(const fs::path& dir) {
   write_file_atomically((dir / "report" / "robot_meshes.csv").string(), mesh_triangles_csv(*env));
 }
 
+// Issue 17: "say in each report which protocol it ran". The campaign's budget (from campaign.yaml:
+// quick or protocol, trials, seeds, and the settings that decide a trial's length) and the trials
+// the directory holds, so that a partial campaign (fewer trials than the campaign names, e.g. the
+// first shards of `--shard i/N` merged) is never mistaken for the full protocol.
+std::string protocol_paragraph(const fs::path& dir, const std::vector<Group>& groups) {
+  if (!fs::exists(dir / "campaign.yaml")) return "";
+  const YamlNode root = YamlNode::load_file((dir / "campaign.yaml").string());
+  std::size_t fewest = groups.empty() ? 0 : groups.front().rows.size(), most = fewest;
+  for (const auto& g : groups) {
+    fewest = std::min(fewest, g.rows.size());
+    most = std::max(most, g.rows.size());
+  }
+  // campaign.yaml is written by `ritstar bench`; a hand-edited one with a non-number prints 0.
+  const auto whole = [&root](const char* key) -> long {
+    return root.has(key) ? std::strtol(root[key].as_string().c_str(), nullptr, 10) : 0;
+  };
+  const long campaign_trials = whole("trials");
+  const std::string held = fewest == most ? std::to_string(fewest) : std::to_string(fewest) + "-" + std::to_string(most);
+  std::string text = "Protocol: campaign `" + (root.has("campaign") ? root["campaign"].as_string() : dir.filename().string()) +
+                     "`, " + (root.has("quick") && root["quick"].as_string() == "true" ? "its quick budget" : "its full protocol") +
+                     "; " + held + (campaign_trials > 0 ? " of " + std::to_string(campaign_trials) : std::string()) +
+                     " trials per cell";
+  if (root.has("base_seed")) text += " (trial i uses seed " + std::to_string(whole("base_seed")) + " + i)";
+  if (static_cast<long>(most) < campaign_trials) text += ", a partial campaign: the same command resumes it";
+  // The settings that decide how long a trial runs, where every variant and environment agrees.
+  const char* keys[] = {"batch_size", "max_batches", "budget", "time_limit", "clock", "collision.mode", "refine",
+                        "informed_set"};
+  if (root.has("variants") && root["variants"].is_sequence()) {
+    const YamlNode variants = root["variants"];
+    for (const char* key : keys) {
+      std::vector<std::string> seen;
+      for (std::size_t i = 0; i < variants.size(); ++i) {
+        const YamlNode v = variants.at(i);
+        for (const auto& g : groups)
+          if (v.has(g.env) && v[g.env].has(key)) {
+            const std::string value = v[g.env][key].as_string();
+            if (std::find(seen.begin(), seen.end(), value) == seen.end()) seen.push_back(value);
+          }
+      }
+      if (seen.empty()) continue;
+      text += std::string("; ") + key + " = ";
+      for (std::size_t i = 0; i < seen.size(); ++i) text += (i ? " or " : "") + seen[i];
+      if (std::string(key) == "time_limit") text += " s";
+    }
+  }
+  text += ".";
+  if (fs::exists(dir / "metadata.yaml")) {
+    const YamlNode meta = YamlNode::load_file((dir / "metadata.yaml").string());
+    if (meta.has("program")) text += " Program: " + meta["program"].as_string() + ".";
+  }
+  return text + "\n\n";
+}
+
 }  // namespace
 
 std::string write_report(const ReportOptions& options, std::ostream& log) {
@@ -849,7 +918,7 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
     layouts.push_back(anytime_layout(groups, trials, progress));
   }
 
-  std::string markdown = "# Report: " + options.dir + "\n\n";
+  std::string markdown = "# Report: " + options.dir + "\n\n" + protocol_paragraph(dir, groups);
   std::string latex;
   for (const auto& l : layouts) {
     markdown += render_markdown(l) + "\n";

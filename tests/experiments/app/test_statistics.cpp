@@ -149,10 +149,11 @@ TEST(ReportStatistics, HandMadeTrials) {
       row(env, "other", i, std::string(env) == "e1" ? 2.0 + 0.1 * i : 1.0 + 0.1 * i + 0.05, true, i > 0);
   }
   std::ofstream(scratch.path() / "trials.csv") << csv;
-  // The paper's claimed orderings: ref lower on e1 (holds), ref higher on e2 (not significant).
+  // The paper's claimed orderings: ref lower on e1 (holds), ref higher on e2 (not significant);
+  // its claimed values: ref's 1.2 on e1 inside our interval, other's 2 outside.
   std::ofstream(scratch.path() / "campaign.yaml")
       << "report: benchmark\npaper:\n"
-         "  - {env: e1, planner: ref, column: c_final_median, value: 1}\n"
+         "  - {env: e1, planner: ref, column: c_final_median, value: 1.2}\n"
          "  - {env: e1, planner: other, column: c_final_median, value: 2}\n"
          "  - {env: e2, planner: ref, column: c_final_median, value: 1}\n"
          "  - {env: e2, planner: other, column: c_final_median, value: 0.5}\n";
@@ -160,14 +161,37 @@ TEST(ReportStatistics, HandMadeTrials) {
   const std::string md = write_report({scratch.path().string(), false, ""}, log);
   EXPECT_NE(md.find("| ref | **0.1000** | **0.1000** [0.1000, 0.1000] | **1.4500** [1.1000, 1.8000] | **1.4500** "
                     "[1.1000, 1.8000] "
-                    "(paper 1.0000) | 100 | **90** |"),
+                    "(paper 1.2000: holds) | 100 | **90** |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("2.5500 [2.2000, 2.9000] (paper 2.0000)"), std::string::npos) << md;
+  // A claimed value holds when it lies inside our interval (1.2 in [1.1, 1.8]), not when outside.
+  EXPECT_NE(md.find("2.5500 [2.2000, 2.9000] (paper 2.0000: does not hold)"), std::string::npos) << md;
+  // The protocol line: a hand-made campaign.yaml names no trials, seeds or settings.
+  EXPECT_NE(md.find("Protocol: campaign `"), std::string::npos) << md;
+  EXPECT_NE(md.find("; 10 trials per cell."), std::string::npos) << md;
   const auto tests = md.substr(md.find("### Tests of the final cost"));
   EXPECT_NE(tests.find("| other | 9.5 | < | 0.0011 | 0.0021 | holds | 37.5 | < | 0.3630 | 0.3630 | inconclusive |"),
             std::string::npos)
       << tests;
+}
+
+// The report says which protocol it ran, and that a directory holding fewer trials than its
+// campaign names (the first shards merged) is a partial campaign.
+TEST(ReportStatistics, ProtocolLineNamesAPartialCampaign) {
+  test_support::ScratchDir scratch{"ritstar_report_protocol"};
+  std::ofstream(scratch.path() / "trials.csv")
+      << "env,planner,trial,seed,success,t_init_s,c_init,c_final,wall_s,samples,path_valid_exact\n"
+         "e1,ref,0,60,1,0.1,1,1,1,100,1\ne1,ref,1,61,1,0.1,1,1,1,100,1\n";
+  std::ofstream(scratch.path() / "campaign.yaml")
+      << "campaign: \"tiny\"\nreport: benchmark\nquick: false\ntrials: 5\nbase_seed: 60\nvariants:\n"
+         "  - label: ref\n    planner: rit\n    e1:\n      max_batches: 200\n      time_limit: 200\n      clock: thread_cpu\n";
+  std::ostringstream log;
+  const std::string md = write_report({scratch.path().string(), false, ""}, log);
+  EXPECT_NE(md.find("Protocol: campaign `tiny`, its full protocol; 2 of 5 trials per cell (trial i uses seed 60 + i), "
+                    "a partial campaign: the same command resumes it; max_batches = 200; time_limit = 200 s; "
+                    "clock = thread_cpu."),
+            std::string::npos)
+      << md;
 }
 
 }  // namespace
