@@ -460,7 +460,9 @@ Layout build_layout(const std::string& title, const std::vector<Group>& groups, 
   }
   if (any_paper) l.caption_note.append(l.caption_note.empty() ? "" : " ").append("In parentheses: the paper's value.");
   if (value_verdicts)
-    l.caption_note.append(" Beside a median's: holds when it lies inside our 95 % interval, does not hold when outside.");
+    l.caption_note.append(
+        " Beside a median's: holds when it lies inside our 95 % interval, does not hold when outside; an absolute "
+        "value compares only where our scene and metric are the paper's (experiments/RESULTS.md says where).");
   return l;
 }
 
