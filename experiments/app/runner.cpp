@@ -303,7 +303,22 @@ std::string trial_file_text(const TrialRecord& record) { return csv_line(trial_r
 struct RunOrigin {
   std::string host;
   std::string started;
+  // The programs that wrote the trials, "; "-separated: a resumed run's earlier program (its
+  // metadata.yaml) and this one, or every merged shard's. Empty: this program alone.
+  std::string programs;
 };
+
+// `programs` with `program` added unless it is already one of them.
+std::string with_program(const std::string& programs, const std::string& program) {
+  if (program.empty()) return programs;
+  std::string rest = programs;
+  while (!rest.empty()) {
+    const auto end = rest.find("; ");
+    if (rest.substr(0, end) == program) return programs;
+    rest = end == std::string::npos ? "" : rest.substr(end + 2);
+  }
+  return programs.empty() ? program : programs + "; " + program;
+}
 
 // A top-level scalar of a metadata.yaml we wrote (`key: value` or `key: "value"`), or "".
 std::string metadata_value(const fs::path& metadata, const std::string& key) {
@@ -322,15 +337,16 @@ std::string metadata_value(const fs::path& metadata, const std::string& key) {
 // This run's origin; a directory resumed keeps the start its metadata.yaml already records
 // (ISO 8601 UTC times compare as text).
 RunOrigin run_origin(const fs::path& dir) {
-  RunOrigin origin{host_name(), utc_timestamp()};
+  RunOrigin origin{host_name(), utc_timestamp(), ""};
   const std::string earlier = dir.empty() ? "" : metadata_value(dir / "metadata.yaml", "started");
   if (!earlier.empty() && earlier < origin.started) origin.started = earlier;
+  if (!dir.empty()) origin.programs = with_program(metadata_value(dir / "metadata.yaml", "program"), program_version());
   return origin;
 }
 
 std::string machine_metadata(int threads, const RunOrigin& origin) {
   std::ostringstream out;
-  out << "program: \"" << program_version() << "\"\n";
+  out << "program: \"" << (origin.programs.empty() ? program_version() : origin.programs) << "\"\n";
   out << "build: \"" << build_description() << "\"\n";
   out << "cpu: \"" << cpu_model() << "\"\n";
   out << "threads: " << threads << "\n";
@@ -529,6 +545,8 @@ BenchOutcome merge_shards(const std::string& out_dir, const std::vector<std::str
     }
     const fs::path metadata = fs::path(shard_dir) / "metadata.yaml";
     const std::string host = metadata_value(metadata, "host"), started = metadata_value(metadata, "started");
+    // The merged metadata names the programs that ran the trials, not the one that merged them.
+    origin.programs = with_program(origin.programs, metadata_value(metadata, "program"));
     if (!host.empty() && std::find(hosts.begin(), hosts.end(), host) == hosts.end()) hosts.push_back(host);
     if (!started.empty() && (origin.started.empty() || started < origin.started)) origin.started = started;
     if (!fs::exists(fs::path(shard_dir) / "trials")) continue;

@@ -255,6 +255,19 @@ TEST_F(Cli, ShardsMergeIntoTheWholeCampaign) {
   const Outcome m = run("merge --out " + merged + " " + a + " " + b);
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_EQ(untimed_trials(slurp(merged + "/trials.csv")), untimed_trials(slurp(whole + "/trials.csv")));
+  // The merged metadata names the programs that ran the shards (here one shard's, edited to stand
+  // for an older build), not only the program that merged them.
+  const std::string meta_b = slurp(b + "/metadata.yaml");
+  const auto program_line = meta_b.find("program: \"");
+  ASSERT_NE(program_line, std::string::npos) << meta_b;
+  const std::string program = meta_b.substr(program_line + 10, meta_b.find('"', program_line + 10) - program_line - 10);
+  std::ofstream(b + "/metadata.yaml")
+      << "program: \"ritstar 0.0.9 (git 1234567)\"\n" << meta_b.substr(meta_b.find('\n', program_line) + 1);
+  const std::string merged_again = (dir_ / "merged_again").string();
+  ASSERT_EQ(run("merge --out " + merged_again + " " + a + " " + b).exit_code, 0);
+  EXPECT_NE(slurp(merged_again + "/metadata.yaml").find("program: \"" + program + "; ritstar 0.0.9 (git 1234567)\""),
+            std::string::npos)
+      << slurp(merged_again + "/metadata.yaml");
   // Overlapping shards and shards of another campaign are refused, with no output.
   const Outcome overlap = run("merge --out " + (dir_ / "m2").string() + " " + a + " " + a);
   EXPECT_EQ(overlap.exit_code, 2);
