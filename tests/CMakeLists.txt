@@ -153,6 +153,11 @@ add_test(NAME ConfigsQuick
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/app/run_configs_quick.sh $<TARGET_FILE:ritstar> ${PROJECT_SOURCE_DIR})
 set_tests_properties(ConfigsQuick PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RITSTAR_DATA_DIR}" TIMEOUT 1200)
 
+# experiments/RESULTS.md's claims table (issue 17): its script's statistics and verdict rules on
+# known answers.
+add_test(NAME ResultsClaimsStatistics
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/app/test_results_claims.py)
+
 # An installed copy (cmake --install into a temporary prefix) finds the environments under its prefix.
 add_test(NAME InstalledProgramFindsItsEnvironments
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/test_installed_environments.sh ${PROJECT_BINARY_DIR})

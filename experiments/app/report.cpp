@@ -21,6 +21,7 @@
 #include "experiments/app/runner.hpp"
 #include "experiments/app/statistics.hpp"
 #include "experiments/app/thin_progress.hpp"
+#include "experiments/scenes/text_file.hpp"
 #include "experiments/scenes/yaml_document.hpp"
 
 #ifndef RITSTAR_SOURCE_DIR
@@ -872,12 +873,21 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
     };
     const auto share = [&percent_of](const std::string& column) { return percent_of(column, "wall_s"); };
     const auto rate = [&percent_of](const std::string& column) { return percent_of(column, "edges_considered"); };
+    // Phase times are wall time under either clock (core/model/run_clock.hpp); under
+    // clock=thread_cpu wall_s is the run thread's CPU time, so a share would mix the two clocks.
+    const bool cpu_clock = fs::exists(dir / "campaign.yaml") &&
+                           read_text_file((dir / "campaign.yaml").string()).find("clock: thread_cpu") != std::string::npos;
     layouts.push_back(build_layout("Runtime profile: share of wall time", groups,
                                    {{"collision", "", false, share("time_collision_s")},
                                     {"neighbours", "", false, share("time_neighbours_s")},
                                     {"metric", "", false, share("time_metric_s")},
                                     {"CARM", "", false, share("time_carm_s")}},
                                    paper));
+    if (cpu_clock)
+      layouts.back().caption_note =
+          "Not comparable with the paper's shares: this campaign ran with clock=thread_cpu, so wall_s is CPU time "
+          "while the phase times are wall time (a loaded machine inflates them); run the profile on the wall clock "
+          "on a quiet machine.";
     layouts.push_back(build_layout("Cascade: share of candidate edges", groups,
                                    {{"rejected L1", "", false, rate("rejected_l1")},
                                     // the part of L1 decided by the certified bounds (issue 13)

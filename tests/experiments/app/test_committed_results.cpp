@@ -61,11 +61,14 @@ TEST(CommittedResults, EveryCommittedReportRegenerates) {
   const fs::path results = fs::path(RITSTAR_SOURCE_DIR) / "experiments" / "results";
   if (!fs::exists(results)) GTEST_SKIP() << "no committed results yet (" << results << ")";
   const test_support::ScratchDir scratch("ritstar_committed");
-  for (const auto& entry : fs::directory_iterator(results)) {
+  // A campaign split by environments is committed as parts: experiments/results/<config>/<part>/.
+  std::size_t reported = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(results)) {
     const fs::path dir = entry.path();
-    if (!fs::exists(dir / "report" / "tables.tex")) continue;
+    if (!entry.is_directory() || !fs::exists(dir / "report" / "tables.tex")) continue;
+    ++reported;
     SCOPED_TRACE(dir.string());
-    const fs::path copy = scratch.path() / dir.filename();
+    const fs::path copy = scratch.path() / fs::relative(dir, results);
     fs::create_directories(copy);
     for (const char* name : {"trials.csv", "progress.csv", "campaign.yaml", "metadata.yaml", "volume_mismatch.csv"})
       if (fs::exists(dir / name)) fs::copy_file(dir / name, copy / name);
@@ -77,6 +80,7 @@ TEST(CommittedResults, EveryCommittedReportRegenerates) {
     EXPECT_EQ(tables_of(slurp((copy / "report" / "report.md").string())),
               tables_of(slurp((dir / "report" / "report.md").string())));
   }
+  EXPECT_GT(reported, 0u) << "experiments/results/ holds no reported campaign";
 }
 
 }  // namespace
