@@ -33,19 +33,6 @@ BidirectionalGraph::BidirectionalGraph(const Problem& problem, const PlannerSett
   rebuild_neighbours(/*complete=*/true);
 }
 
-double BidirectionalGraph::c_hat(std::uint32_t a, std::uint32_t b) const noexcept {
-  return euclidean_distance(coordinates(a), coordinates(b), d_);
-}
-
-std::uint64_t BidirectionalGraph::full_checks(std::uint32_t a, std::uint32_t b) const noexcept {
-  const double* xa = state_copy(a);
-  const double* xb = state_copy(b);
-  double sum = 0.0;
-  for (int i = 0; i < d_; ++i) sum += (xb[i] - xa[i]) * (xb[i] - xa[i]);
-  const double steps = std::ceil(std::sqrt(sum) / s_.motion.max_step);
-  return std::max(static_cast<std::uint64_t>(s_.motion.checks_per_edge), static_cast<std::uint64_t>(steps));
-}
-
 std::uint32_t BidirectionalGraph::add_state(const double* x, StateStatus status) {
   const std::uint32_t id = tree_.add(x, status);
   const VectorX z = geometry_.matrix * Eigen::Map<const VectorX>(x, d_);

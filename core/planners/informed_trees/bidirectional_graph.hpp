@@ -12,6 +12,7 @@
 // scaling keeps them admissible when G has eigenvalues below 1). Every true edge evaluation goes
 // through the shared EdgeEvaluator (cascade, exact GL-n, collision).
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -159,7 +160,15 @@ class BidirectionalGraph : private RunContext {
   }
   // The same, calling f(j, mark(i, j)) with the mark the invalid-edge test looked up anyway.
   template <class Wanted, class F>
-  void for_each_marked_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const;
+  void for_each_marked_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const {
+    visit_marked_successors<false>(i, wanted, f);
+  }
+  // The same, reporting each successor once: a tree relative that is also an RGG neighbour is
+  // skipped the second time (for a caller whose second visit would only repeat the first).
+  template <class Wanted, class F>
+  void for_each_distinct_marked_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const {
+    visit_marked_successors<true>(i, wanted, f);
+  }
 
   static std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) noexcept {
     const std::uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
@@ -194,6 +203,8 @@ class BidirectionalGraph : private RunContext {
   bool budget_spent() const noexcept { return RunContext::budget_spent(counters_.batches); }
 
  private:
+  template <bool kDistinct, class Wanted, class F>
+  void visit_marked_successors(std::uint32_t i, Wanted&& wanted, F&& f) const;
   std::uint32_t add_state(const double* x, StateStatus status);
   void sample_batch();
   void prune();
@@ -231,8 +242,22 @@ class BidirectionalGraph : private RunContext {
   FlatU64Map<double> valid_cost_;
 };
 
-template <class Wanted, class F>
-void BidirectionalGraph::for_each_marked_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const {
+// Inline: the reverse searches ask both for every successor they key (millions a run).
+inline double BidirectionalGraph::c_hat(std::uint32_t a, std::uint32_t b) const noexcept {
+  return euclidean_distance(coordinates(a), coordinates(b), d_);
+}
+
+inline std::uint64_t BidirectionalGraph::full_checks(std::uint32_t a, std::uint32_t b) const noexcept {
+  const double* xa = state_copy(a);
+  const double* xb = state_copy(b);
+  double sum = 0.0;
+  for (int i = 0; i < d_; ++i) sum += (xb[i] - xa[i]) * (xb[i] - xa[i]);
+  const double steps = std::ceil(std::sqrt(sum) / s_.motion.max_step);
+  return std::max(static_cast<std::uint64_t>(s_.motion.checks_per_edge), static_cast<std::uint64_t>(steps));
+}
+
+template <bool kDistinct, class Wanted, class F>
+void BidirectionalGraph::visit_marked_successors(std::uint32_t i, Wanted&& wanted, F&& f) const {
   const auto visit_live = [&](std::uint32_t j) {
     if (j == kStart || !wanted(j)) return;
     const std::uint64_t m = mark(i, j);
@@ -241,9 +266,13 @@ void BidirectionalGraph::for_each_marked_successor_if(std::uint32_t i, Wanted&& 
   };
   // The RGG neighbours are live: states die only in prune(), which rebuild_neighbours follows,
   // and the lists hold live states only (and never i). The test would be a cache miss each.
-  for (const std::uint32_t j : neighbours_[i]) visit_live(j);
+  const std::vector<std::uint32_t>& near = neighbours_[i];
+  for (const std::uint32_t j : near) visit_live(j);
   const auto visit = [&](std::uint32_t j) {
-    if (j != i && live(j)) visit_live(j);
+    if (j == i || !live(j)) return;
+    if constexpr (kDistinct)
+      if (std::binary_search(near.begin(), near.end(), j)) return;  // visited as a neighbour
+    visit_live(j);
   };
   if (tree_.parent(i) != StateTree::kNoParent) visit(static_cast<std::uint32_t>(tree_.parent(i)));
   for (const std::uint32_t j : tree_.children(i)) visit(j);
@@ -252,7 +281,7 @@ void BidirectionalGraph::for_each_marked_successor_if(std::uint32_t i, Wanted&& 
 // A queue of directed edges (u, v) ordered by a lexicographic key, then by (u, v) so the order is
 // total and seeded runs are bit-identical; one entry per edge, so keys can be updated in place
 // (OMPL's insertOrUpdate / updateIfExists), and (with IndexTargets) an index of the queued edges
-// into each target; a queue nobody asks that of (EIT*'s reverse and lower-bound queues) skips
+// into each target; a queue nobody asks that of (EIT*'s lower-bound queue) skips
 // its upkeep, a push on every insertion and a scan on every erasure.
 // A binary heap with lazy deletion: an update appends a new version of the entry and pushes it,
 // marking the old version dead, so an update costs one heap push and one map write instead of a
@@ -352,22 +381,15 @@ class EdgeQueue {
   }
   void erase(std::uint32_t u, std::uint32_t v) {
     const std::uint32_t* c = current_version(u, v);
-    if (!c) return;
-    is_current_[*c] = 0;  // its heap item is stale now; the map keeps the entry (see current_)
-    --count_;
-    if constexpr (!IndexTargets) return;
-    auto& in = incoming_[v];
-    for (std::size_t k = 0; k < in.size(); ++k) {
-      if (in[k] == u) {
-        in[k] = in.back();
-        in.pop_back();
-        break;
-      }
-    }
+    if (c) erase_version(*c, u, v);
   }
   Entry pop() {
-    const Entry e = top();
-    erase(e.u, e.v);
+    drop_stale();
+    const std::uint32_t version = heap_.front().version;
+    const Entry e = versions_[version];
+    // The top is its edge's current version: erased by that, without erase's map lookup (a
+    // cache miss per pop in a table of every edge queued since the last compaction).
+    erase_version(version, e.u, e.v);
     return e;
   }
   // The sources of the queued edges into v. Not a copy (this ran once per reverse step): the list
@@ -426,6 +448,19 @@ class EdgeQueue {
     return it;
   }
   Later later() const noexcept { return Later{versions_.data()}; }
+  void erase_version(std::uint32_t version, std::uint32_t u, std::uint32_t v) {
+    is_current_[version] = 0;  // its heap item is stale now; the map keeps the entry (see current_)
+    --count_;
+    if constexpr (!IndexTargets) return;
+    auto& in = incoming_[v];
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      if (in[k] == u) {
+        in[k] = in.back();
+        in.pop_back();
+        break;
+      }
+    }
+  }
   static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
     return (static_cast<std::uint64_t>(u) << 32) | v;
   }

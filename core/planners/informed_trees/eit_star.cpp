@@ -50,9 +50,11 @@ class EitSearch final : public AsymmetricSearch {
   // does, to_come is set to checks_to_come(s, t) from the lookups the check made anyway.
   bool sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come);
 
-  // The same with c = c_hat(s, t) already computed (by the caller's own test of the edge) and the
-  // edge's mark (graph_.mark(s, t)).
-  ReverseKey reverse_key(std::uint32_t s, std::uint32_t t, double c, std::uint64_t mark) const;
+  // The reverse key of (s, t), given c = c_hat(s, t) already computed (by the caller's own test of
+  // the edge) and the edge's mark (graph_.mark(s, t)); `settled` tells whether sparse_valid(s, t)
+  // would check nothing now (the edge known valid or invalid, or checked at the current level, or
+  // too short for a sparse check).
+  ReverseKey reverse_key(std::uint32_t s, std::uint32_t t, double c, std::uint64_t mark, bool& settled) const;
   void restart_reverse();
 
   // The forward search: ordered by effort until the first solution, then by cost.
@@ -81,12 +83,53 @@ class EitSearch final : public AsymmetricSearch {
   struct ReverseState {
     std::uint32_t member_tag = 0, closed_tag = 0;
     std::int32_t parent = -1;
+    std::uint32_t expansion_tag = 0, expansions = 0;  // the reverse queue's (rq_begin_expansion)
     double h = kInf, effort = kInf;
     double h_start = 0.0;            // graph_.h_start(x)
     std::uint64_t start_checks = 0;  // graph_.start_checks(x)
   };
   std::vector<ReverseState> rs_;
-  EdgeQueue<ReverseKey, /*IndexTargets=*/false> rqueue_;
+  // The reverse queue: a binary heap of the queued edges in EdgeQueue's order (key, then (s, t)),
+  // each item its whole entry plus the expansion of s that queued it, so that pushes and pops
+  // touch the heap alone; EdgeQueue's version list and its map of every queued edge were a cache
+  // miss on every push and pop, and the search pushes and pops millions of edges a run (it
+  // restarts every batch and after every invalid reverse-tree edge, IJRR 2022 Sec. 5). An edge
+  // is re-queued (insert_or_update's update) only when its source is expanded again after its h
+  // fell, which is rare: the item of an earlier expansion is current unless a later expansion
+  // queued the same edge, which repushed_ records for the expansions after the first.
+  struct ReverseItem {
+    EdgeQueue<ReverseKey, /*IndexTargets=*/false>::Entry entry;
+    std::uint32_t expansion;  // of entry.u, counted from 1 within the current reverse search
+    // reverse_key's `settled` when queued. It stays true until the restart empties the queue:
+    // the level is fixed in between, and an edge's count only grows (or it turns valid/invalid).
+    bool settled;
+  };
+  mutable std::vector<ReverseItem> rheap_;  // rq_drop_stale drops stale items: a cache, not state
+  FlatU64Map<std::uint32_t> repushed_;      // directed edge -> latest later expansion that queued it
+  std::uint32_t expansion_ = 0;             // the current expansion's number for its source
+  // std::push_heap builds a max-heap: the greater item is the later in queue order. A functor,
+  // not a function pointer, so that the heap's sifts inline it.
+  struct ReverseLater {
+    bool operator()(const ReverseItem& a, const ReverseItem& b) const noexcept { return b.entry < a.entry; }
+  };
+  static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
+    return (static_cast<std::uint64_t>(u) << 32) | v;
+  }
+  bool rq_current(const ReverseItem& item) const;
+  void rq_drop_stale() const;
+  bool rq_empty() const {
+    rq_drop_stale();
+    return rheap_.empty();
+  }
+  const EdgeQueue<ReverseKey, false>::Entry& rq_top() const {
+    rq_drop_stale();
+    return rheap_.front().entry;
+  }
+  ReverseItem rq_pop();
+  void rq_clear();
+  // Starts an expansion of s (its edges queued by rq_push until the next).
+  void rq_begin_expansion(std::uint32_t s);
+  void rq_push(std::uint32_t s, std::uint32_t t, const ReverseKey& key, bool settled);
   // Sparse collision detection: n interior states at i / (n + 1), n_{l+1} = 2 n_l + 1 after each
   // restart caused by an invalid reverse-tree edge, reset with every batch (OMPL EITstar
   // numSparseCollisionChecksCurrentLevel_).
@@ -110,6 +153,50 @@ class EitSearch final : public AsymmetricSearch {
   std::size_t open_targets_ = 0;        // queued edges whose target the reverse search has not closed
   std::vector<std::uint32_t> stack_;
 };
+
+bool EitSearch::rq_current(const ReverseItem& item) const {
+  const ReverseState& source = rs_[item.entry.u];
+  const std::uint32_t latest = source.expansion_tag == tag_ ? source.expansions : 0;
+  if (item.expansion == latest) return true;  // no later expansion of its source queued it again
+  const std::uint32_t* again = repushed_.find(directed(item.entry.u, item.entry.v));
+  return !(again && *again > item.expansion);
+}
+
+void EitSearch::rq_drop_stale() const {
+  while (!rheap_.empty() && !rq_current(rheap_.front())) {
+    std::pop_heap(rheap_.begin(), rheap_.end(), ReverseLater{});
+    rheap_.pop_back();
+  }
+}
+
+EitSearch::ReverseItem EitSearch::rq_pop() {
+  rq_drop_stale();
+  std::pop_heap(rheap_.begin(), rheap_.end(), ReverseLater{});
+  const ReverseItem item = rheap_.back();
+  rheap_.pop_back();
+  return item;
+}
+
+void EitSearch::rq_clear() {
+  rheap_.clear();
+  repushed_.clear();
+}
+
+void EitSearch::rq_begin_expansion(std::uint32_t s) {
+  ReverseState& source = rs_[s];
+  if (source.expansion_tag != tag_) {
+    source.expansion_tag = tag_;
+    source.expansions = 0;
+  }
+  expansion_ = ++source.expansions;
+}
+
+void EitSearch::rq_push(std::uint32_t s, std::uint32_t t, const ReverseKey& key, bool settled) {
+  // EdgeQueue::insert_or_update: a later expansion's item supersedes the earlier one's.
+  if (expansion_ > 1) repushed_[directed(s, t)] = expansion_;
+  rheap_.push_back(ReverseItem{{key, s, t}, expansion_, settled});
+  std::push_heap(rheap_.begin(), rheap_.end(), ReverseLater{});
+}
 
 void EitSearch::close(std::uint32_t x) {
   if (closed(x)) return;
@@ -173,32 +260,56 @@ bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come) 
   return true;
 }
 
-ReverseKey EitSearch::reverse_key(std::uint32_t s, std::uint32_t t, double c, std::uint64_t mark) const {
+ReverseKey EitSearch::reverse_key(std::uint32_t s, std::uint32_t t, double c, std::uint64_t mark, bool& settled) const {
   const double to_target = h(s) + c;
+  // checks_to_come(s, t, mark), and sparse_valid's test of whether it would check anything.
+  const std::uint64_t done = sparse_done(mark);
+  double to_come = 0.0;
+  settled = true;
+  if (done != kValidated) {
+    const std::uint64_t full = graph_.full_checks(s, t);
+    to_come = static_cast<double>(full - std::min(done, full));
+    const std::uint64_t n = std::min(level_, full > 0 ? full - 1 : 0);
+    settled = (mark & BidirectionalGraph::kInvalidEdge) != 0 || n == 0 || done >= n;
+  }
   // The admissible solution effort adds the fewest checks any path from the start to t needs
   // (OMPL lowerBoundEffortToCome: the start-to-t segment count).
-  const double solution_effort = effort(s) + checks_to_come(s, t, mark) + static_cast<double>(rs_[t].start_checks);
+  const double solution_effort = effort(s) + to_come + static_cast<double>(rs_[t].start_checks);
   return {to_target + rs_[t].h_start, to_target, solution_effort};
 }
 
 void EitSearch::restart_reverse() {
   // OMPL restartReverseSearch: a new tag empties the reverse tree; the goal is its root again.
   ++tag_;
-  rqueue_.clear();
+  rq_clear();
   ReverseState& goal = rs_[kGoal];
   goal.member_tag = tag_;
   goal.parent = -1;
   goal.h = 0.0;
   goal.effort = 0.0;
   open_targets_ = fqueue_.size();  // nothing is closed under the new tag
-  graph_.for_each_marked_successor_if(kGoal, every_state, [&](std::uint32_t t, std::uint64_t mark) {
-    rqueue_.insert_or_update(kGoal, t, reverse_key(kGoal, t, graph_.c_hat(kGoal, t), mark));
+  rq_begin_expansion(kGoal);
+  graph_.for_each_distinct_marked_successor_if(kGoal, every_state, [&](std::uint32_t t, std::uint64_t mark) {
+    bool settled;
+    const ReverseKey key = reverse_key(kGoal, t, graph_.c_hat(kGoal, t), mark, settled);
+    rq_push(kGoal, t, key, settled);
   });
 }
 
 void EitSearch::reverse_iteration() {
-  const auto edge = rqueue_.pop();
-  const std::uint32_t s = edge.u, t = edge.v;
+  const ReverseItem item = rq_pop();
+  const std::uint32_t s = item.entry.u, t = item.entry.v;
+  // Most pops (about 80 %) discard their edge without any effect: s is closed already (close is a
+  // no-op), the edge is no freebie, sparse_valid checks nothing (settled) and the edge does not
+  // improve t. That is decided here without the edge tables' lookups: when s has not been
+  // expanded since the edge was queued, h(s) has not changed (an improvement of s expands it at
+  // once), so h(s) + c_hat(s, t) is the key's second entry, bit for bit. Any other pop takes the
+  // full path below.
+  const ReverseState& source = rs_[s];
+  const bool freebie = member(t) && rs_[t].parent == static_cast<std::int32_t>(s);
+  if (item.settled && closed(s) && !freebie && source.expansion_tag == tag_ && source.expansions == item.expansion &&
+      !(item.entry.key[1] < h(t)))
+    return;
   close(s);
   const auto expand = [&](bool filter) {
     // OMPL: the target's outgoing edges, except the one back to the source and, with a solution,
@@ -215,16 +326,18 @@ void EitSearch::reverse_iteration() {
       c_ty = graph_.c_hat(t, y);
       return h_t + c_ty < h(y);
     };
-    graph_.for_each_marked_successor_if(t, improves, [&](std::uint32_t y, std::uint64_t mark) {
-      const ReverseKey key = reverse_key(t, y, c_ty, mark);
+    rq_begin_expansion(t);
+    graph_.for_each_distinct_marked_successor_if(t, improves, [&](std::uint32_t y, std::uint64_t mark) {
+      bool settled;
+      const ReverseKey key = reverse_key(t, y, c_ty, mark, settled);
       if (filter && std::isfinite(graph_.c_best()) && graph_.c_best() < key[0]) return;
-      rqueue_.insert_or_update(t, y, key);
+      rq_push(t, y, key, settled);
       any = true;
     });
     if (!any) close(t);  // nothing to expand: t counts as expanded
   };
   // An edge already in the reverse tree is a freebie.
-  if (member(t) && rs_[t].parent == static_cast<std::int32_t>(s)) {
+  if (freebie) {
     expand(false);
     return;
   }
@@ -343,10 +456,10 @@ bool EitSearch::continue_reverse() const {
   // best forward edge has a closed target and the forward queue's lower bound beats the reverse
   // queue's, (2) no forward edge has an open target, or (3) the suboptimality factor is infinite
   // and the best forward edge's target is in the reverse tree.
-  if (rqueue_.empty()) return false;
+  if (rq_empty()) return false;
   if (fqueue_.empty()) return true;
   const auto& best = fqueue_.top();
-  const bool suspend_1 = closed(best.v) && fq_min_lower_bound() < rqueue_.top().key[0];
+  const bool suspend_1 = closed(best.v) && fq_min_lower_bound() < rq_top().key[0];
   const bool suspend_2 = open_targets_ == 0;
   const bool suspend_3 = infinite_factor_ && member(best.v);
   return !(suspend_1 || suspend_2 || suspend_3);
@@ -366,7 +479,6 @@ void EitSearch::begin_batch() {
     state.start_checks = graph_.start_checks(x);
     rs_.push_back(state);
   }
-  rqueue_.reserve_states(n);
   fqueue_.reserve_states(n);
   lower_bounds_.reserve_states(n);
   level_ = static_cast<std::uint64_t>(graph_.settings().eit.initial_sparse_checks);

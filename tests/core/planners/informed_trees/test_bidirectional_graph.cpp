@@ -26,6 +26,50 @@ std::unique_ptr<test_support::BoxProblem> wall_scene() {
                                         {{0.45, 0.0, 0.55, 0.8}}, 0.0, "wall");
 }
 
+// The edge tables' map (key and value in one slot, linear probing, backward-shift erasure)
+// against std::map through insertions, updates, erasures and growth; keys collide in their low
+// bits, as edge keys of nearby states do.
+TEST(FlatU64Map, MatchesAnOrderedMapThroughInsertionsErasuresAndGrowth) {
+  FlatU64Map<std::uint64_t> map;
+  std::map<std::uint64_t, std::uint64_t> model;
+  std::uint64_t state = 12345;
+  for (int step = 0; step < 20000; ++step) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const std::uint64_t key = ((state >> 40) % 64) << 32 | ((state >> 20) % 512);
+    switch ((state >> 8) % 4) {
+      case 0:
+      case 1: {
+        const auto [value, inserted] = map.try_emplace(key, step);
+        const auto [it, model_inserted] = model.try_emplace(key, step);
+        ASSERT_EQ(inserted, model_inserted) << step;
+        ASSERT_EQ(*value, it->second) << step;
+        break;
+      }
+      case 2:
+        map[key] += 1;
+        model[key] += 1;
+        break;
+      default:
+        ASSERT_EQ(map.erase(key), model.erase(key) == 1) << step;
+    }
+    ASSERT_EQ(map.size(), model.size()) << step;
+  }
+  for (std::uint64_t a = 0; a < 64; ++a) {
+    for (std::uint64_t b = 0; b < 512; ++b) {
+      const std::uint64_t key = a << 32 | b;
+      const auto it = model.find(key);
+      const std::uint64_t* found = map.find(key);
+      ASSERT_EQ(found != nullptr, it != model.end()) << key;
+      if (found) {
+        EXPECT_EQ(*found, it->second) << key;
+      }
+    }
+  }
+  map.clear();
+  EXPECT_EQ(map.size(), 0u);
+  EXPECT_FALSE(map.contains(0));
+}
+
 TEST(EdgeQueue, OrdersByKeyThenEdgeAndUpdatesInPlace) {
   EdgeQueue<std::array<double, 2>> q;
   q.reserve_states(5);
