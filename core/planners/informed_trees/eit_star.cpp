@@ -83,7 +83,9 @@ class EitSearch final : public AsymmetricSearch {
   struct ReverseState {
     std::uint32_t member_tag = 0, closed_tag = 0;
     std::int32_t parent = -1;
-    std::uint32_t expansion_tag = 0, expansions = 0;  // the reverse queue's (rq_begin_expansion)
+    // The reverse queue's count of the state's expansions in the current search, valid while it
+    // is a member (a state is expanded only as a member, and it stays one until the restart).
+    std::uint32_t expansions = 0;
     double h = kInf, effort = kInf;
     double h_start = 0.0;            // graph_.h_start(x)
     std::uint64_t start_checks = 0;  // graph_.start_checks(x)
@@ -127,7 +129,7 @@ class EitSearch final : public AsymmetricSearch {
   }
   ReverseItem rq_pop();
   void rq_clear();
-  // Starts an expansion of s (its edges queued by rq_push until the next).
+  // Starts an expansion of s, a member of the search (its edges queued by rq_push until the next).
   void rq_begin_expansion(std::uint32_t s);
   void rq_push(std::uint32_t s, std::uint32_t t, const ReverseKey& key, bool settled);
   // Sparse collision detection: n interior states at i / (n + 1), n_{l+1} = 2 n_l + 1 after each
@@ -156,8 +158,8 @@ class EitSearch final : public AsymmetricSearch {
 
 bool EitSearch::rq_current(const ReverseItem& item) const {
   const ReverseState& source = rs_[item.entry.u];
-  const std::uint32_t latest = source.expansion_tag == tag_ ? source.expansions : 0;
-  if (item.expansion == latest) return true;  // no later expansion of its source queued it again
+  // A queued edge's source is a member of the current search (rq_begin_expansion).
+  if (item.expansion == source.expansions) return true;  // no later expansion of its source queued it again
   const std::uint32_t* again = repushed_.find(directed(item.entry.u, item.entry.v));
   return !(again && *again > item.expansion);
 }
@@ -183,12 +185,7 @@ void EitSearch::rq_clear() {
 }
 
 void EitSearch::rq_begin_expansion(std::uint32_t s) {
-  ReverseState& source = rs_[s];
-  if (source.expansion_tag != tag_) {
-    source.expansion_tag = tag_;
-    source.expansions = 0;
-  }
-  expansion_ = ++source.expansions;
+  expansion_ = ++rs_[s].expansions;
 }
 
 void EitSearch::rq_push(std::uint32_t s, std::uint32_t t, const ReverseKey& key, bool settled) {
@@ -284,6 +281,7 @@ void EitSearch::restart_reverse() {
   rq_clear();
   ReverseState& goal = rs_[kGoal];
   goal.member_tag = tag_;
+  goal.expansions = 0;
   goal.parent = -1;
   goal.h = 0.0;
   goal.effort = 0.0;
@@ -307,8 +305,7 @@ void EitSearch::reverse_iteration() {
   // full path below.
   const ReverseState& source = rs_[s];
   const bool freebie = member(t) && rs_[t].parent == static_cast<std::int32_t>(s);
-  if (item.settled && closed(s) && !freebie && source.expansion_tag == tag_ && source.expansions == item.expansion &&
-      !(item.entry.key[1] < h(t)))
+  if (item.settled && closed(s) && !freebie && source.expansions == item.expansion && !(item.entry.key[1] < h(t)))
     return;
   close(s);
   const auto expand = [&](bool filter) {
@@ -350,6 +347,7 @@ void EitSearch::reverse_iteration() {
   ReverseState& target = rs_[t];
   if (!member(t)) {
     target.member_tag = tag_;
+    target.expansions = 0;
     target.effort = kInf;
   }
   target.parent = static_cast<std::int32_t>(s);
