@@ -111,8 +111,9 @@ def report_test(campaign, quantity, env, planner):
     if rows is None:
         return None
     for row in rows:
-        if row.get("planner") == planner and (env + " verdict") in row:
-            return row[env + " dir."], row[env + " p Holm"], row[env + " verdict"]
+        if row.get("planner") == planner and (env + " dir.") in row:
+            # A table without the paper's claims (engine_variants) has no verdict column.
+            return row[env + " dir."], row[env + " p Holm"], row.get(env + " verdict", "not comparable")
     return None
 
 
@@ -659,23 +660,23 @@ def profile_claims(rows, c):
     with open(os.path.join(c.path, "campaign.yaml")) as f:
         cpu_clock = "clock: thread_cpu" in f.read()
     for label, column, claimed in (
-        ("collision checking", "time_collision_s", 0.61),
-        ("nearest-neighbour search", "time_neighbours_s", 0.21),
-        ("metric evaluation", "time_metric_s", 0.11),
-        ("CARM updates", "time_carm_s", 0.03),
+        ("collision checking takes", "time_collision_s", 0.61),
+        ("nearest-neighbour search takes", "time_neighbours_s", 0.21),
+        ("metric evaluation takes", "time_metric_s", 0.11),
+        ("CARM's updates take", "time_carm_s", 0.03),
     ):
         def part(idx, column=column):
             wall = sum(float(t[i]["wall_s"]) for i in idx)
             return sum(float(t[i][column]) for i in idx) / wall if wall else math.nan
 
         if cpu_clock:  # phase times are wall time; a share of CPU time would mix the two clocks
-            rows.add(f"14-D: {label} takes about {share(claimed, 0)} of the wall time (Sec. V-A)", share(claimed, 0),
+            rows.add(f"14-D: {label} about {share(claimed, 0)} of the wall time (Sec. V-A)", share(claimed, 0),
                      "-", "not comparable", "this profile ran with clock=thread_cpu, whose wall_s is CPU time while "
                      "the phase times are wall time; the profile must run on the wall clock on a quiet machine")
             continue
         lo, hi = bootstrap(part, n)
         rows.add(
-            f"14-D: {label} takes about {share(claimed, 0)} of the wall time (Sec. V-A)",
+            f"14-D: {label} about {share(claimed, 0)} of the wall time (Sec. V-A)",
             share(claimed, 0),
             f"{share(part(range(n)))} {interval(lo, hi, share)}; n = {n}",
             value_verdict(claimed, lo, hi),

@@ -154,9 +154,11 @@ add_test(NAME ConfigsQuick
 set_tests_properties(ConfigsQuick PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RITSTAR_DATA_DIR}" TIMEOUT 1200)
 
 # experiments/RESULTS.md's claims table (issue 17): its script's statistics and verdict rules on
-# known answers.
+# known answers, and the committed table regenerated from the committed results.
 add_test(NAME ResultsClaimsStatistics
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/app/test_results_claims.py)
+add_test(NAME ResultsTableMatchesCommittedResults
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/results-claims.py --check ${PROJECT_SOURCE_DIR}/experiments/RESULTS.md)
 
 # An installed copy (cmake --install into a temporary prefix) finds the environments under its prefix.
 add_test(NAME InstalledProgramFindsItsEnvironments

@@ -1,0 +1,322 @@
+program: "ritstar 0.1.0 (git 0bcca76)"
+build: "Release  -O3 -DNDEBUG parallel=tbb"
+cpu: "AMD EPYC"
+threads: 2
+host: "vm"
+started: "2026-12-21T11:04:52Z"
+peak_resident_kb: 15292
+campaign: "carm_no_prior_6d"
+config: "/work/main/experiments/configs/carm_no_prior_6d.yaml"
+report: carm
+quick: false
+trials: 50
+base_seed: 60
+seeds: "trial i uses base_seed + i"
+environments:
+  - name: ur10_drill_6d
+    source: "/work/main/experiments/environments/ur10_drill_6d.yaml"
+variants:
+  - label: oracle
+    planner: rit_no_carm
+    ur10_drill_6d:
+      metric: "G(q) = diag(M(q)) of ur10e_robotiq85 (CRBA), armature [1.2, 1.2, 1.2, 1.2, 1.2, 1.2]"
+      batch_size: 100
+      max_batches: 200
+      time_limit: 200
+      budget: samples
+      threads: 1
+      edge_batch: 0
+      resort_descendants: true
+      riemannian_sampling: true
+      mean_metric_points: 10
+      informed_set: paper
+      carm_order_weight: 0
+      riemannian_neighbours: true
+      radius_factor: 1
+      connection: radius
+      k_factor: 1
+      riemannian_heuristic: true
+      cascade: true
+      cascade_deflation: directional
+      cascade_bound_segments: 8
+      quadrature_nodes: 10
+      cache_resolution: 3
+      clock: thread_cpu
+      memory_limit_mb: 0
+      carm.enabled: false
+      carm.sigma: 0.1
+      carm.alpha: 10
+      carm.update_every: 15
+      carm.freeze_tolerance: 0.001
+      carm.scale: auto
+      collision.mode: discrete
+      collision.checks_per_edge: 10
+      collision.max_step: 0.1
+      collision.certify_solutions: auto
+      path_check_grace: 1
+      report.quadrature_nodes: 20
+      report.subdivisions: 8
+      refine: none
+      refine.shortcut_pairs: 50
+      refine.shortcut_rounds: 0
+      refine.optimize_tolerance: 1e-07
+      refine.optimize_max_sweeps: 400
+      refine.optimize_levels: 4
+      refine.optimize_max_segment: 0.05
+      refine.hand_back: true
+      refine.hand_back_max: 100
+  - label: identity_carm
+    planner: rit
+    ur10_drill_6d:
+      metric: "constant diag(1, 1, 1, 1, 1, 1)"
+      cost_metric: "G(q) = diag(M(q)) of ur10e_robotiq85 (CRBA), armature [1.2, 1.2, 1.2, 1.2, 1.2, 1.2]"
+      batch_size: 100
+      max_batches: 200
+      time_limit: 200
+      budget: samples
+      threads: 1
+      edge_batch: 0
+      resort_descendants: true
+      riemannian_sampling: true
+      mean_metric_points: 10
+      informed_set: paper
+      carm_order_weight: 0
+      riemannian_neighbours: true
+      radius_factor: 1
+      connection: radius
+      k_factor: 1
+      riemannian_heuristic: true
+      cascade: true
+      cascade_deflation: directional
+      cascade_bound_segments: 8
+      quadrature_nodes: 10
+      cache_resolution: 3
+      clock: thread_cpu
+      memory_limit_mb: 0
+      carm.enabled: true
+      carm.sigma: 0.1
+      carm.alpha: 10
+      carm.update_every: 15
+      carm.freeze_tolerance: 0.001
+      carm.scale: auto
+      collision.mode: discrete
+      collision.checks_per_edge: 10
+      collision.max_step: 0.1
+      collision.certify_solutions: auto
+      path_check_grace: 1
+      report.quadrature_nodes: 20
+      report.subdivisions: 8
+      refine: none
+      refine.shortcut_pairs: 50
+      refine.shortcut_rounds: 0
+      refine.optimize_tolerance: 1e-07
+      refine.optimize_max_sweeps: 400
+      refine.optimize_levels: 4
+      refine.optimize_max_segment: 0.05
+      refine.hand_back: true
+      refine.hand_back_max: 100
+  - label: identity_no_carm
+    planner: rit_no_carm
+    ur10_drill_6d:
+      metric: "constant diag(1, 1, 1, 1, 1, 1)"
+      cost_metric: "G(q) = diag(M(q)) of ur10e_robotiq85 (CRBA), armature [1.2, 1.2, 1.2, 1.2, 1.2, 1.2]"
+      batch_size: 100
+      max_batches: 200
+      time_limit: 200
+      budget: samples
+      threads: 1
+      edge_batch: 0
+      resort_descendants: true
+      riemannian_sampling: true
+      mean_metric_points: 10
+      informed_set: paper
+      carm_order_weight: 0
+      riemannian_neighbours: true
+      radius_factor: 1
+      connection: radius
+      k_factor: 1
+      riemannian_heuristic: true
+      cascade: true
+      cascade_deflation: directional
+      cascade_bound_segments: 8
+      quadrature_nodes: 10
+      cache_resolution: 3
+      clock: thread_cpu
+      memory_limit_mb: 0
+      carm.enabled: false
+      carm.sigma: 0.1
+      carm.alpha: 10
+      carm.update_every: 15
+      carm.freeze_tolerance: 0.001
+      carm.scale: auto
+      collision.mode: discrete
+      collision.checks_per_edge: 10
+      collision.max_step: 0.1
+      collision.certify_solutions: auto
+      path_check_grace: 1
+      report.quadrature_nodes: 20
+      report.subdivisions: 8
+      refine: none
+      refine.shortcut_pairs: 50
+      refine.shortcut_rounds: 0
+      refine.optimize_tolerance: 1e-07
+      refine.optimize_max_sweeps: 400
+      refine.optimize_levels: 4
+      refine.optimize_max_segment: 0.05
+      refine.hand_back: true
+      refine.hand_back_max: 100
+paper:
+  - {env: ur10_drill_6d, planner: oracle, column: c_final_median, value: 1.414}
+  - {env: ur10_drill_6d, planner: identity_carm, column: c_final_median, value: 1.451}
+  - {env: ur10_drill_6d, planner: identity_no_carm, column: c_final_median, value: 1.52}
+jobs:
+  - ur10_drill_6d__oracle__0.csv
+  - ur10_drill_6d__oracle__1.csv
+  - ur10_drill_6d__oracle__2.csv
+  - ur10_drill_6d__oracle__3.csv
+  - ur10_drill_6d__oracle__4.csv
+  - ur10_drill_6d__oracle__5.csv
+  - ur10_drill_6d__oracle__6.csv
+  - ur10_drill_6d__oracle__7.csv
+  - ur10_drill_6d__oracle__8.csv
+  - ur10_drill_6d__oracle__9.csv
+  - ur10_drill_6d__oracle__10.csv
+  - ur10_drill_6d__oracle__11.csv
+  - ur10_drill_6d__oracle__12.csv
+  - ur10_drill_6d__oracle__13.csv
+  - ur10_drill_6d__oracle__14.csv
+  - ur10_drill_6d__oracle__15.csv
+  - ur10_drill_6d__oracle__16.csv
+  - ur10_drill_6d__oracle__17.csv
+  - ur10_drill_6d__oracle__18.csv
+  - ur10_drill_6d__oracle__19.csv
+  - ur10_drill_6d__oracle__20.csv
+  - ur10_drill_6d__oracle__21.csv
+  - ur10_drill_6d__oracle__22.csv
+  - ur10_drill_6d__oracle__23.csv
+  - ur10_drill_6d__oracle__24.csv
+  - ur10_drill_6d__oracle__25.csv
+  - ur10_drill_6d__oracle__26.csv
+  - ur10_drill_6d__oracle__27.csv
+  - ur10_drill_6d__oracle__28.csv
+  - ur10_drill_6d__oracle__29.csv
+  - ur10_drill_6d__oracle__30.csv
+  - ur10_drill_6d__oracle__31.csv
+  - ur10_drill_6d__oracle__32.csv
+  - ur10_drill_6d__oracle__33.csv
+  - ur10_drill_6d__oracle__34.csv
+  - ur10_drill_6d__oracle__35.csv
+  - ur10_drill_6d__oracle__36.csv
+  - ur10_drill_6d__oracle__37.csv
+  - ur10_drill_6d__oracle__38.csv
+  - ur10_drill_6d__oracle__39.csv
+  - ur10_drill_6d__oracle__40.csv
+  - ur10_drill_6d__oracle__41.csv
+  - ur10_drill_6d__oracle__42.csv
+  - ur10_drill_6d__oracle__43.csv
+  - ur10_drill_6d__oracle__44.csv
+  - ur10_drill_6d__oracle__45.csv
+  - ur10_drill_6d__oracle__46.csv
+  - ur10_drill_6d__oracle__47.csv
+  - ur10_drill_6d__oracle__48.csv
+  - ur10_drill_6d__oracle__49.csv
+  - ur10_drill_6d__identity_carm__0.csv
+  - ur10_drill_6d__identity_carm__1.csv
+  - ur10_drill_6d__identity_carm__2.csv
+  - ur10_drill_6d__identity_carm__3.csv
+  - ur10_drill_6d__identity_carm__4.csv
+  - ur10_drill_6d__identity_carm__5.csv
+  - ur10_drill_6d__identity_carm__6.csv
+  - ur10_drill_6d__identity_carm__7.csv
+  - ur10_drill_6d__identity_carm__8.csv
+  - ur10_drill_6d__identity_carm__9.csv
+  - ur10_drill_6d__identity_carm__10.csv
+  - ur10_drill_6d__identity_carm__11.csv
+  - ur10_drill_6d__identity_carm__12.csv
+  - ur10_drill_6d__identity_carm__13.csv
+  - ur10_drill_6d__identity_carm__14.csv
+  - ur10_drill_6d__identity_carm__15.csv
+  - ur10_drill_6d__identity_carm__16.csv
+  - ur10_drill_6d__identity_carm__17.csv
+  - ur10_drill_6d__identity_carm__18.csv
+  - ur10_drill_6d__identity_carm__19.csv
+  - ur10_drill_6d__identity_carm__20.csv
+  - ur10_drill_6d__identity_carm__21.csv
+  - ur10_drill_6d__identity_carm__22.csv
+  - ur10_drill_6d__identity_carm__23.csv
+  - ur10_drill_6d__identity_carm__24.csv
+  - ur10_drill_6d__identity_carm__25.csv
+  - ur10_drill_6d__identity_carm__26.csv
+  - ur10_drill_6d__identity_carm__27.csv
+  - ur10_drill_6d__identity_carm__28.csv
+  - ur10_drill_6d__identity_carm__29.csv
+  - ur10_drill_6d__identity_carm__30.csv
+  - ur10_drill_6d__identity_carm__31.csv
+  - ur10_drill_6d__identity_carm__32.csv
+  - ur10_drill_6d__identity_carm__33.csv
+  - ur10_drill_6d__identity_carm__34.csv
+  - ur10_drill_6d__identity_carm__35.csv
+  - ur10_drill_6d__identity_carm__36.csv
+  - ur10_drill_6d__identity_carm__37.csv
+  - ur10_drill_6d__identity_carm__38.csv
+  - ur10_drill_6d__identity_carm__39.csv
+  - ur10_drill_6d__identity_carm__40.csv
+  - ur10_drill_6d__identity_carm__41.csv
+  - ur10_drill_6d__identity_carm__42.csv
+  - ur10_drill_6d__identity_carm__43.csv
+  - ur10_drill_6d__identity_carm__44.csv
+  - ur10_drill_6d__identity_carm__45.csv
+  - ur10_drill_6d__identity_carm__46.csv
+  - ur10_drill_6d__identity_carm__47.csv
+  - ur10_drill_6d__identity_carm__48.csv
+  - ur10_drill_6d__identity_carm__49.csv
+  - ur10_drill_6d__identity_no_carm__0.csv
+  - ur10_drill_6d__identity_no_carm__1.csv
+  - ur10_drill_6d__identity_no_carm__2.csv
+  - ur10_drill_6d__identity_no_carm__3.csv
+  - ur10_drill_6d__identity_no_carm__4.csv
+  - ur10_drill_6d__identity_no_carm__5.csv
+  - ur10_drill_6d__identity_no_carm__6.csv
+  - ur10_drill_6d__identity_no_carm__7.csv
+  - ur10_drill_6d__identity_no_carm__8.csv
+  - ur10_drill_6d__identity_no_carm__9.csv
+  - ur10_drill_6d__identity_no_carm__10.csv
+  - ur10_drill_6d__identity_no_carm__11.csv
+  - ur10_drill_6d__identity_no_carm__12.csv
+  - ur10_drill_6d__identity_no_carm__13.csv
+  - ur10_drill_6d__identity_no_carm__14.csv
+  - ur10_drill_6d__identity_no_carm__15.csv
+  - ur10_drill_6d__identity_no_carm__16.csv
+  - ur10_drill_6d__identity_no_carm__17.csv
+  - ur10_drill_6d__identity_no_carm__18.csv
+  - ur10_drill_6d__identity_no_carm__19.csv
+  - ur10_drill_6d__identity_no_carm__20.csv
+  - ur10_drill_6d__identity_no_carm__21.csv
+  - ur10_drill_6d__identity_no_carm__22.csv
+  - ur10_drill_6d__identity_no_carm__23.csv
+  - ur10_drill_6d__identity_no_carm__24.csv
+  - ur10_drill_6d__identity_no_carm__25.csv
+  - ur10_drill_6d__identity_no_carm__26.csv
+  - ur10_drill_6d__identity_no_carm__27.csv
+  - ur10_drill_6d__identity_no_carm__28.csv
+  - ur10_drill_6d__identity_no_carm__29.csv
+  - ur10_drill_6d__identity_no_carm__30.csv
+  - ur10_drill_6d__identity_no_carm__31.csv
+  - ur10_drill_6d__identity_no_carm__32.csv
+  - ur10_drill_6d__identity_no_carm__33.csv
+  - ur10_drill_6d__identity_no_carm__34.csv
+  - ur10_drill_6d__identity_no_carm__35.csv
+  - ur10_drill_6d__identity_no_carm__36.csv
+  - ur10_drill_6d__identity_no_carm__37.csv
+  - ur10_drill_6d__identity_no_carm__38.csv
+  - ur10_drill_6d__identity_no_carm__39.csv
+  - ur10_drill_6d__identity_no_carm__40.csv
+  - ur10_drill_6d__identity_no_carm__41.csv
+  - ur10_drill_6d__identity_no_carm__42.csv
+  - ur10_drill_6d__identity_no_carm__43.csv
+  - ur10_drill_6d__identity_no_carm__44.csv
+  - ur10_drill_6d__identity_no_carm__45.csv
+  - ur10_drill_6d__identity_no_carm__46.csv
+  - ur10_drill_6d__identity_no_carm__47.csv
+  - ur10_drill_6d__identity_no_carm__48.csv
+  - ur10_drill_6d__identity_no_carm__49.csv

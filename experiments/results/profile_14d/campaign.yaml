@@ -1,0 +1,112 @@
+campaign: "profile_14d"
+config: "/work/main/experiments/configs/profile_14d.yaml"
+report: profile
+quick: false
+trials: 50
+base_seed: 60
+seeds: "trial i uses base_seed + i"
+environments:
+  - name: tiago_bimanual_14d
+    source: "/work/main/experiments/environments/tiago_bimanual_14d.yaml"
+variants:
+  - label: rit
+    planner: rit
+    tiago_bimanual_14d:
+      metric: "G(q) = diag(M(q)) of tiago_pro (CRBA), armature [0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]"
+      batch_size: 100
+      max_batches: 200
+      time_limit: 200
+      budget: samples
+      threads: 1
+      edge_batch: 0
+      resort_descendants: true
+      riemannian_sampling: true
+      mean_metric_points: 10
+      informed_set: paper
+      carm_order_weight: 0
+      riemannian_neighbours: true
+      radius_factor: 1
+      connection: radius
+      k_factor: 1
+      riemannian_heuristic: true
+      cascade: true
+      cascade_deflation: directional
+      cascade_bound_segments: 8
+      quadrature_nodes: 10
+      cache_resolution: 3
+      clock: wall
+      memory_limit_mb: 0
+      carm.enabled: true
+      carm.sigma: 0.1
+      carm.alpha: 10
+      carm.update_every: 15
+      carm.freeze_tolerance: 0.001
+      carm.scale: auto
+      collision.mode: discrete
+      collision.checks_per_edge: 10
+      collision.max_step: 0.1
+      collision.certify_solutions: auto
+      path_check_grace: 1
+      report.quadrature_nodes: 20
+      report.subdivisions: 8
+      refine: none
+      refine.shortcut_pairs: 50
+      refine.shortcut_rounds: 0
+      refine.optimize_tolerance: 1e-07
+      refine.optimize_max_sweeps: 400
+      refine.optimize_levels: 4
+      refine.optimize_max_segment: 0.05
+      refine.hand_back: true
+      refine.hand_back_max: 100
+paper: []
+jobs:
+  - tiago_bimanual_14d__rit__0.csv
+  - tiago_bimanual_14d__rit__1.csv
+  - tiago_bimanual_14d__rit__2.csv
+  - tiago_bimanual_14d__rit__3.csv
+  - tiago_bimanual_14d__rit__4.csv
+  - tiago_bimanual_14d__rit__5.csv
+  - tiago_bimanual_14d__rit__6.csv
+  - tiago_bimanual_14d__rit__7.csv
+  - tiago_bimanual_14d__rit__8.csv
+  - tiago_bimanual_14d__rit__9.csv
+  - tiago_bimanual_14d__rit__10.csv
+  - tiago_bimanual_14d__rit__11.csv
+  - tiago_bimanual_14d__rit__12.csv
+  - tiago_bimanual_14d__rit__13.csv
+  - tiago_bimanual_14d__rit__14.csv
+  - tiago_bimanual_14d__rit__15.csv
+  - tiago_bimanual_14d__rit__16.csv
+  - tiago_bimanual_14d__rit__17.csv
+  - tiago_bimanual_14d__rit__18.csv
+  - tiago_bimanual_14d__rit__19.csv
+  - tiago_bimanual_14d__rit__20.csv
+  - tiago_bimanual_14d__rit__21.csv
+  - tiago_bimanual_14d__rit__22.csv
+  - tiago_bimanual_14d__rit__23.csv
+  - tiago_bimanual_14d__rit__24.csv
+  - tiago_bimanual_14d__rit__25.csv
+  - tiago_bimanual_14d__rit__26.csv
+  - tiago_bimanual_14d__rit__27.csv
+  - tiago_bimanual_14d__rit__28.csv
+  - tiago_bimanual_14d__rit__29.csv
+  - tiago_bimanual_14d__rit__30.csv
+  - tiago_bimanual_14d__rit__31.csv
+  - tiago_bimanual_14d__rit__32.csv
+  - tiago_bimanual_14d__rit__33.csv
+  - tiago_bimanual_14d__rit__34.csv
+  - tiago_bimanual_14d__rit__35.csv
+  - tiago_bimanual_14d__rit__36.csv
+  - tiago_bimanual_14d__rit__37.csv
+  - tiago_bimanual_14d__rit__38.csv
+  - tiago_bimanual_14d__rit__39.csv
+  - tiago_bimanual_14d__rit__40.csv
+  - tiago_bimanual_14d__rit__41.csv
+  - tiago_bimanual_14d__rit__42.csv
+  - tiago_bimanual_14d__rit__43.csv
+  - tiago_bimanual_14d__rit__44.csv
+  - tiago_bimanual_14d__rit__45.csv
+  - tiago_bimanual_14d__rit__46.csv
+  - tiago_bimanual_14d__rit__47.csv
+  - tiago_bimanual_14d__rit__48.csv
+  - tiago_bimanual_14d__rit__49.csv
