@@ -46,6 +46,16 @@ class EitSearch final : public AsymmetricSearch {
   // `mark` is graph_.mark(a, b), which the successor loops have looked up already.
   double checks_to_come(std::uint32_t a, std::uint32_t b) const { return checks_to_come(a, b, graph_.mark(a, b)); }
   double checks_to_come(std::uint32_t a, std::uint32_t b, std::uint64_t mark) const;
+  // What the current level's sparse check of (s, t) would do, from the edge's mark: the checks
+  // still to come (checks_to_come), the interior states n it tests (none when settled: the edge
+  // known valid or invalid, checked at this level already, or too short for a sparse check). The
+  // one place that rule lives, for the check itself and for the reverse queue's keys.
+  struct SparsePlan {
+    double to_come = 0.0;
+    std::uint64_t done = 0, full = 0, n = 0;
+    bool settled = true;
+  };
+  SparsePlan sparse_plan(std::uint32_t s, std::uint32_t t, std::uint64_t mark) const;
   // Whether the edge passes the current level's sparse check (performing it if needed); when it
   // does, to_come is set to checks_to_come(s, t) from the lookups the check made anyway.
   bool sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come);
@@ -202,11 +212,19 @@ void EitSearch::close(std::uint32_t x) {
 }
 
 double EitSearch::checks_to_come(std::uint32_t a, std::uint32_t b, std::uint64_t mark) const {
+  return sparse_plan(a, b, mark).to_come;
+}
+
+EitSearch::SparsePlan EitSearch::sparse_plan(std::uint32_t s, std::uint32_t t, std::uint64_t mark) const {
+  SparsePlan plan;
+  plan.done = sparse_done(mark);
+  if (plan.done == kValidated) return plan;  // graph_.valid(s, t): nothing to come, nothing to check
   // OMPL estimateEffort: the full-resolution segment count minus the checks already performed.
-  const std::uint64_t done = sparse_done(mark);
-  if (done == kValidated) return 0.0;  // graph_.valid(a, b)
-  const std::uint64_t full = graph_.full_checks(a, b);
-  return static_cast<double>(full - std::min(done, full));
+  plan.full = graph_.full_checks(s, t);
+  plan.to_come = static_cast<double>(plan.full - std::min(plan.done, plan.full));
+  plan.n = std::min(level_, plan.full > 0 ? plan.full - 1 : 0);
+  plan.settled = (mark & BidirectionalGraph::kInvalidEdge) != 0 || plan.n == 0 || plan.done >= plan.n;
+  return plan;
 }
 
 bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come) {
@@ -215,16 +233,10 @@ bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come) 
   // A valid edge is never invalid, so the invalid test may come first.
   const std::uint64_t mark = graph_.mark(s, t);
   if (mark & BidirectionalGraph::kInvalidEdge) return false;
-  const std::uint64_t done = sparse_done(mark);
-  if (done == kValidated) {  // graph_.valid(s, t)
-    to_come = 0.0;
-    return true;
-  }
-  const std::uint64_t full = graph_.full_checks(s, t);
-  const std::uint64_t n = std::min(level_, full > 0 ? full - 1 : 0);
-  // checks_to_come's value with `done` checks recorded: full - min(done, full).
-  to_come = static_cast<double>(full - std::min(done, full));
-  if (n == 0 || done >= n) return true;
+  const SparsePlan plan = sparse_plan(s, t, mark);
+  to_come = plan.to_come;
+  if (plan.settled) return true;
+  const std::uint64_t done = plan.done, full = plan.full, n = plan.n;
   const Problem& problem = graph_.problem();
   const int d = problem.dim();
   const double* a = graph_.state(s);
@@ -259,16 +271,9 @@ bool EitSearch::sparse_valid(std::uint32_t s, std::uint32_t t, double& to_come) 
 
 ReverseKey EitSearch::reverse_key(std::uint32_t s, std::uint32_t t, double c, std::uint64_t mark, bool& settled) const {
   const double to_target = h(s) + c;
-  // checks_to_come(s, t, mark), and sparse_valid's test of whether it would check anything.
-  const std::uint64_t done = sparse_done(mark);
-  double to_come = 0.0;
-  settled = true;
-  if (done != kValidated) {
-    const std::uint64_t full = graph_.full_checks(s, t);
-    to_come = static_cast<double>(full - std::min(done, full));
-    const std::uint64_t n = std::min(level_, full > 0 ? full - 1 : 0);
-    settled = (mark & BidirectionalGraph::kInvalidEdge) != 0 || n == 0 || done >= n;
-  }
+  const SparsePlan plan = sparse_plan(s, t, mark);
+  const double to_come = plan.to_come;
+  settled = plan.settled;
   // The admissible solution effort adds the fewest checks any path from the start to t needs
   // (OMPL lowerBoundEffortToCome: the start-to-t segment count).
   const double solution_effort = effort(s) + to_come + static_cast<double>(rs_[t].start_checks);
