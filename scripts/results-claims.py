@@ -28,6 +28,7 @@ import csv
 import math
 import os
 import random
+import re
 import sys
 
 BEGIN, END = "<!-- claims table: begin -->", "<!-- claims table: end -->"
@@ -58,6 +59,19 @@ class Campaign:
             rows.sort(key=lambda r: int(r["trial"]))
         report = os.path.join(path, "report", "report.md")
         self.tables = read_markdown_tables(report) if os.path.exists(report) else {}
+        # The paper's numbers as the config gave them (campaign.yaml's `paper:` list, which
+        # `ritstar report` prints beside ours): (env, planner, column) -> value.
+        self.paper = {}
+        entry = re.compile(r"\{env: ([^,]+), planner: ([^,]+), column: ([^,]+), value: ([^}]+)\}")
+        with open(os.path.join(path, "campaign.yaml")) as f:
+            for line in f:
+                m = entry.search(line)
+                if m:
+                    self.paper[(m.group(1), m.group(2), m.group(3))] = float(m.group(4))
+
+    def paper_values(self, env, column):
+        """planner -> the paper's value of `column` on `env`."""
+        return {p: v for (e, p, c), v in self.paper.items() if e == env and c == column}
 
     def has(self, env, planner):
         return (env, planner) in self.cells
@@ -296,15 +310,15 @@ def relative_gap(campaign, env, a, b, column="c_final", use_mean=False):
 
 def benchmark_claims(rows, t4):
     """Table IV (Sec. V-B, V-C): RIT* against the five baselines."""
-    # The paper's medians (Table IV), for the direction of each ordering claim and the prose's gaps.
+    # The paper's medians (Table IV, from each campaign.yaml) give the order each claim states.
     for env, campaign in t4.items():
         if campaign is None or not campaign.has(env, "rit"):
             continue
         dim = DIM[env]
-        for quantity, column, label in (
-            ("the final cost", "c_final", "median final cost"),
-            ("the initial cost", "c_init", "median initial cost"),
-            ("the time to the first solution", "t_init_s", "median time to the first solution"),
+        for quantity, column, paper_column, label in (
+            ("the final cost", "c_final", "c_final_median", "median final cost"),
+            ("the initial cost", "c_init", "c_init_median", "median initial cost"),
+            ("the time to the first solution", "t_init_s", "t_init_median", "median time to the first solution"),
         ):
             verdicts, parts = [], []
             for b in BASELINES:
@@ -321,7 +335,7 @@ def benchmark_claims(rows, t4):
             ours = f"RIT* {fmt(median(r))} {interval(lo, hi, fmt)}; baselines' medians against RIT*'s: " + "; ".join(parts)
             rows.add(
                 f"{dim}: RIT*'s {label} against each baseline, in the order of the paper's Table IV (Sec. V-B/C)",
-                PAPER_T4_ORDER[env][column],
+                _order(campaign.paper_values(env, paper_column)),
                 ours + f"; {trials_note(campaign, env, ['rit'] + BASELINES)}",
                 combine(verdicts),
                 "one two-sided Mann-Whitney test per baseline in the direction of the paper's numbers, Holm within "
@@ -361,12 +375,14 @@ def benchmark_claims(rows, t4):
     c = t4.get("tiago_bimanual_14d")
     if c is not None and c.has("tiago_bimanual_14d", "rit") and c.has("tiago_bimanual_14d", "bit"):
         gap, (lo, hi) = relative_gap(c, "tiago_bimanual_14d", "bit", "rit", "t_init_s")
+        t_paper = c.paper_values("tiago_bimanual_14d", "t_init_median")
+        claimed = t_paper["rit"] / t_paper["bit"]
         rows.add(
             "14-D: RIT*'s median time to a first solution is about 4x BIT*'s (3.43 s against 0.88 s, Sec. V-C)",
-            "3.88x",
+            f"{claimed:.2f}x",
             f"{num(gap + 1, 2)}x {interval(lo + 1, hi + 1, lambda x: num(x, 2) + 'x')}; "
             f"{trials_note(c, 'tiago_bimanual_14d', ['rit', 'bit'])}",
-            value_verdict(3.4255 / 0.8834, lo + 1, hi + 1),
+            value_verdict(claimed, lo + 1, hi + 1),
             "ratio of the medians (thread CPU time), bootstrap interval",
         )
 
@@ -377,37 +393,6 @@ def _order(values):
     return " < ".join(f"{NAMES[k]} {v:g}" for k, v in ranked)
 
 
-PAPER_T4 = {
-    "random_world_2d": {
-        "c_final": {"rit": 0.9135, "bit": 0.9108, "informed_rrt": 0.9165, "ait": 0.9116, "eit": 0.9124, "apt": 0.9225},
-        "c_init": {"rit": 0.9578, "bit": 0.9698, "informed_rrt": 0.9946, "ait": 1.0475, "eit": 1.0285, "apt": 1.0946},
-        "t_init_s": {"rit": 0.020, "bit": 0.0308, "informed_rrt": 0.0289, "ait": 0.0217, "eit": 0.0162, "apt": 0.0189},
-    },
-    "diagonal_3d": {
-        "c_final": {"rit": 2.1608, "bit": 2.2027, "informed_rrt": 2.2278, "ait": 2.2563, "eit": 2.2449, "apt": 2.4436},
-        "c_init": {"rit": 2.4923, "bit": 2.8167, "informed_rrt": 2.8263, "ait": 2.9950, "eit": 2.8736, "apt": 2.7233},
-        "t_init_s": {"rit": 0.040, "bit": 0.0698, "informed_rrt": 0.0464, "ait": 0.0433, "eit": 0.0413, "apt": 0.0465},
-    },
-    "ur10_drill_6d": {
-        "c_final": {"rit": 1.4143, "bit": 1.5415, "informed_rrt": 1.6975, "ait": 1.4588, "eit": 1.4530, "apt": 1.7536},
-        "c_init": {"rit": 1.9143, "bit": 1.9415, "informed_rrt": 1.9541, "ait": 2.7794, "eit": 2.7929, "apt": 2.9256},
-        "t_init_s": {"rit": 0.0915, "bit": 0.0820, "informed_rrt": 0.2114, "ait": 0.1159, "eit": 0.1397, "apt": 0.2126},
-    },
-    "tiago_bimanual_14d": {
-        "c_final": {"rit": 8.5778, "bit": 10.7092, "informed_rrt": 13.5773, "ait": 11.0986, "eit": 11.4415, "apt": 14.0232},
-        "c_init": {"rit": 16.5747, "bit": 18.5069, "informed_rrt": 19.9509, "ait": 18.8514, "eit": 19.8802, "apt": 19.8939},
-        "t_init_s": {"rit": 3.4255, "bit": 0.8834, "informed_rrt": 2.2198, "ait": 1.4469, "eit": 1.4452, "apt": 2.2284},
-    },
-}
-PAPER_T4_ORDER = {env: {col: _order(v) for col, v in cols.items()} for env, cols in PAPER_T4.items()}
-
-# Table V (means over 50 trials) and Table VI.
-PAPER_T5 = {
-    "random_world_2d": {"rit_full": 0.921, "rit_euclidean_sampling": 0.916, "rit_no_cascade": 0.920, "rit_no_carm": 0.913},
-    "diagonal_3d": {"rit_full": 2.196, "rit_euclidean_sampling": 2.388, "rit_no_cascade": 2.195, "rit_no_carm": 2.174},
-    "ur10_drill_6d": {"rit_full": 1.489, "rit_euclidean_sampling": 1.459, "rit_no_cascade": 1.489, "rit_no_carm": 1.484},
-    "tiago_bimanual_14d": {"rit_full": 8.638, "rit_euclidean_sampling": 9.226, "rit_no_cascade": 8.638, "rit_no_carm": 8.586},
-}
 PAPER_T6_OVERHEAD = {"random_world_2d": 0.009, "diagonal_3d": 0.010, "ur10_drill_6d": 0.003, "tiago_bimanual_14d": 0.006}
 
 
@@ -415,7 +400,7 @@ def ablation_claims(rows, t5, t6):
     for env, campaign in t5.items():
         if campaign is None or not campaign.has(env, "rit_full"):
             continue
-        dim, paper = DIM[env], PAPER_T5[env]
+        dim, paper = DIM[env], campaign.paper_values(env, "c_final_mean")
         # (i) without Riemannian sampling: the paper's mean gap and its direction.
         claimed = paper["rit_euclidean_sampling"] / paper["rit_full"] - 1
         gap, (lo, hi) = relative_gap(campaign, env, "rit_full", "rit_euclidean_sampling", use_mean=True)

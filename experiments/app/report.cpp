@@ -21,7 +21,6 @@
 #include "experiments/app/runner.hpp"
 #include "experiments/app/statistics.hpp"
 #include "experiments/app/thin_progress.hpp"
-#include "experiments/scenes/text_file.hpp"
 #include "experiments/scenes/yaml_document.hpp"
 
 #ifndef RITSTAR_SOURCE_DIR
@@ -685,6 +684,26 @@ void write_robot_frames(const fs::path& dir) {
   write_file_atomically((dir / "report" / "robot_meshes.csv").string(), mesh_triangles_csv(*env));
 }
 
+// The distinct values campaign.yaml records for setting `key` over its variants and the
+// environments of `groups`, in first-seen order (empty without a campaign.yaml).
+std::vector<std::string> campaign_setting_values(const fs::path& dir, const std::vector<Group>& groups,
+                                                 const char* key) {
+  std::vector<std::string> seen;
+  if (!fs::exists(dir / "campaign.yaml")) return seen;
+  const YamlNode root = YamlNode::load_file((dir / "campaign.yaml").string());
+  if (!root.has("variants") || !root["variants"].is_sequence()) return seen;
+  const YamlNode variants = root["variants"];
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const YamlNode v = variants.at(i);
+    for (const auto& g : groups)
+      if (v.has(g.env) && v[g.env].has(key)) {
+        const std::string value = v[g.env][key].as_string();
+        if (std::find(seen.begin(), seen.end(), value) == seen.end()) seen.push_back(value);
+      }
+  }
+  return seen;
+}
+
 // Issue 17: "say in each report which protocol it ran". The campaign's budget (from campaign.yaml:
 // quick or protocol, trials, seeds, and the settings that decide a trial's length) and the trials
 // the directory holds, so that a partial campaign (fewer trials than the campaign names, e.g. the
@@ -712,23 +731,12 @@ std::string protocol_paragraph(const fs::path& dir, const std::vector<Group>& gr
   // The settings that decide how long a trial runs, where every variant and environment agrees.
   const char* keys[] = {"batch_size", "max_batches", "budget", "time_limit", "clock", "collision.mode", "refine",
                         "informed_set"};
-  if (root.has("variants") && root["variants"].is_sequence()) {
-    const YamlNode variants = root["variants"];
-    for (const char* key : keys) {
-      std::vector<std::string> seen;
-      for (std::size_t i = 0; i < variants.size(); ++i) {
-        const YamlNode v = variants.at(i);
-        for (const auto& g : groups)
-          if (v.has(g.env) && v[g.env].has(key)) {
-            const std::string value = v[g.env][key].as_string();
-            if (std::find(seen.begin(), seen.end(), value) == seen.end()) seen.push_back(value);
-          }
-      }
-      if (seen.empty()) continue;
-      text += std::string("; ") + key + " = ";
-      for (std::size_t i = 0; i < seen.size(); ++i) text += (i ? " or " : "") + seen[i];
-      if (std::string(key) == "time_limit") text += " s";
-    }
+  for (const char* key : keys) {
+    const std::vector<std::string> seen = campaign_setting_values(dir, groups, key);
+    if (seen.empty()) continue;
+    text += std::string("; ") + key + " = ";
+    for (std::size_t i = 0; i < seen.size(); ++i) text += (i ? " or " : "") + seen[i];
+    if (std::string(key) == "time_limit") text += " s";
   }
   text += ".";
   if (fs::exists(dir / "metadata.yaml")) {
@@ -875,8 +883,8 @@ std::string write_report(const ReportOptions& options, std::ostream& log) {
     const auto rate = [&percent_of](const std::string& column) { return percent_of(column, "edges_considered"); };
     // Phase times are wall time under either clock (core/model/run_clock.hpp); under
     // clock=thread_cpu wall_s is the run thread's CPU time, so a share would mix the two clocks.
-    const bool cpu_clock = fs::exists(dir / "campaign.yaml") &&
-                           read_text_file((dir / "campaign.yaml").string()).find("clock: thread_cpu") != std::string::npos;
+    const auto clocks = campaign_setting_values(dir, groups, "clock");
+    const bool cpu_clock = std::find(clocks.begin(), clocks.end(), "thread_cpu") != clocks.end();
     layouts.push_back(build_layout("Runtime profile: share of wall time", groups,
                                    {{"collision", "", false, share("time_collision_s")},
                                     {"neighbours", "", false, share("time_neighbours_s")},
