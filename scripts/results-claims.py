@@ -814,13 +814,21 @@ def main(argv):
             print(f"{argv[1]}: error: no '{BEGIN}' ... '{END}' markers", file=sys.stderr)
             return 2
         committed = text.split(BEGIN, 1)[1].split(END, 1)[0].strip("\n") + "\n"
-        fresh = claims_table(argv[2] if len(argv) > 2 else default_results)
+        results = argv[2] if len(argv) > 2 else default_results
+        if not os.path.isdir(results):
+            print(f"results-claims.py: error: {results}: no such results directory", file=sys.stderr)
+            return 2
+        fresh = claims_table(results)
         if committed != fresh:
             print(f"{argv[1]}: the claims table differs from the committed results; regenerate it with "
                   "python3 scripts/results-claims.py", file=sys.stderr)
             return 1
         return 0
-    sys.stdout.write(claims_table(argv[0] if argv else default_results))
+    results = argv[0] if argv else default_results
+    if not os.path.isdir(results):
+        print(f"results-claims.py: error: {results}: no such results directory", file=sys.stderr)
+        return 2
+    sys.stdout.write(claims_table(results))
     return 0
 
 

@@ -727,7 +727,7 @@ std::string protocol_paragraph(const fs::path& dir, const std::vector<Group>& gr
                      "; " + held + (campaign_trials > 0 ? " of " + std::to_string(campaign_trials) : std::string()) +
                      " trials per cell";
   if (root.has("base_seed")) text += " (trial i uses seed " + std::to_string(whole("base_seed")) + " + i)";
-  if (static_cast<long>(most) < campaign_trials) text += ", a partial campaign: the same command resumes it";
+  if (static_cast<long>(most) < campaign_trials) text += ", a partial campaign (its bench command, rerun on a directory that holds the trial files, adds the missing trials)";
   // The settings that decide how long a trial runs, where every variant and environment agrees.
   const char* keys[] = {"batch_size", "max_batches", "budget", "time_limit", "clock", "collision.mode", "refine",
                         "informed_set"};

@@ -188,7 +188,8 @@ TEST(ReportStatistics, ProtocolLineNamesAPartialCampaign) {
   std::ostringstream log;
   const std::string md = write_report({scratch.path().string(), false, ""}, log);
   EXPECT_NE(md.find("Protocol: campaign `tiny`, its full protocol; 2 of 5 trials per cell (trial i uses seed 60 + i), "
-                    "a partial campaign: the same command resumes it; max_batches = 200; time_limit = 200 s; "
+                    "a partial campaign (its bench command, rerun on a directory that holds the trial files, adds the missing "
+                    "trials); max_batches = 200; time_limit = 200 s; "
                     "clock = thread_cpu."),
             std::string::npos)
       << md;
