@@ -1,6 +1,7 @@
 // CARM's exact L3 sums (eq. 13 truncated at e^-46, kernels/kde_index.hpp): one edge's 10
 // Gauss-Legendre nodes against 10^3, 10^4, 10^5 KDE centres, through the full scan
-// (kernels::kde_sums_in_ball; `scan_every_node` is the scan before its line filter) and through
+// (kernels::kde_sums_in_ball; `scan_single` the same with its first pass in single precision,
+// `scan_every_node` the scan before its line filter) and through
 // each index structure: our kd-tree, our uniform grid,
 // and nanoflann's kd-tree (core/search/neighbours.hpp's, queried at the reach radius and followed
 // by the same re-test and sums, to compare the trees). Centres are drawn like collision points:
@@ -120,6 +121,24 @@ void BM_CarmSumsScan(benchmark::State& state, int d, std::size_t n) {
   }
 }
 
+// The scan with its first pass in single precision (CARM's l3_scales since session 12).
+void BM_CarmSumsScanSingle(benchmark::State& state, int d, std::size_t n) {
+  const CentreSet& set = centre_set(d, n);
+  const auto dd = static_cast<std::size_t>(d);
+  const std::vector<float> single(set.soa.begin(), set.soa.end());
+  double max_abs = 0.0;
+  for (const double c : set.soa) max_abs = std::max(max_abs, std::abs(c));
+  const kernels::KdeSinglePrecisionCopy copy{single.data(), max_abs};
+  double sums[kNodes];
+  std::size_t e = 0;
+  for (auto _ : state) {
+    const std::size_t i = e++ % kEdges;
+    kernels::kde_sums_in_ball(set.soa.data(), copy, n, n, d, set.nodes.data() + i * kNodes * dd, kNodes,
+                              set.mids.data() + i * dd, set.half_lengths[i], kInv, sums);
+    benchmark::DoNotOptimize(sums);
+  }
+}
+
 // The scan as it was before the line filter (commit 23b90cf): every centre within the reach
 // gets its SIMD distance at every node. For the before/after figures only.
 void BM_CarmSumsScanEveryNode(benchmark::State& state, int d, std::size_t n) {
@@ -219,6 +238,8 @@ double minimum(const std::vector<double>& v) {
     for (const std::size_t n : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}}) {
       const std::string prefix = "CarmSums/d:" + std::to_string(d) + "/n:" + std::to_string(n) + "/";
       benchmark::RegisterBenchmark((prefix + "scan").c_str(), BM_CarmSumsScan, d, n)->ComputeStatistics("min", minimum);
+      benchmark::RegisterBenchmark((prefix + "scan_single").c_str(), BM_CarmSumsScanSingle, d, n)
+          ->ComputeStatistics("min", minimum);
       benchmark::RegisterBenchmark((prefix + "scan_every_node").c_str(), BM_CarmSumsScanEveryNode, d, n)
           ->ComputeStatistics("min", minimum);
       benchmark::RegisterBenchmark((prefix + "kdtree").c_str(), BM_CarmSumsIndexed, d, n,

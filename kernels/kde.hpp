@@ -33,6 +33,22 @@ double kde_sum_skipping_negligible(const double* centres, std::size_t stride, st
 void kde_sums_in_ball(const double* centres, std::size_t stride, std::size_t n, int d, const double* points, int m,
                       const double* ball_centre, double ball_radius, double inv_two_sigma_sq, double* sums) noexcept;
 
+// The centres rounded to single precision (the same layout and stride as the double centres) and
+// a bound on the absolute value of every coordinate of the double centres.
+struct KdeSinglePrecisionCopy {
+  const float* rows = nullptr;
+  double max_abs_coordinate = 0.0;
+};
+
+// kde_sums_in_ball with the pass over all n centres made in single precision
+// (kernels::simd::line_candidates: half the bytes, twice the lanes), its limits widened past the
+// rounding of that arithmetic (see single_precision_slack in kde.cpp), and only the centres it
+// keeps re-tested in double, by the same kernel and the same tests: so the same centres reach the
+// per-point sums, in the same order, and sums equal kde_sums_in_ball's bit for bit.
+void kde_sums_in_ball(const double* centres, const KdeSinglePrecisionCopy& single, std::size_t stride, std::size_t n,
+                      int d, const double* points, int m, const double* ball_centre, double ball_radius,
+                      double inv_two_sigma_sq, double* sums) noexcept;
+
 // kde_sums_in_ball's sums over `kept` centres already known (SoA near with the given stride,
 // near_dist2 their SIMD squared distances to ball_centre), added to sums[p] in place as a running
 // sum in the centres' order: applied to successive groups of centres in ascending order (the

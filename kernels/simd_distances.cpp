@@ -2,6 +2,8 @@
 // dispatch table are compiled once (HWY_ONCE).
 #include "kernels/simd_distances.hpp"
 
+#include <cstdint>
+
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "kernels/simd_distances.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
@@ -85,6 +87,53 @@ void DistancesAndProjections(const double* points, std::size_t stride, std::size
   }
 }
 
+// Single precision: twice the lanes and half the bytes of the double kernels. Only a filter
+// (kernels/kde.cpp widens both thresholds past this arithmetic's rounding), so its last bits do
+// not matter; the lanes of one call are computed alike, so a point's verdict does not depend on
+// where it sits in the batch.
+std::size_t LineCandidates(const float* points, std::size_t stride, std::size_t n, int d, const float* query,
+                           const float* direction, float max_dist2, float max_across2, std::uint32_t* out) {
+  const hn::ScalableTag<float> tag;
+  const hn::RebindToUnsigned<decltype(tag)> index_tag;
+  const std::size_t lanes = hn::Lanes(tag);
+  if (lanes > 2 * kMaxLanes) return 0;
+  const auto reach = hn::Set(tag, max_dist2);
+  const auto across_limit = hn::Set(tag, max_across2);
+  std::size_t kept = 0;
+  // The verdicts of `count` lanes starting at index i, loaded through `load(k)` for axis k.
+  const auto filter = [&](std::size_t i, auto load, std::size_t count) HWY_ATTR {
+    auto dist2 = hn::Zero(tag);
+    auto along = hn::Zero(tag);
+    for (int k = 0; k < d; ++k) {
+      const auto diff = hn::Sub(load(k), hn::Set(tag, query[k]));
+      dist2 = hn::MulAdd(diff, diff, dist2);
+      along = hn::MulAdd(diff, hn::Set(tag, direction[k]), along);
+    }
+    const auto across2 = hn::NegMulAdd(along, along, dist2);
+    auto keep = hn::And(hn::Le(dist2, reach), hn::Le(across2, across_limit));
+    keep = hn::And(keep, hn::FirstN(tag, count));
+    const auto indices = hn::Iota(index_tag, static_cast<std::uint32_t>(i));
+    kept += hn::CompressBlendedStore(indices, hn::RebindMask(index_tag, keep), index_tag, out + kept);
+  };
+  std::size_t i = 0;
+  for (; i + lanes <= n; i += lanes)
+    filter(
+        i, [&](int k) HWY_ATTR { return hn::LoadU(tag, points + static_cast<std::size_t>(k) * stride + i); }, lanes);
+  if (i < n) {  // the remainder through a full-width buffer, as in SquaredDistances
+    const std::size_t rest = n - i;
+    HWY_ALIGN float lane[2 * kMaxLanes] = {};
+    filter(
+        i,
+        [&](int k) HWY_ATTR {
+          const float* row = points + static_cast<std::size_t>(k) * stride + i;
+          for (std::size_t j = 0; j < rest; ++j) lane[j] = row[j];
+          return hn::Load(tag, lane);
+        },
+        rest);
+  }
+  return kept;
+}
+
 }  // namespace ritstar::kernels::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -93,6 +142,7 @@ namespace ritstar::kernels {
 
 HWY_EXPORT(SquaredDistances);
 HWY_EXPORT(DistancesAndProjections);
+HWY_EXPORT(LineCandidates);
 
 namespace simd {
 void squared_distances(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
@@ -102,6 +152,10 @@ void squared_distances(const double* points, std::size_t stride, std::size_t n, 
 void distances_and_projections(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
                                const double* direction, double* out_dist2, double* out_projection) noexcept {
   HWY_DYNAMIC_DISPATCH(DistancesAndProjections)(points, stride, n, d, query, direction, out_dist2, out_projection);
+}
+std::size_t line_candidates(const float* points, std::size_t stride, std::size_t n, int d, const float* query,
+                            const float* direction, float max_dist2, float max_across2, std::uint32_t* out) noexcept {
+  return HWY_DYNAMIC_DISPATCH(LineCandidates)(points, stride, n, d, query, direction, max_dist2, max_across2, out);
 }
 }  // namespace simd
 
@@ -129,6 +183,20 @@ void distances_and_projections(const double* points, std::size_t stride, std::si
     out_dist2[i] = sum;
     out_projection[i] = along;
   }
+}
+std::size_t line_candidates(const float* points, std::size_t stride, std::size_t n, int d, const float* query,
+                            const float* direction, float max_dist2, float max_across2, std::uint32_t* out) noexcept {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    float dist2 = 0.0f, along = 0.0f;
+    for (int k = 0; k < d; ++k) {
+      const float diff = points[static_cast<std::size_t>(k) * stride + i] - query[k];
+      dist2 += diff * diff;
+      along += diff * direction[k];
+    }
+    if (dist2 <= max_dist2 && dist2 - along * along <= max_across2) out[kept++] = static_cast<std::uint32_t>(i);
+  }
+  return kept;
 }
 }  // namespace scalar
 

@@ -5,6 +5,7 @@
 // k-nearest query needs. simd:: dispatches at run time to the best instruction set the CPU has
 // (kernels/simd_dispatch.hpp); scalar:: is the reference it is tested against.
 #include <cstddef>
+#include <cstdint>
 
 namespace ritstar::kernels {
 
@@ -13,11 +14,21 @@ namespace ritstar::kernels {
 // the coordinate of each point along a line through the query. CARM's ball sums use the pair to
 // tell which collision points can be near which node of an edge (kernels/kde.hpp), the projection
 // only as a bound with a wide margin, so its last bits do not matter.
+//
+// line_candidates: in single precision, the indices i (ascending, written to out, which needs n
+// entries; the count is returned) of the points whose squared distance to `query` is at most
+// max_dist2 and whose squared distance to the line through `query` along the unit `direction`,
+// dist2 - along^2, is at most max_across2. A filter for CARM's ball sums (kernels/kde.cpp), which
+// widens both limits past the rounding of single precision and re-tests the points it keeps in
+// double; the scalar reference rounds differently (no fused multiply-adds), so the two agree
+// except for points within rounding of a limit.
 namespace scalar {
 void squared_distances(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
                        double* out) noexcept;
 void distances_and_projections(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
                                const double* direction, double* out_dist2, double* out_projection) noexcept;
+std::size_t line_candidates(const float* points, std::size_t stride, std::size_t n, int d, const float* query,
+                            const float* direction, float max_dist2, float max_across2, std::uint32_t* out) noexcept;
 }  // namespace scalar
 
 namespace simd {
@@ -25,6 +36,8 @@ void squared_distances(const double* points, std::size_t stride, std::size_t n, 
                        double* out) noexcept;
 void distances_and_projections(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
                                const double* direction, double* out_dist2, double* out_projection) noexcept;
+std::size_t line_candidates(const float* points, std::size_t stride, std::size_t n, int d, const float* query,
+                            const float* direction, float max_dist2, float max_across2, std::uint32_t* out) noexcept;
 }  // namespace simd
 
 }  // namespace ritstar::kernels

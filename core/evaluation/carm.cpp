@@ -139,6 +139,12 @@ double CollisionAdaptiveMetric::update(const kernels::RegularGrid& grid, Paralle
   accumulated_ = n;
   centre_count_ = n;
   centres_soa_.swap(centres);
+  centres_single_.resize(centres_soa_.size());
+  centres_max_abs_ = 0.0;
+  for (std::size_t i = 0; i < centres_soa_.size(); ++i) {
+    centres_single_[i] = static_cast<float>(centres_soa_[i]);
+    centres_max_abs_ = std::max(centres_max_abs_, std::abs(centres_soa_[i]));
+  }
 
   const double inv_n = 1.0 / static_cast<double>(n);
   const double inv_n_before = old == 0 ? 0.0 : 1.0 / static_cast<double>(old);
@@ -219,8 +225,9 @@ void CollisionAdaptiveMetric::l3_scales(const double* points, int m, const doubl
     for (int p = 0; p < m; ++p) out[p] = l3_scale(points + static_cast<std::size_t>(p) * static_cast<std::size_t>(dim_));
     return;
   }
-  kernels::kde_sums_in_ball(centres_soa_.data(), centre_count_, centre_count_, dim_, points, m, ball_centre, ball_radius,
-                            inv_two_sigma_sq_, out);
+  const kernels::KdeSinglePrecisionCopy single{centres_single_.data(), centres_max_abs_};
+  kernels::kde_sums_in_ball(centres_soa_.data(), single, centre_count_, centre_count_, dim_, points, m, ball_centre,
+                            ball_radius, inv_two_sigma_sq_, out);
   // The same arithmetic as scale(): 1 + alpha * (sum / N).
   const auto n = static_cast<double>(centre_count_);
   for (int p = 0; p < m; ++p) out[p] = 1.0 + settings_.alpha * (out[p] / n);

@@ -107,6 +107,8 @@ class CollisionAdaptiveMetric {
   double inv_two_sigma_sq_;
   std::vector<double> points_;        // recorded collision points, row-major
   std::vector<double> centres_soa_;   // KDE centres of the last update, coordinate-major
+  std::vector<float> centres_single_;  // the same rounded to float: l3_scales' first pass (kernels/kde.hpp)
+  double centres_max_abs_ = 0.0;       // the largest |coordinate| of centres_soa_
   std::size_t centre_count_ = 0;
   std::vector<double> node_sum_;        // unnormalised eq. (13) sums at the grid nodes
   std::vector<double> cell_sum_lower_;  // bounds of the sums over cells (exact mode only)

@@ -12,6 +12,7 @@
 #include "kernels/interpolation.hpp"
 #include "kernels/kde.hpp"
 #include "tests/support/kernel_grids.hpp"
+#include "tests/support/simd_targets.hpp"
 #include "tests/support/test_random.hpp"
 
 namespace ritstar {
@@ -135,6 +136,89 @@ TEST(Kde, SumsInABallEqualThePerPointSumsBitForBit) {
             << "d=" << d << " n=" << n << " point " << p;
     }
   }
+}
+
+// The single-precision first pass keeps every centre with a term: centres placed just inside and
+// just outside the cutoff of a node, across the line and beyond its ends (where the filter's
+// limits bind), at coordinates far from the origin (where single precision rounds most), with no
+// other centre, so each node's sum is a few terms of about e^-46 and one dropped term changes it.
+TEST(Kde, SinglePrecisionFirstPassGivesTheSumsBitForBit) {
+  for_each_target([&] {
+    TestRandom rng(34);
+    for (int d : {2, 3, 6, 14}) {
+      const auto dd = static_cast<std::size_t>(d);
+      for (double offset : {0.0, 3.0, 40.0}) {
+        const double sigma = 0.1;
+        const double inv = 1.0 / (2.0 * sigma * sigma);
+        const double cutoff = kernels::kKdeNegligibleExponent / inv;
+        std::vector<double> u(dd), v(dd), mid(dd), e(dd);
+        double length = 0.0;
+        for (std::size_t k = 0; k < dd; ++k) {
+          u[k] = offset + rng.uniform(-1.0, 1.0);
+          v[k] = u[k] + rng.uniform(-0.6, 0.6);
+          mid[k] = 0.5 * (u[k] + v[k]);
+          length += (v[k] - u[k]) * (v[k] - u[k]);
+        }
+        length = std::sqrt(length);
+        for (std::size_t k = 0; k < dd; ++k) e[k] = (v[k] - u[k]) / length;
+        const int m = 10;
+        std::vector<double> points(static_cast<std::size_t>(m) * dd);
+        for (int p = 0; p < m; ++p)
+          for (std::size_t k = 0; k < dd; ++k)
+            points[static_cast<std::size_t>(p) * dd + k] = u[k] + (p / (m - 1.0)) * (v[k] - u[k]);
+        // Centres at distance sqrt(cutoff) (1 -/+ 1e-12) from a node: across the line (a random
+        // unit direction orthogonal to e), or along it past the first or last node.
+        std::vector<std::vector<double>> placed;
+        for (int c = 0; c < 700; ++c) {
+          const int p = static_cast<int>(rng.below(static_cast<std::uint64_t>(m)));
+          const double* x = points.data() + static_cast<std::size_t>(p) * dd;
+          std::vector<double> w(dd);
+          const int kind = c % 3;
+          if (kind == 0) {
+            double along = 0.0, norm = 0.0;
+            for (std::size_t k = 0; k < dd; ++k) w[k] = rng.uniform(-1.0, 1.0);
+            for (std::size_t k = 0; k < dd; ++k) along += w[k] * e[k];
+            for (std::size_t k = 0; k < dd; ++k) w[k] -= along * e[k];
+            for (std::size_t k = 0; k < dd; ++k) norm += w[k] * w[k];
+            for (std::size_t k = 0; k < dd; ++k) w[k] /= std::sqrt(norm);
+          } else {
+            x = points.data() + (kind == 1 ? 0 : static_cast<std::size_t>(m - 1) * dd);
+            for (std::size_t k = 0; k < dd; ++k) w[k] = kind == 1 ? -e[k] : e[k];
+          }
+          const double r = std::sqrt(cutoff) * (c % 2 == 0 ? 1.0 - 1e-12 : 1.0 + 1e-12);
+          std::vector<double> centre(dd);
+          for (std::size_t k = 0; k < dd; ++k) centre[k] = x[k] + r * w[k];
+          placed.push_back(centre);
+        }
+        const std::size_t n = placed.size();
+        const std::size_t stride = n + 2;
+        std::vector<double> soa(stride * dd, std::nan(""));
+        std::vector<float> single(stride * dd, std::nanf(""));
+        double max_abs = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+          for (std::size_t k = 0; k < dd; ++k) {
+            soa[k * stride + i] = placed[i][k];
+            single[k * stride + i] = static_cast<float>(placed[i][k]);
+            max_abs = std::max(max_abs, std::abs(placed[i][k]));
+          }
+        std::vector<double> sums(static_cast<std::size_t>(m)), double_pass(static_cast<std::size_t>(m));
+        kernels::kde_sums_in_ball(soa.data(), kernels::KdeSinglePrecisionCopy{single.data(), max_abs}, stride, n, d,
+                                  points.data(), m, mid.data(), 0.5 * length, inv, sums.data());
+        kernels::kde_sums_in_ball(soa.data(), stride, n, d, points.data(), m, mid.data(), 0.5 * length, inv,
+                                  double_pass.data());
+        int nodes_with_terms = 0;
+        for (int p = 0; p < m; ++p) {
+          const auto pp = static_cast<std::size_t>(p);
+          const double expected =
+              kernels::kde_sum_skipping_negligible(soa.data(), stride, n, d, points.data() + pp * dd, inv);
+          EXPECT_EQ(sums[pp], expected) << "d=" << d << " offset " << offset << " node " << p;
+          EXPECT_EQ(double_pass[pp], expected) << "d=" << d << " offset " << offset << " node " << p;
+          nodes_with_terms += expected > 0.0 ? 1 : 0;
+        }
+        EXPECT_GE(nodes_with_terms, m / 2) << "d=" << d;  // the placed centres do contribute
+      }
+    }
+  });
 }
 
 struct GridSums {

@@ -1,7 +1,7 @@
 // Every SIMD kernel against its scalar reference, on sizes that are not multiples of any vector
 // width (1, 3, 7, 9, 17, 31, 33, 1001), as Highway's own tests do, so the masked remainder paths are
 // exercised on whatever target this CPU dispatches to: squared distances
-// (kernels/simd_distances.hpp).
+// and, in single precision, the candidates near a line (kernels/simd_distances.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -64,6 +64,65 @@ TEST(SimdDistances, DistancesAndProjectionsMatchScalarReferenceOnAwkwardSizes) {
         }
         EXPECT_EQ(dist2[n], -7.0) << "wrote past the batch, d=" << d << " n=" << n;
         EXPECT_EQ(along[n], -7.0) << "wrote past the batch, d=" << d << " n=" << n;
+      }
+    }
+  });
+}
+
+TEST(SimdDistances, LineCandidatesMatchScalarReferenceOnAwkwardSizes) {
+  for_each_target([&] {
+    for (const int d : {1, 2, 3, 6, 14}) {
+      for (const std::size_t n : kAwkwardSizes) {
+        const std::size_t stride = n + 3;
+        const auto values = uniform_values(stride * static_cast<std::size_t>(d), 17 + n, -1.0, 1.0);
+        const std::vector<float> points(values.begin(), values.end());
+        const auto query_values = uniform_values(static_cast<std::size_t>(d), 19 + n, -0.5, 0.5);
+        const std::vector<float> query(query_values.begin(), query_values.end());
+        auto raw_direction = uniform_values(static_cast<std::size_t>(d), 23 + n, -1.0, 1.0);
+        double norm = 0.0;
+        for (const double e : raw_direction) norm += e * e;
+        std::vector<float> direction;
+        for (const double e : raw_direction) direction.push_back(static_cast<float>(e / std::sqrt(norm)));
+        // Limits that keep some of the points and drop others, in every dimension.
+        const float max_dist2 = 0.45f * static_cast<float>(d);
+        const float max_across2 = 0.3f * static_cast<float>(d);
+        std::vector<std::uint32_t> simd_out(n + 1, 7777u), scalar_out(n + 1, 7777u);
+        const std::size_t simd_kept = kernels::simd::line_candidates(
+            points.data(), stride, n, d, query.data(), direction.data(), max_dist2, max_across2, simd_out.data());
+        const std::size_t scalar_kept = kernels::scalar::line_candidates(
+            points.data(), stride, n, d, query.data(), direction.data(), max_dist2, max_across2, scalar_out.data());
+        EXPECT_EQ(simd_out[simd_kept], 7777u) << "wrote past the kept indices, d=" << d << " n=" << n;
+        simd_out.resize(simd_kept);
+        scalar_out.resize(scalar_kept);
+        EXPECT_TRUE(std::is_sorted(simd_out.begin(), simd_out.end()));
+        // The two agree on every point not within rounding of a limit (fused multiply-adds round
+        // differently from the scalar products); with these inputs that is every point.
+        std::size_t near_a_limit = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          double dist2 = 0.0, along = 0.0;
+          for (int k = 0; k < d; ++k) {
+            const double diff = static_cast<double>(points[static_cast<std::size_t>(k) * stride + i]) -
+                                static_cast<double>(query[static_cast<std::size_t>(k)]);
+            dist2 += diff * diff;
+            along += diff * static_cast<double>(direction[static_cast<std::size_t>(k)]);
+          }
+          const bool near_limit =
+              std::abs(dist2 - max_dist2) < 1e-5 || std::abs(dist2 - along * along - max_across2) < 1e-5;
+          near_a_limit += near_limit ? 1 : 0;
+          const bool in_simd = std::binary_search(simd_out.begin(), simd_out.end(), static_cast<std::uint32_t>(i));
+          const bool in_scalar =
+              std::binary_search(scalar_out.begin(), scalar_out.end(), static_cast<std::uint32_t>(i));
+          const bool expected = dist2 <= max_dist2 && dist2 - along * along <= max_across2;
+          if (!near_limit) {
+            ASSERT_EQ(in_simd, expected) << "d=" << d << " n=" << n << " i=" << i;
+            ASSERT_EQ(in_scalar, expected) << "d=" << d << " n=" << n << " i=" << i;
+          }
+        }
+        EXPECT_EQ(near_a_limit, 0u);
+        if (n == 1001) {  // the inputs exercise both outcomes
+          EXPECT_GT(simd_kept, 0u) << "d=" << d;
+          EXPECT_LT(simd_kept, n) << "d=" << d;
+        }
       }
     }
   });
