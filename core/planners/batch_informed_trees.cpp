@@ -86,7 +86,8 @@ class Search : private RunContext {
   void expand(std::uint32_t v);
   void process_batch();
   bool is_idle(std::uint32_t v) const noexcept {
-    return expand_vertices_[v] == 0 && batch_added_[v] != batch_ && (v >= rev_head_.size() || rev_head_[v] == kNone);
+    return expand_vertices_[v] == 0 && batch_added_[v] != batch_ &&
+           (v >= rev_begin_.size() || rev_begin_[v] == rev_end_[v]);
   }
   // Whether idle entry e is below the frontier, i.e. has been popped (see process_batch).
   bool below_frontier(const VertexEntry& e) const noexcept {
@@ -175,11 +176,11 @@ class Search : private RunContext {
   // This batch's neighbourhoods, found once per batch by query_new_samples (Sec. IV-B's radius
   // radius_): each new sample's neighbours among the live states, near_[near_begin_[k],
   // near_begin_[k + 1]) for the k-th new sample (near_slot_[s] = k + 1, 0 for any other state),
-  // and, read backwards, each vertex's new-sample neighbours: the linked list rev_head_[v],
-  // rev_next_, of pairs rev_sample_ (rev_head_ entries are kNone outside the list of touched_).
-  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  // and, read backwards, each vertex's new-sample neighbours: rev_flat_[rev_begin_[v],
+  // rev_end_[v]), the pairs (rev_vertex_, rev_sample_) that name v, latest first (empty ranges
+  // outside rev_touched_).
   std::vector<std::uint32_t> near_, near_begin_, near_slot_;
-  std::vector<std::uint32_t> rev_head_, rev_next_, rev_sample_, touched_;
+  std::vector<std::uint32_t> rev_begin_, rev_end_, rev_vertex_, rev_sample_, rev_flat_, rev_touched_, touched_;
   std::vector<std::uint8_t> listed_;  // k-nearest expansions: the states neighbours_ holds already
 
   HeuristicGeometry geometry_;
@@ -346,14 +347,16 @@ void Search::query_new_samples() {
   // sample lists, not only the vertices.
   ScopedTimer timer(counters_.time_neighbours_s);
   const std::uint32_t count = tree_.size();
-  for (const std::uint32_t v : touched_) rev_head_[v] = kNone;
+  for (const std::uint32_t v : rev_touched_) rev_begin_[v] = rev_end_[v] = 0;
   for (const std::uint32_t v : touched_) near_slot_[v] = 0;
   touched_.clear();
-  rev_head_.resize(count, kNone);
+  rev_touched_.clear();
+  rev_begin_.resize(count, 0);
+  rev_end_.resize(count, 0);
   near_slot_.resize(count, 0);
   near_.clear();
   near_begin_.assign(1, 0);
-  rev_next_.clear();
+  rev_vertex_.clear();
   rev_sample_.clear();
   for (std::uint32_t s = 0; s < count; ++s) {
     if (!is(s, Status::kSample) || batch_added_[s] != batch_) continue;
@@ -364,12 +367,21 @@ void Search::query_new_samples() {
     touched_.push_back(s);
     for (const std::uint32_t w : neighbours_) {
       if (k_nearest_ ? w == s : !is(w, Status::kVertex)) continue;
-      if (rev_head_[w] == kNone) touched_.push_back(w);
-      rev_next_.push_back(rev_head_[w]);
+      if (rev_end_[w]++ == 0) rev_touched_.push_back(w);  // rev_end_ counts w's pairs for now
+      rev_vertex_.push_back(w);
       rev_sample_.push_back(s);
-      rev_head_[w] = static_cast<std::uint32_t>(rev_sample_.size() - 1);
     }
   }
+  // Each vertex's pairs made contiguous, latest first (a counting sort by vertex): expand() reads
+  // them as one run instead of chasing a linked list through memory, in the same order.
+  std::uint32_t offset = 0;
+  for (const std::uint32_t w : rev_touched_) {
+    rev_begin_[w] = offset;
+    offset += rev_end_[w];
+    rev_end_[w] = rev_begin_[w];  // the fill position below, and w's end once filled
+  }
+  rev_flat_.resize(rev_sample_.size());
+  for (std::size_t p = rev_sample_.size(); p-- > 0;) rev_flat_[rev_end_[rev_vertex_[p]]++] = rev_sample_[p];
 }
 
 void Search::query_neighbours(std::uint32_t i) {
@@ -470,8 +482,7 @@ void Search::expand(std::uint32_t v) {
   // of index_: a rewired old vertex, or the start in the first batch.
   if (!everything) {
     neighbours_.clear();
-    for (std::uint32_t p = v < rev_head_.size() ? rev_head_[v] : kNone; p != kNone; p = rev_next_[p])
-      neighbours_.push_back(rev_sample_[p]);
+    if (v < rev_begin_.size()) neighbours_.assign(rev_flat_.begin() + rev_begin_[v], rev_flat_.begin() + rev_end_[v]);
   } else if (v < near_slot_.size() && near_slot_[v] != 0) {
     const std::uint32_t k = near_slot_[v] - 1;
     neighbours_.assign(near_.begin() + near_begin_[k], near_.begin() + near_begin_[k + 1]);
@@ -485,8 +496,9 @@ void Search::expand(std::uint32_t v) {
     listed_.resize(tree_.size(), 0);
     for (const std::uint32_t w : neighbours_) listed_[w] = 1;
     const std::size_t own = neighbours_.size();
-    for (std::uint32_t p = v < rev_head_.size() ? rev_head_[v] : kNone; p != kNone; p = rev_next_[p])
-      if (!listed_[rev_sample_[p]]) neighbours_.push_back(rev_sample_[p]);
+    if (v < rev_begin_.size())
+      for (std::uint32_t p = rev_begin_[v]; p < rev_end_[v]; ++p)
+        if (!listed_[rev_flat_[p]]) neighbours_.push_back(rev_flat_[p]);
     for (std::size_t j = 0; j < own; ++j) listed_[neighbours_[j]] = 0;
   }
   ++counters_.neighbour_queries;  // neighbourhoods looked up, by a query or from the batch's results
