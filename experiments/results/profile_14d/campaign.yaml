@@ -55,6 +55,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100

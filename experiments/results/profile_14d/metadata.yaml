@@ -1,10 +1,11 @@
-program: "ritstar 0.1.0 (git 0bcca76)"
+program: "ritstar 0.1.0 (git 5779cad)"
 build: "Release  -O3 -DNDEBUG parallel=tbb"
 cpu: "AMD EPYC"
 threads: 2
 host: "vm"
-started: "2026-12-21T12:48:35Z"
-peak_resident_kb: 15280
+started: "2026-12-21T21:28:42Z"
+peak_resident_kb: 15304
+phase_times: run_clock
 campaign: "profile_14d"
 config: "/work/main/experiments/configs/profile_14d.yaml"
 report: profile
@@ -62,6 +63,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
