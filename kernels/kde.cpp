@@ -226,31 +226,6 @@ void kde_sums_in_ball(const double* centres, std::size_t stride, std::size_t n, 
   }
 }
 
-namespace {
-
-// How far the single-precision squared distances of LineCandidates can fall below the exact ones,
-// for every centre the double tests keep (distance to the ball's centre at most sqrt(reach2)).
-// With u = 2^-24, M a bound on |coordinate| (centres and ball centre), a unit direction e and
-// R = reach2: each difference c_k - q_k is off by at most eta = 2uM + u|c_k - q_k| <= 4uM after
-// the inputs' and the subtraction's rounding; so the sum of squares by at most
-// 2 eta sum|delta_k| + d eta^2 <= 8uM sqrt(dR) + O(u^2), and the chain of d fused multiply-adds
-// adds at most d u R. The projection t = delta.e is off by at most eta sqrt(d) + u sqrt(R) from its
-// inputs and d u sqrt(R) from its chain, and |t| <= sqrt(R); the across distance d2 - t^2 (one
-// rounding) by at most the d2 error, 2 sqrt(R) times the t error and u R:
-// u (16 M sqrt(dR) + 3 (d + 1) R) in all, which bounds the d2 error too. The slack is eight times
-// that, with M^2 + 1 added for the second-order terms.
-double single_precision_slack(int d, double magnitude, double reach2) noexcept {
-  constexpr double kUnitRoundoff = 1.0 / 16777216.0;  // 2^-24
-  const double dd = static_cast<double>(d);
-  return 8.0 * kUnitRoundoff *
-         (16.0 * magnitude * std::sqrt(dd * reach2) + 3.0 * (dd + 1.0) * reach2 + magnitude * magnitude + 1.0);
-}
-
-// Single precision has 8 exponent bits; far below its range, so no coordinate or sum overflows.
-constexpr double kMaxSingleMagnitude = 1e6;
-
-}  // namespace
-
 void kde_sums_in_ball(const double* centres, const KdeSinglePrecisionCopy& single, std::size_t stride, std::size_t n,
                       int d, const double* points, int m, const double* ball_centre, double ball_radius,
                       double inv_two_sigma_sq, double* sums) noexcept {
@@ -260,12 +235,12 @@ void kde_sums_in_ball(const double* centres, const KdeSinglePrecisionCopy& singl
   const PointLine line = point_line(points, m, d, ball_centre, cutoff);
   double magnitude = single.max_abs_coordinate;
   for (int k = 0; k < d; ++k) magnitude = std::max(magnitude, std::abs(ball_centre[k]));
-  if (!line.usable || single.rows == nullptr || !(magnitude <= kMaxSingleMagnitude)) {
+  if (!line.usable || single.rows == nullptr || !(magnitude <= kLineCandidatesMaxMagnitude)) {
     kde_sums_in_ball(centres, stride, n, d, points, m, ball_centre, ball_radius, inv_two_sigma_sq, sums);
     return;
   }
   // The limits in single precision, widened by the slack (and by 1e-6 for their own rounding).
-  const double slack = single_precision_slack(d, magnitude, reach2);
+  const double slack = line_candidates_slack(d, magnitude, reach2);
   const auto max_dist2 = static_cast<float>((reach2 + slack) * (1.0 + 1e-6));
   const auto max_across2 = static_cast<float>((line.bound2 + slack) * (1.0 + 1e-6));
   float query[kMaxBallDim], direction[kMaxBallDim];

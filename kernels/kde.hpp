@@ -42,7 +42,7 @@ struct KdeSinglePrecisionCopy {
 
 // kde_sums_in_ball with the pass over all n centres made in single precision
 // (kernels::simd::line_candidates: half the bytes, twice the lanes), its limits widened past the
-// rounding of that arithmetic (see single_precision_slack in kde.cpp), and only the centres it
+// rounding of that arithmetic (kernels::line_candidates_slack), and only the centres it
 // keeps re-tested in double, by the same kernel and the same tests: so the same centres reach the
 // per-point sums, in the same order, and sums equal kde_sums_in_ball's bit for bit.
 void kde_sums_in_ball(const double* centres, const KdeSinglePrecisionCopy& single, std::size_t stride, std::size_t n,

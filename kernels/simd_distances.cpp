@@ -2,6 +2,7 @@
 // dispatch table are compiled once (HWY_ONCE).
 #include "kernels/simd_distances.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 #undef HWY_TARGET_INCLUDE
@@ -139,6 +140,23 @@ HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace ritstar::kernels {
+
+// With u = 2^-24, M the magnitude bound, a unit (or zero) direction e and R = max_dist2: each
+// difference c_k - q_k is off by at most eta = 2uM + u|c_k - q_k| <= 4uM after the inputs' and the
+// subtraction's rounding; so the sum of squares by at most 2 eta sum|delta_k| + d eta^2 <=
+// 8uM sqrt(dR) + O(u^2), and the chain of d fused multiply-adds adds at most d u R (twice that
+// on targets without them: one rounding for the product, one for the sum). The projection
+// t = delta.e is off by at most eta sqrt(d) + u sqrt(R) from its inputs and d u sqrt(R) from its
+// chain, and |t| <= sqrt(R); the across distance d2 - t^2 (one rounding) by at most the d2 error,
+// 2 sqrt(R) times the t error and u R: u (16 M sqrt(dR) + 3 (d + 1) R) in all, which bounds the
+// d2 error too. The slack is eight times that, with M^2 + 1 added for the second-order terms.
+// Below M = 10^6 no coordinate, difference or sum comes near single precision's range.
+double line_candidates_slack(int d, double magnitude, double max_dist2) noexcept {
+  constexpr double kUnitRoundoff = 1.0 / 16777216.0;  // 2^-24
+  const double dd = static_cast<double>(d);
+  return 8.0 * kUnitRoundoff *
+         (16.0 * magnitude * std::sqrt(dd * max_dist2) + 3.0 * (dd + 1.0) * max_dist2 + magnitude * magnitude + 1.0);
+}
 
 HWY_EXPORT(SquaredDistances);
 HWY_EXPORT(DistancesAndProjections);

@@ -22,6 +22,15 @@ namespace ritstar::kernels {
 // widens both limits past the rounding of single precision and re-tests the points it keeps in
 // double; the scalar reference rounds differently (no fused multiply-adds), so the two agree
 // except for points within rounding of a limit.
+// How far line_candidates' single-precision dist2 and dist2 - along^2 can lie below the exact
+// values of the same double inputs, for every point whose exact dist2 is at most max_dist2,
+// when no coordinate of the points or the query exceeds `magnitude` in absolute value (at most
+// kLineCandidatesMaxMagnitude) and the direction has unit length or is zero (the derivation is
+// beside the definition). A caller that widens both limits by it, and by the limits' own rounding
+// to float, keeps every point its double tests would keep.
+constexpr double kLineCandidatesMaxMagnitude = 1e6;
+double line_candidates_slack(int d, double magnitude, double max_dist2) noexcept;
+
 namespace scalar {
 void squared_distances(const double* points, std::size_t stride, std::size_t n, int d, const double* query,
                        double* out) noexcept;

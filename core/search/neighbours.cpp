@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <limits>
 #include <nanoflann.hpp>
 #include <numeric>
@@ -216,6 +217,11 @@ struct NeighbourIndex::Impl {
   // Every point, structure-of-arrays: coordinate a of point i at soa[a * stride + i], with
   // stride = capacity, as the SIMD kernel reads it.
   std::vector<double> soa;
+  // The same points rounded to float, in the same layout, and a bound on |coordinate| over every
+  // point ever stored (it never shrinks: still a bound after a removal). A radius query's scan
+  // passes over these first (kernels::simd::line_candidates: half the bytes, twice the lanes).
+  std::vector<float> soa_single;
+  double max_abs = 0.0;
   std::size_t stride = 0;
   std::size_t count = 0;
   std::vector<std::uint32_t> ids;  // ids[i] of point i
@@ -235,6 +241,11 @@ struct NeighbourIndex::Impl {
   mutable std::vector<Match> scratch;  // the radix sort's other buffer
 
   double coordinate(std::size_t i, int a) const noexcept { return soa[static_cast<std::size_t>(a) * stride + i]; }
+  void set_coordinate(std::size_t i, int a, double value) noexcept {
+    soa[static_cast<std::size_t>(a) * stride + i] = value;
+    soa_single[static_cast<std::size_t>(a) * stride + i] = static_cast<float>(value);
+    max_abs = std::max(max_abs, std::abs(value));
+  }
 
   // The one distance every backend compares: nanoflann's L2_Simple order (q - p, axis by axis).
   double exact_distance_sq(std::size_t i, const double* query) const noexcept {
@@ -249,17 +260,22 @@ struct NeighbourIndex::Impl {
   void reserve(std::size_t capacity) {
     if (capacity <= stride) return;
     std::vector<double> grown(capacity * static_cast<std::size_t>(dim));
-    for (int a = 0; a < dim; ++a)
-      std::copy_n(soa.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(a) * stride), count,
-                  grown.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(a) * capacity));
+    std::vector<float> grown_single(capacity * static_cast<std::size_t>(dim));
+    for (int a = 0; a < dim; ++a) {
+      const auto from = static_cast<std::ptrdiff_t>(static_cast<std::size_t>(a) * stride);
+      const auto to = static_cast<std::ptrdiff_t>(static_cast<std::size_t>(a) * capacity);
+      std::copy_n(soa.begin() + from, count, grown.begin() + to);
+      std::copy_n(soa_single.begin() + from, count, grown_single.begin() + to);
+    }
     soa = std::move(grown);
+    soa_single = std::move(grown_single);
     stride = capacity;
     ids.reserve(capacity);
   }
 
   void append(const double* point, std::uint32_t id) {
     if (count == stride) reserve(std::max(kMinCapacity, 2 * stride));
-    for (int a = 0; a < dim; ++a) soa[static_cast<std::size_t>(a) * stride + count] = point[a];
+    for (int a = 0; a < dim; ++a) set_coordinate(count, a, point[a]);
     ids.push_back(id);
     if (!removed.empty()) removed.push_back(0);
     if (mapped) slot_of[id] = count;
@@ -276,9 +292,10 @@ struct NeighbourIndex::Impl {
     // Exactly n columns: a batch planner builds and only queries; an insert regrows once.
     stride = std::max(n, kMinCapacity);
     soa.assign(stride * static_cast<std::size_t>(dim), 0.0);
+    soa_single.assign(stride * static_cast<std::size_t>(dim), 0.0f);
+    max_abs = 0.0;
     for (std::size_t i = 0; i < n; ++i)
-      for (int a = 0; a < dim; ++a)
-        soa[static_cast<std::size_t>(a) * stride + i] = points[i * static_cast<std::size_t>(dim) + a];
+      for (int a = 0; a < dim; ++a) set_coordinate(i, a, points[i * static_cast<std::size_t>(dim) + a]);
     ids.assign(point_ids, point_ids + n);
     count = n;
     removed.clear();
@@ -348,7 +365,7 @@ struct NeighbourIndex::Impl {
       moved_ids[i] = ids[order[i]];
     }
     for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t a = 0; a < d; ++a) soa[a * stride + i] = moved_rows[i * d + a];
+      for (std::size_t a = 0; a < d; ++a) set_coordinate(i, static_cast<int>(a), moved_rows[i * d + a]);
     if (!removed.empty()) {
       std::vector<std::uint8_t> moved_marks(n);
       for (std::size_t i = 0; i < n; ++i) moved_marks[i] = removed[order[i]];
@@ -394,6 +411,31 @@ struct NeighbourIndex::Impl {
         limit = bound();
       }
     }
+  }
+
+  // scan() for a fixed bound, its first pass in single precision: the points the float distances
+  // keep, with the bound widened past their rounding (kernels::line_candidates_slack), are
+  // visited with their exact distance, in index order. That is every point the exact distance
+  // keeps (so the same matches in the same order) and a few more, which it then rejects.
+  // Returns false (nothing visited) where the coordinates are too large for single precision.
+  template <class Visit>
+  bool scan_single(std::size_t first, std::size_t last, const double* query, double bound, Visit visit) const noexcept {
+    constexpr int kMaxDim = 64;
+    double magnitude = max_abs;
+    for (int a = 0; a < dim; ++a) magnitude = std::max(magnitude, std::abs(query[a]));
+    if (dim > kMaxDim || !(magnitude <= kernels::kLineCandidatesMaxMagnitude) || !(bound < 1e300)) return false;
+    float query_single[kMaxDim], direction[kMaxDim] = {};  // a zero direction: along = 0, across = dist2
+    for (int a = 0; a < dim; ++a) query_single[a] = static_cast<float>(query[a]);
+    const double widened = (bound + kernels::line_candidates_slack(dim, magnitude, bound)) * (1.0 + 1e-6);
+    const auto limit = static_cast<float>(std::min(widened, 1e38));
+    std::uint32_t kept[kScanBlock];
+    for (std::size_t block = first; block < last; block += kScanBlock) {
+      const std::size_t len = std::min(kScanBlock, last - block);
+      const std::size_t found = kernels::simd::line_candidates(soa_single.data() + block, stride, len, dim,
+                                                               query_single, direction, limit, limit, kept);
+      for (std::size_t j = 0; j < found; ++j) visit(block + kept[j], exact_distance_sq(block + kept[j], query));
+    }
+    return true;
   }
 
   // The points strictly within radius of query, into matches, unordered.
@@ -482,11 +524,12 @@ void NeighbourIndex::Impl::radius_matches(const double* query, double radius) co
     m.tree->findNeighbors(collector, query, nanoflann::SearchParams(32, 0.0f, false));
   }
   const double bound = inflate(radius_sq);
-  m.scan(
-      m.tree_count, m.count, query, [bound] { return bound; },
-      [&m, radius_sq](std::size_t i, double dist_sq) {
-        if (dist_sq < radius_sq && !m.is_removed(i)) m.matches.emplace_back(m.ids[i], dist_sq);
-      });
+  const auto keep = [&m, radius_sq](std::size_t i, double dist_sq) {
+    if (dist_sq < radius_sq && !m.is_removed(i)) m.matches.emplace_back(m.ids[i], dist_sq);
+  };
+  if (!m.scan_single(m.tree_count, m.count, query, bound, keep))
+    m.scan(
+        m.tree_count, m.count, query, [bound] { return bound; }, keep);
 }
 
 void NeighbourIndex::knn_search(const double* query, std::size_t k, std::vector<std::uint32_t>& out) const {

@@ -15,8 +15,9 @@
 #include <utility>
 #include <vector>
 
-#include "core/search/neighbours.hpp"
 #include "core/model/rng.hpp"
+#include "core/search/neighbours.hpp"
+#include "tests/support/simd_targets.hpp"
 
 namespace ritstar {
 namespace {
@@ -181,6 +182,44 @@ TEST_P(NeighbourBackends, LatticeTiesAndDuplicatesAgree) {
   for (const int r2 : {1, 2, 3, 5, 8}) radii.push_back(std::sqrt(static_cast<double>(r2)));
   expect_all_agree({&indices[0], &indices[1], &indices[2]}, ref, n, queries, radii, {1, 2, 5, 9, 33, 100},
                    "lattice d=" + std::to_string(d));
+}
+
+// The scan's first pass runs in single precision with its bound widened past that rounding: it
+// must keep every point the exact distance keeps. Points on the sphere of the radius, at
+// r (1 -/+ 1e-12) from the query, at coordinates near 500 (where a float rounds by ~3e-5): the
+// query returns exactly the inner ones, on every SIMD target.
+TEST(NeighbourIndexScan, SinglePrecisionPassKeepsThePointsJustInsideFarFromTheOrigin) {
+  test_support::for_each_target([&] {
+    for (const int d : {2, 3, 6, 14}) {
+      RandomStream rng(40 + static_cast<std::uint64_t>(d), StreamId::kTesting);
+      const auto dd = static_cast<std::size_t>(d);
+      std::vector<double> query(dd);
+      for (double& q : query) q = 500.0 + rng.uniform01();
+      const double r = 0.3;
+      constexpr std::size_t n = 600;
+      std::vector<double> points(n * dd);
+      std::vector<std::uint32_t> ids(n), inside;
+      for (std::size_t i = 0; i < n; ++i) {
+        std::vector<double> w(dd);
+        double norm = 0.0;
+        for (double& x : w) {
+          x = rng.uniform01() - 0.5;
+          norm += x * x;
+        }
+        const double at = r * (i % 2 == 0 ? 1.0 - 1e-12 : 1.0 + 1e-12) / std::sqrt(norm);
+        for (std::size_t a = 0; a < dd; ++a) points[i * dd + a] = query[a] + at * w[a];
+        ids[i] = static_cast<std::uint32_t>(i);
+      }
+      const Reference ref{points, ids, d};
+      const auto expected = ref.radius(n, query.data(), r);
+      EXPECT_GE(expected.size(), n / 2 - 5) << "d=" << d;  // the inner points, up to rounding
+      NeighbourIndex scan(NeighbourBackend::kBruteForce);
+      scan.build(points.data(), ids.data(), n, d);
+      std::vector<std::uint32_t> out;
+      scan.radius_search(query.data(), r, out);
+      EXPECT_EQ(out, expected) << "d=" << d;
+    }
+  });
 }
 
 TEST_P(NeighbourBackends, IncrementalInsertsAgreeAcrossRebuildsAndSwitches) {
