@@ -218,7 +218,7 @@ struct NeighbourIndex::Impl {
   // stride = capacity, as the SIMD kernel reads it.
   std::vector<double> soa;
   // The same points rounded to float, in the same layout, and a bound on |coordinate| over every
-  // point ever stored (it never shrinks: still a bound after a removal). A radius query's scan
+  // point stored since the last assign() (a removal leaves it a bound). A radius query's scan
   // passes over these first (kernels::simd::line_candidates: half the bytes, twice the lanes).
   std::vector<float> soa_single;
   double max_abs = 0.0;
