@@ -6,11 +6,11 @@
 #include <limits>
 #include <optional>
 #include <queue>
-#include <unordered_set>
 #include <vector>
 
 #include "core/evaluation/edge_batcher.hpp"
 #include "core/model/error.hpp"
+#include "core/model/flat_hash.hpp"
 #include "core/model/parallel.hpp"
 #include "core/planners/run_context.hpp"
 #include "core/search/admissible_set.hpp"
@@ -114,7 +114,7 @@ class Search : private RunContext {
   // and the edge is not known to be in collision.
   bool worth_evaluating(const EdgeEntry& e) const {
     return !is(e.target, Status::kDead) && e.bound_cost < tree_.cost_to_come(e.target) &&
-           !invalid_edges_.count(edge_key(e.source, e.target));
+           !invalid_edges_.contains(edge_key(e.source, e.target));
   }
   void requeue(std::uint32_t v);
   void connect(std::uint32_t parent, std::uint32_t child, double edge_cost);
@@ -197,7 +197,7 @@ class Search : private RunContext {
   std::vector<std::uint8_t> expand_vertices_;  // expansion also considers tree vertices (rewiring)
   std::vector<double> expanded_cost_;          // g(v) at v's last expansion in this batch (inf: none)
   std::vector<std::uint8_t> expanded_with_vertices_;  // that expansion also considered vertices
-  std::unordered_set<std::uint64_t> invalid_edges_;
+  FlatU64Map<std::uint8_t> invalid_edges_;            // the edges found in collision (values unused)
   std::uint32_t start_id_ = 0;
   std::uint32_t goal_id_ = 1;
 
@@ -517,7 +517,7 @@ void Search::expand(std::uint32_t v) {
       if (tree_.parent(w) == static_cast<std::int32_t>(v) || tree_.parent(v) == static_cast<std::int32_t>(w)) continue;
       if (!(bound_cost < tree_.cost_to_come(w))) continue;
     }
-    if (invalid_edges_.count(edge_key(v, w))) continue;
+    if (invalid_edges_.contains(edge_key(v, w))) continue;
     if (!ordered) {
       edge_queue_.push(EdgeEntry{bound, bound_cost, bound, bound_cost, v, w, generation_[v]});
       continue;
@@ -708,7 +708,7 @@ void Search::process_batch() {
     // Algorithm 1, line 12: the cascade.
     const EdgeEvaluation eval = evaluate_edge(edge, edge_threshold(u, v));
     if (eval.outcome == EdgeOutcome::kInCollision) {
-      invalid_edges_.insert(edge_key(u, v));
+      invalid_edges_.try_emplace(edge_key(u, v), 1);
       if (s_.carm.enabled && eval.has_hit) {  // Algorithm 1, line 15
         carm().record_collision(hit_.data());
         ++counters_.collision_points;
@@ -756,7 +756,7 @@ void Search::count_idle_expansions() {
 }
 
 void Search::drop_uncertified_edge(std::uint32_t parent, std::uint32_t child, bool has_hit) {
-  invalid_edges_.insert(edge_key(parent, child));
+  invalid_edges_.try_emplace(edge_key(parent, child), 1);
   if (s_.carm.enabled && has_hit) {  // Algorithm 1, line 15, as for an edge found in collision
     carm().record_collision(hit_.data());
     ++counters_.collision_points;
