@@ -4,7 +4,7 @@ cpu: "AMD EPYC"
 threads: 2
 host: "vm"
 started: "2026-12-21T11:47:03Z"
-peak_resident_kb: 15908
+peak_resident_kb: 16896
 campaign: "table5_ablation"
 config: "/work/main/experiments/configs/table5_ablation.yaml"
 report: ablation
