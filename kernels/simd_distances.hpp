@@ -18,11 +18,13 @@ namespace ritstar::kernels {
 // line_candidates: in single precision, the indices i (ascending, written to out, which needs n
 // entries; the count is returned) of the points whose squared distance to `query` is at most
 // max_dist2 and whose squared distance to the line through `query` along the unit `direction`,
-// dist2 - along^2, is at most max_across2. A filter for CARM's ball sums (kernels/kde.cpp), which
-// widens both limits past the rounding of single precision and re-tests the points it keeps in
-// double; the scalar reference rounds differently (no fused multiply-adds), so the two agree
-// except for points within rounding of a limit.
-// How far line_candidates' single-precision dist2 and dist2 - along^2 can lie below the exact
+// dist2 - along^2, is at most max_across2 (a zero direction makes that dist2 again). A filter for
+// CARM's ball sums (kernels/kde.cpp) and the neighbour index's radius scans
+// (core/search/neighbours.cpp), which widen the limits past the rounding of single precision
+// and re-test the points it keeps in double; the scalar reference rounds differently (no fused
+// multiply-adds), so the two agree except for points within rounding of a limit.
+//
+// line_candidates_slack: how far line_candidates' single-precision dist2 and dist2 - along^2 can lie below the exact
 // values of the same double inputs, for every point whose exact dist2 is at most max_dist2,
 // when no coordinate of the points or the query exceeds `magnitude` in absolute value (at most
 // kLineCandidatesMaxMagnitude) and the direction has unit length or is zero (the derivation is
