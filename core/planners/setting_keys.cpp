@@ -326,6 +326,10 @@ const std::vector<SettingEntry>& entries() {
              RITSTAR_FIELD(AptSettings, charge_steepness)),
       integer("apt.force_passes", "force-direction updates per state and batch (kept while the invalid ratio falls)",
               RITSTAR_FIELD(AptSettings, force_passes)),
+      boolean("apt.on_demand_neighbours",
+              "a state's neighbourhood selected on a search's first step from it in a batch, not symmetrised "
+              "(OMPL EIT*'s lazy lists); false: all each batch, symmetric closure",
+              RITSTAR_FIELD(AptSettings, on_demand_neighbours)),
   };
   return table;
 }

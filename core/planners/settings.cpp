@@ -73,6 +73,9 @@ void AptSettings::validate(int max_batch_size) const {
   if (!(charge_steepness > 0.0) || !std::isfinite(charge_steepness))
     throw InputError("apt.charge_steepness", "must be positive");
   if (force_passes < 1 || force_passes > 16) throw InputError("apt.force_passes", "must be in [1, 16]");
+  if (connection == NeighbourConnection::kKNearest && on_demand_neighbours)
+    throw InputError("apt.on_demand_neighbours",
+                     "needs apt.connection = radius: the k-nearest graph keeps its lists from batch to batch");
   if (connection == NeighbourConnection::kKNearest && elliptical_neighbours)
     throw InputError("apt.connection",
                      "k_nearest needs apt.elliptical_neighbours = false: the elliptical module stretches the r-disc");

@@ -268,6 +268,13 @@ struct AptSettings {
   double min_charge = 0.1;       // TotalForce minCharges_
   double charge_steepness = 6.0;  // TotalForce tanh decay, tanh(6 (m~ - 0.5))
   int force_passes = 3;          // RandomGeometricGraph: one force update plus at most two more
+  // false: every state's neighbourhood is selected each batch and the graph takes the symmetric
+  // closure (the form the campaigns ran). true: a state's neighbourhood is selected when a
+  // search first steps from it in a batch, and is its own selection only (OMPL EIT*'s
+  // getNeighbors, cached per batch tag, which the authors' APT* builds on). Not results-identical:
+  // the relation is no longer symmetric. Needs connection = radius (the k-nearest graph has no
+  // extension to select with).
+  bool on_demand_neighbours = false;
   // kRadius: EIT*'s r-disc RGG, the authors' (their neighbourhoods deform it). kKNearest: EIT*'s
   // k-nearest RGG (eit.use_k_nearest's graph: k = ceil(eit.rewire_factor radius_factor (e + e/d)
   // log n), n the samples without start and goal, OMPL's EIT* count), made symmetric by its

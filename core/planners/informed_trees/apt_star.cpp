@@ -127,6 +127,7 @@ class AptExtension final : public RggExtension {
   // The graph's r-disc query is left to select_neighbours: with the elliptical module on, the
   // ball is read off the larger query the fit makes anyway.
   bool finds_ball() const noexcept override { return true; }
+  bool on_demand() const noexcept override { return s_.on_demand_neighbours; }
 
   void select_neighbours(const BidirectionalGraph& graph, std::uint32_t i, std::vector<std::uint32_t>& found) override {
     const double* z = graph.coordinates(i);

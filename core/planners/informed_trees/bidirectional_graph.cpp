@@ -164,6 +164,17 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
   const std::size_t query_k = k + k / 2;
   const bool extended = extension_ && !connect_all && !rgg_.use_k_nearest;
   if (extended) extension_->on_batch(*this);
+  ++neighbour_batch_;
+  on_demand_ = extended && extension_->on_demand();
+  if (on_demand_) {
+    // The lists are selected on first use (select_neighbours_now); knn_ is the k-nearest
+    // model's, which this is not.
+    selected_in_.resize(size(), 0);
+    knn_kept_ = false;
+    knn_.clear();
+    knn_first_new_ = size();
+    return;
+  }
   knn_.resize(size());
   own_sorted_.resize(size());
   reverse_.resize(size());
@@ -247,6 +258,22 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
     std::set_union(own_sorted_[i].begin(), own_sorted_[i].end(), reverse_[i].begin(), reverse_[i].end(),
                    std::back_inserter(list));
   }
+}
+
+void BidirectionalGraph::select_neighbours_now(std::uint32_t i) {
+  selected_in_[i] = neighbour_batch_;
+  std::vector<std::uint32_t>& list = neighbours_[i];
+  list.clear();
+  if (!live(i)) return;
+  ScopedTimer timer(counters_.time_neighbours_s);
+  on_demand_found_.clear();
+  if (!extension_->finds_ball()) index_.radius_search(coordinates(i), radius_, on_demand_found_);
+  extension_->select_neighbours(*this, i, on_demand_found_);
+  ++counters_.neighbour_queries;
+  for (const std::uint32_t j : on_demand_found_)
+    if (j != i) list.push_back(j);
+  std::sort(list.begin(), list.end());
+  list.erase(std::unique(list.begin(), list.end()), list.end());
 }
 
 void BidirectionalGraph::add_batch() {

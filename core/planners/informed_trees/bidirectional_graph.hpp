@@ -80,6 +80,13 @@ class RggExtension {
   // True for an extension whose own, larger query yields the r-disc neighbours anyway: the graph
   // then skips its query of them.
   virtual bool finds_ball() const noexcept { return false; }
+  // True: a state's neighbours are selected when a search first steps from it in a batch, and
+  // are its own selection only, without the symmetric closure (OMPL EIT*'s getNeighbors, which
+  // queries on first use and caches per batch tag, and which APT*'s authors build on). The
+  // closure needs every state's selection, so the eager form selects them all each batch, even
+  // where the searches visit a few (APT*'s late batches of a few samples; issue 13). An
+  // asymmetric relation: the reverse searches then take i's own selection as its predecessors.
+  virtual bool on_demand() const noexcept { return false; }
 };
 using RggExtensionFactory = std::function<std::unique_ptr<RggExtension>(const Problem&, const PlannerSettings&)>;
 
@@ -116,8 +123,13 @@ class BidirectionalGraph : private RunContext {
   double h_start(std::uint32_t i) const noexcept { return to_start_[i]; }  // c_hat(start, i)
   double h_goal(std::uint32_t i) const noexcept { return to_goal_[i]; }    // c_hat(i, goal)
   // The RGG neighbours of a live state (sorted, without itself), symmetric: b is a neighbour of a
-  // exactly when a is one of b. Invalid edges are not filtered here.
-  const std::vector<std::uint32_t>& neighbours(std::uint32_t i) const noexcept { return neighbours_[i]; }
+  // exactly when a is one of b -- unless the extension selects them on demand
+  // (RggExtension::on_demand), when they are i's own selection, made here on first use in a
+  // batch. Invalid edges are not filtered here.
+  const std::vector<std::uint32_t>& neighbours(std::uint32_t i) {
+    select_on_demand(i);
+    return neighbours_[i];
+  }
   // Each edge's mark: the flag kInvalidEdge once it is known to be in collision, and in the other
   // bits a count the search keeps for it (EIT*'s sparse checks done, or its own validated value;
   // 0 when never set). One table for both, so that the searches' hot paths -- is the edge
@@ -146,7 +158,7 @@ class BidirectionalGraph : private RunContext {
   // earlier, denser batch need not be in the current RGG), skipping i, the start (no edge
   // improves it), dead states and edges known to be invalid. A relative may be reported twice.
   template <class F>
-  void for_each_successor(std::uint32_t i, F&& f) const {
+  void for_each_successor(std::uint32_t i, F&& f) {
     for_each_successor_if(i, [](std::uint32_t) { return true; }, f);
   }
   // The same for the successors j that also pass `wanted(j)`, which is asked before the
@@ -155,18 +167,18 @@ class BidirectionalGraph : private RunContext {
   // it may leave a value for f (f(j), if called, follows wanted(j) with no other call between).
   // Each successor is tested once, except a tree relative that is also a neighbour.
   template <class Wanted, class F>
-  void for_each_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const {
+  void for_each_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) {
     for_each_marked_successor_if(i, wanted, [&](std::uint32_t j, std::uint64_t) { f(j); });
   }
   // The same, calling f(j, mark(i, j)) with the mark the invalid-edge test looked up anyway.
   template <class Wanted, class F>
-  void for_each_marked_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const {
+  void for_each_marked_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) {
     visit_marked_successors<false>(i, wanted, f);
   }
   // The same, reporting each successor once: a tree relative that is also an RGG neighbour is
   // skipped the second time (for a caller whose second visit would only repeat the first).
   template <class Wanted, class F>
-  void for_each_distinct_marked_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) const {
+  void for_each_distinct_marked_successor_if(std::uint32_t i, Wanted&& wanted, F&& f) {
     visit_marked_successors<true>(i, wanted, f);
   }
 
@@ -204,7 +216,12 @@ class BidirectionalGraph : private RunContext {
 
  private:
   template <bool kDistinct, class Wanted, class F>
-  void visit_marked_successors(std::uint32_t i, Wanted&& wanted, F&& f) const;
+  void visit_marked_successors(std::uint32_t i, Wanted&& wanted, F&& f);
+  // Selects i's neighbours for this batch if they are selected on demand and not yet selected.
+  void select_on_demand(std::uint32_t i) {
+    if (on_demand_ && selected_in_[i] != neighbour_batch_) select_neighbours_now(i);
+  }
+  void select_neighbours_now(std::uint32_t i);
   std::uint32_t add_state(const double* x, StateStatus status);
   void sample_batch();
   void prune();
@@ -238,6 +255,12 @@ class BidirectionalGraph : private RunContext {
   // Per-batch scratch of rebuild_neighbours, kept for its capacity.
   std::vector<std::vector<std::uint32_t>> own_sorted_, reverse_;
   double radius_ = 0.0;  // the batch's r-disc radius (infinite for k-nearest or a complete graph)
+  // On-demand selection (RggExtension::on_demand): whether this batch's lists are selected on
+  // first use, the number of the current rebuild, and per state the rebuild it was selected in.
+  bool on_demand_ = false;
+  std::uint32_t neighbour_batch_ = 0;
+  std::vector<std::uint32_t> selected_in_;
+  std::vector<std::uint32_t> on_demand_found_;
   FlatU64Map<std::uint64_t> marks_;  // edge -> its mark (kInvalidEdge flag | search count)
   FlatU64Map<double> valid_cost_;
 };
@@ -257,7 +280,8 @@ inline std::uint64_t BidirectionalGraph::full_checks(std::uint32_t a, std::uint3
 }
 
 template <bool kDistinct, class Wanted, class F>
-void BidirectionalGraph::visit_marked_successors(std::uint32_t i, Wanted&& wanted, F&& f) const {
+void BidirectionalGraph::visit_marked_successors(std::uint32_t i, Wanted&& wanted, F&& f) {
+  select_on_demand(i);
   const auto visit_live = [&](std::uint32_t j) {
     if (j == kStart || !wanted(j)) return;
     const std::uint64_t m = mark(i, j);
@@ -266,6 +290,7 @@ void BidirectionalGraph::visit_marked_successors(std::uint32_t i, Wanted&& wante
   };
   // The RGG neighbours are live: states die only in prune(), which rebuild_neighbours follows,
   // and the lists hold live states only (and never i). The test would be a cache miss each.
+  // Selecting another state's list on demand (in f) leaves this one in place.
   const std::vector<std::uint32_t>& near = neighbours_[i];
   for (const std::uint32_t j : near) visit_live(j);
   const auto visit = [&](std::uint32_t j) {

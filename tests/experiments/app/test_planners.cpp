@@ -140,6 +140,17 @@ TEST(Settings, ConnectionRuleIsASettingOfEveryBatchPlanner) {
   const PlannerSettings k = resolve_settings(apt, *env, {{"apt.connection", "k_nearest"}, {"apt.elliptical_neighbours", "false"}});
   EXPECT_EQ(value(apt, k, "apt.connection"), "k_nearest");
   EXPECT_THROW(resolve_settings(apt, *env, {{"apt.connection", "k_nearest"}}), InputError);
+  EXPECT_EQ(value(apt, apt.defaults, "apt.on_demand_neighbours"), "false");
+  EXPECT_TRUE(resolve_settings(apt, *env, {{"apt.on_demand_neighbours", "true"}}).apt.on_demand_neighbours);
+  try {
+    resolve_settings(apt, *env,
+                     {{"apt.connection", "k_nearest"},
+                      {"apt.elliptical_neighbours", "false"},
+                      {"apt.on_demand_neighbours", "true"}});
+    ADD_FAILURE() << "on-demand lists on the k-nearest graph were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("apt.on_demand_neighbours"), std::string::npos) << e.what();
+  }
   // AIT*/EIT* keep OMPL's switch (k-nearest by default).
   EXPECT_EQ(value(find_planner("ait"), find_planner("ait").defaults, "ait.use_k_nearest"), "true");
   EXPECT_EQ(value(find_planner("eit"), find_planner("eit").defaults, "eit.use_k_nearest"), "true");

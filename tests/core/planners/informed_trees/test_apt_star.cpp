@@ -381,6 +381,71 @@ TEST(AptStar, AdaptiveBatchesShrinkAfterTheFirstSolution) {
   EXPECT_EQ(adaptive.counters.batches, static_cast<std::uint64_t>(batches));
 }
 
+// apt.on_demand_neighbours: a state's list is selected on first use in a batch and is its own
+// selection only. The eager graph over the same states (the same seed draws the same samples;
+// no search runs) is the symmetric closure of those selections, so on demand each list is a
+// subset of the eager one, and the eager one is the on-demand list plus every state whose
+// on-demand list holds i. No selection is made before a list is asked for.
+TEST(AptExtension, OnDemandListsAreTheOwnSelectionsWhoseClosureIsTheEagerGraph) {
+  auto scene = square(0.1, 0.5, 0.9, 0.5, {{0.30, 0.15, 0.40, 0.85}, {0.60, 0.00, 0.70, 0.45}});
+  PlannerSettings settings = planner_entry("apt").defaults;
+  RggSettings rgg;
+  rgg.use_k_nearest = false;
+  rgg.rewire_factor = settings.eit.rewire_factor;
+  auto eager_extension = make_apt_extension(scene->problem, settings);
+  BidirectionalGraph eager(scene->problem, settings, rgg, 9, {}, eager_extension.get());
+  settings.apt.on_demand_neighbours = true;
+  auto lazy_extension = make_apt_extension(scene->problem, settings);
+  BidirectionalGraph lazy(scene->problem, settings, rgg, 9, {}, lazy_extension.get());
+  for (int batch = 1; batch <= 3; ++batch) {
+    eager.add_batch();
+    const std::uint64_t queries_before = lazy.counters().neighbour_queries;
+    lazy.add_batch();
+    EXPECT_EQ(lazy.counters().neighbour_queries, queries_before) << "batch " << batch;
+    ASSERT_EQ(lazy.size(), eager.size());
+    std::vector<std::vector<std::uint32_t>> own(lazy.size());
+    for (std::uint32_t i = 0; i < lazy.size(); ++i) {
+      ASSERT_EQ(std::vector<double>(lazy.state(i), lazy.state(i) + 2),
+                std::vector<double>(eager.state(i), eager.state(i) + 2));
+      own[i] = lazy.neighbours(i);
+    }
+    EXPECT_EQ(lazy.counters().neighbour_queries, queries_before + lazy.size()) << "one selection per state";
+    std::size_t one_way = 0;
+    for (std::uint32_t i = 0; i < lazy.size(); ++i) {
+      std::vector<std::uint32_t> closure = own[i];
+      for (std::uint32_t j = 0; j < lazy.size(); ++j)
+        if (std::binary_search(own[j].begin(), own[j].end(), i)) closure.push_back(j);
+      std::sort(closure.begin(), closure.end());
+      closure.erase(std::unique(closure.begin(), closure.end()), closure.end());
+      EXPECT_EQ(eager.neighbours(i), closure) << "batch " << batch << " state " << i;
+      one_way += closure.size() - own[i].size();
+      // Asked again in the same batch: the same list, no new selection.
+      EXPECT_EQ(lazy.neighbours(i), own[i]);
+    }
+    EXPECT_EQ(lazy.counters().neighbour_queries, queries_before + lazy.size());
+    if (batch == 3) {
+      EXPECT_GT(one_way, 0u) << "the prolate selections are not symmetric";
+    }
+  }
+}
+
+// On demand the search asks for fewer lists than the eager graph selects, its paths stay valid
+// under the exact check, and a seed repeats bit for bit.
+TEST(AptStar, OnDemandNeighboursSelectFewerListsAndStayCorrect) {
+  auto scene = square(0.1, 0.5, 0.9, 0.5, {{0.30, 0.15, 0.40, 0.85}, {0.60, 0.00, 0.70, 0.45}});
+  const auto on_demand = [](PlannerSettings& s) { s.apt.on_demand_neighbours = true; };
+  const PlanResult eager = run("apt", scene->problem, 4, 30);
+  const PlanResult lazy = run("apt", scene->problem, 4, 30, on_demand);
+  ASSERT_TRUE(lazy.success);
+  EXPECT_TRUE(lazy.path_valid_exact);
+  EXPECT_LT(lazy.counters.neighbour_queries, eager.counters.neighbour_queries);
+  const PlanResult again = run("apt", scene->problem, 4, 30, on_demand);
+  EXPECT_EQ(again.final_cost, lazy.final_cost);
+  EXPECT_EQ(again.path.waypoints, lazy.path.waypoints);
+  EXPECT_EQ(again.counters.edges_considered, lazy.counters.edges_considered);
+  EXPECT_EQ(again.counters.neighbour_queries, lazy.counters.neighbour_queries);
+}
+
 TEST(AptStar, EllipticalNeighboursChangeTheSearchAndStayCorrect) {
   auto scene = square(0.1, 0.5, 0.9, 0.5, {{0.30, 0.15, 0.40, 0.85}, {0.60, 0.00, 0.70, 0.45}});
   const PlanResult ball = run("apt", scene->problem, 4, 30, [](PlannerSettings& s) { s.apt.elliptical_neighbours = false; });
