@@ -59,7 +59,9 @@ class AitSearch final : public AsymmetricSearch {
     void remove(const Queued& e) { position[e.x] = -1; }
   };
   IndexedHeap<Queued, Positions> rqueue_;
-  EdgeQueue<ForwardKey> fqueue_;
+  // Indexed: LPA*'s steps re-key the queued edges into every state whose estimate changes, and a
+  // lazy queue's stale versions then took a quarter of AIT*'s time at its top (the same pops).
+  IndexedEdgeQueue<ForwardKey> fqueue_;
 };
 
 void AitSearch::begin_batch() {

@@ -535,6 +535,145 @@ class EdgeQueue {
   std::vector<std::vector<std::uint32_t>> incoming_;
 };
 
+// EdgeQueue's order and interface for a search that re-keys most of its queued edges (AIT*'s
+// forward queue: every change of a state's LPA* estimate re-keys the edges into it), as an
+// indexed binary heap: an update re-sifts the edge's one heap item in place instead of pushing a
+// new version, so no stale versions reach the top. The pop order is the same total order over
+// the queued entries (Entry's), so a search pops the same edges from either queue. Each edge
+// keeps its slot (entry, heap position) from its first insertion to clear(): a pop leaves the
+// map entry, as EdgeQueue's does, and a re-insertion reuses the slot.
+template <class Key>
+class IndexedEdgeQueue {
+ public:
+  using Entry = typename EdgeQueue<Key>::Entry;
+
+  void clear() {
+    for (const Item& it : heap_) incoming_[entries_[it.slot].v].clear();
+    heap_.clear();
+    entries_.clear();
+    position_.clear();
+    slot_of_.clear();
+  }
+  void reserve_states(std::size_t n) {
+    if (incoming_.size() < n) incoming_.resize(n);
+  }
+  bool empty() const noexcept { return heap_.empty(); }
+  std::size_t size() const noexcept { return heap_.size(); }
+  const Entry& top() const noexcept { return entries_[heap_.front().slot]; }
+
+  // Returns true when the edge was not queued before.
+  bool insert_or_update(std::uint32_t u, std::uint32_t v, const Key& key) {
+    const auto [found, fresh] = slot_of_.try_emplace(directed(u, v), static_cast<std::uint32_t>(entries_.size()));
+    const std::uint32_t slot = *found;
+    if (fresh) {
+      entries_.push_back(Entry{key, u, v});
+      position_.push_back(kNotQueued);
+    }
+    Entry& entry = entries_[slot];
+    const std::int32_t at = position_[slot];
+    if (at != kNotQueued) {
+      const bool earlier = Entry{key, u, v} < entry;
+      entry.key = key;
+      heap_[static_cast<std::size_t>(at)] = item(slot);
+      if (earlier)
+        sift_up(static_cast<std::size_t>(at));
+      else
+        sift_down(static_cast<std::size_t>(at));
+      return false;
+    }
+    entry.key = key;
+    incoming_[v].push_back(u);
+    heap_.push_back(item(slot));
+    sift_up(heap_.size() - 1);
+    return true;
+  }
+  Entry pop() {
+    const std::uint32_t slot = heap_.front().slot;
+    const Entry e = entries_[slot];
+    position_[slot] = kNotQueued;
+    const Item last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_.front() = last;
+      sift_down(0);
+    }
+    auto& in = incoming_[e.v];
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      if (in[k] == e.u) {
+        in[k] = in.back();
+        in.pop_back();
+        break;
+      }
+    }
+    return e;
+  }
+  // The sources of the queued edges into v, as EdgeQueue::sources_into (valid while callers
+  // re-key those edges: an update never touches the list).
+  const std::vector<std::uint32_t>& sources_into(std::uint32_t v) const noexcept { return incoming_[v]; }
+
+ private:
+  static constexpr std::int32_t kNotQueued = -1;
+  // The heap's items: the entry's first two keys (they decide almost every comparison) and its
+  // slot; equal or unordered first keys fall back to the entries' order.
+  static constexpr std::size_t kItemKeys = std::min<std::size_t>(2, sizeof(Key) / sizeof(double));
+  struct Item {
+    std::array<double, kItemKeys> keys;
+    std::uint32_t slot;
+  };
+  Item item(std::uint32_t slot) const noexcept {
+    Item it;
+    const double* k = edge_queue_detail::key_begin(entries_[slot].key);
+    for (std::size_t i = 0; i < kItemKeys; ++i) it.keys[i] = k[i];
+    it.slot = slot;
+    return it;
+  }
+  // Exactly entries_[a.slot] < entries_[b.slot].
+  bool before(const Item& a, const Item& b) const noexcept {
+    for (std::size_t k = 0; k < kItemKeys; ++k) {
+      if (a.keys[k] < b.keys[k]) return true;
+      if (b.keys[k] < a.keys[k]) return false;
+      if (!(a.keys[k] == b.keys[k])) break;  // unordered: Entry's own rule
+    }
+    return entries_[a.slot] < entries_[b.slot];
+  }
+  void place(std::size_t i, const Item& it) noexcept {
+    heap_[i] = it;
+    position_[it.slot] = static_cast<std::int32_t>(i);
+  }
+  void sift_up(std::size_t i) noexcept {
+    const Item it = heap_[i];
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 2;
+      if (!before(it, heap_[parent])) break;
+      place(i, heap_[parent]);
+      i = parent;
+    }
+    place(i, it);
+  }
+  void sift_down(std::size_t i) noexcept {
+    const Item it = heap_[i];
+    const std::size_t n = heap_.size();
+    for (;;) {
+      std::size_t child = 2 * i + 1;
+      if (child >= n) break;
+      if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
+      if (!before(heap_[child], it)) break;
+      place(i, heap_[child]);
+      i = child;
+    }
+    place(i, it);
+  }
+  static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
+    return (static_cast<std::uint64_t>(u) << 32) | v;
+  }
+
+  std::vector<Item> heap_;
+  std::vector<Entry> entries_;          // per slot: the edge and its latest key
+  std::vector<std::int32_t> position_;  // per slot: its place in heap_, or kNotQueued
+  FlatU64Map<std::uint32_t> slot_of_;   // directed edge -> its slot
+  std::vector<std::vector<std::uint32_t>> incoming_;
+};
+
 // What one run of AIT*, EIT* or APT* is given (AsymmetricPlanner builds it for each solve).
 struct SearchRun {
   const Problem& problem;

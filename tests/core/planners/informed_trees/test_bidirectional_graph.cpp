@@ -70,6 +70,18 @@ TEST(FlatU64Map, MatchesAnOrderedMapThroughInsertionsErasuresAndGrowth) {
   EXPECT_FALSE(map.contains(0));
 }
 
+// splitmix64 (Steele et al. 2014): the queue tests' fixed sequences of operations.
+struct SplitMix64 {
+  std::uint64_t state;
+  std::uint64_t operator()() noexcept {
+    state += 0x9e3779b97f4a7c15ULL;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+};
+
 TEST(EdgeQueue, OrdersByKeyThenEdgeAndUpdatesInPlace) {
   EdgeQueue<std::array<double, 2>> q;
   q.reserve_states(5);
@@ -114,14 +126,7 @@ TEST(EdgeQueue, MatchesAnOrderedModelThroughPopsReinsertionsAndCompactions) {
     }
     return best;
   };
-  std::uint64_t state = 12345;  // splitmix64: a fixed sequence of operations
-  const auto next = [&] {
-    state += 0x9e3779b97f4a7c15ULL;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  };
+  SplitMix64 next{12345};  // a fixed sequence of operations
   for (int step = 0; step < 40000; ++step) {
     const std::uint64_t r = next();
     const auto u = static_cast<std::uint32_t>(r % 23), v = static_cast<std::uint32_t>((r >> 8) % 23);
@@ -166,6 +171,65 @@ TEST(EdgeQueue, MatchesAnOrderedModelThroughPopsReinsertionsAndCompactions) {
   EXPECT_TRUE(q.empty());
   EXPECT_TRUE(q.insert_or_update(1, 2, {0.0, 0.0, 0.0}));
   EXPECT_EQ(q.size(), 1u);
+}
+
+// AIT*'s indexed forward queue pops the same edges as the lazy EdgeQueue: both driven by one
+// sequence of insertions, updates (to earlier and later keys), pops and re-insertions of popped
+// edges, with few key values so that ties fall back to the entry order, they must agree on the
+// top, the size and the sources of the queued edges into each target after every step, and a
+// plain ordered model on what is queued; also across clear().
+TEST(IndexedEdgeQueue, PopsWhatTheLazyQueueAndAnOrderedModelPop) {
+  using Key = std::array<double, 3>;
+  EdgeQueue<Key> lazy;
+  IndexedEdgeQueue<Key> indexed;
+  constexpr std::uint32_t kStates = 19;
+  lazy.reserve_states(kStates);
+  indexed.reserve_states(kStates);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, Key> model;
+  SplitMix64 next{987654321};  // a fixed sequence of operations
+  const auto sorted = [](std::vector<std::uint32_t> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  std::size_t pops = 0, updates = 0;
+  for (int step = 0; step < 30000; ++step) {
+    if (step == 20000) {
+      lazy.clear();
+      indexed.clear();
+      model.clear();
+    }
+    const std::uint64_t r = next();
+    const auto u = static_cast<std::uint32_t>(r % kStates), v = static_cast<std::uint32_t>((r >> 8) % kStates);
+    const Key key{static_cast<double>((r >> 16) % 5), static_cast<double>((r >> 24) % 3),
+                  static_cast<double>((r >> 32) % 4)};
+    if ((r >> 40) % 3 != 0) {
+      const bool fresh = model.find({u, v}) == model.end();
+      updates += fresh ? 0 : 1;
+      EXPECT_EQ(indexed.insert_or_update(u, v, key), fresh) << step;
+      EXPECT_EQ(lazy.insert_or_update(u, v, key), fresh) << step;
+      model[{u, v}] = key;
+    } else if (!model.empty()) {
+      const auto a = lazy.pop();
+      const auto b = indexed.pop();
+      ++pops;
+      ASSERT_EQ(a.u, b.u) << step;
+      ASSERT_EQ(a.v, b.v) << step;
+      EXPECT_EQ(a.key, b.key) << step;
+      ASSERT_EQ(model.count({b.u, b.v}), 1u) << step;
+      EXPECT_EQ(model.at({b.u, b.v}), b.key) << step;
+      for (const auto& [edge, k] : model) EXPECT_FALSE((EdgeQueue<Key>::Entry{k, edge.first, edge.second} < b)) << step;
+      model.erase({b.u, b.v});
+    }
+    ASSERT_EQ(indexed.size(), model.size()) << step;
+    ASSERT_EQ(indexed.empty(), model.empty()) << step;
+    if (!model.empty()) {
+      EXPECT_EQ(indexed.top().u, lazy.top().u) << step;
+      EXPECT_EQ(indexed.top().v, lazy.top().v) << step;
+    }
+    EXPECT_EQ(sorted(indexed.sources_into(v)), sorted(lazy.sources_into(v))) << step;
+  }
+  EXPECT_GT(pops, 5000u);
+  EXPECT_GT(updates, 5000u);
 }
 
 // An edge's mark holds the invalid flag and the search's count side by side: setting either
