@@ -60,21 +60,27 @@ constexpr std::size_t kRadixSortMin = 64;
 // Sorts matches by (distance, identifier), exactly as std::sort with `closer` does (the order is
 // total, so any correct sort gives the same sequence). Only for matches whose distances are
 // non-negative and not NaN, as a radius query's are (a sum of squares, kept only when below
-// the squared radius): their bit patterns, read as unsigned integers, order as the numbers do.
-// A stable LSD radix sort by those bits, 8 bits a pass, skipping bytes every match shares, then
-// each run of equal distances (rare) sorted by identifier.
-void radix_sort_matches(std::vector<Match>& matches, std::vector<Match>& scratch) {
+// the squared radius). Each distance is rounded to a float, a monotone map (a <= b gives
+// float(a) <= float(b)), whose bit patterns, read as unsigned integers, order as the numbers do:
+// a stable LSD radix sort by those 32 bits (8 a pass, skipping bytes every match shares) of
+// (float bits, position) words, half the passes the double's 64 bits took, puts the matches in
+// distance order except within runs of equal floats, and each such run (distances within a float's
+// rounding of each other, or equal) is then sorted exactly by `closer`.
+void radix_sort_matches(std::vector<Match>& matches, std::vector<Match>& scratch, std::vector<std::uint64_t>& words,
+                        std::vector<std::uint64_t>& words_scratch) {
   const std::size_t n = matches.size();
-  std::array<std::array<std::uint32_t, 256>, 8> counts{};
-  for (const Match& m : matches) {
-    const auto bits = std::bit_cast<std::uint64_t>(m.second);
-    for (int b = 0; b < 8; ++b) ++counts[b][(bits >> (8 * b)) & 0xff];
+  words.resize(n);
+  words_scratch.resize(n);
+  std::array<std::array<std::uint32_t, 256>, 4> counts{};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto bits = std::bit_cast<std::uint32_t>(static_cast<float>(matches[i].second));
+    words[i] = (static_cast<std::uint64_t>(bits) << 32) | i;
+    for (int b = 0; b < 4; ++b) ++counts[b][(bits >> (8 * b)) & 0xff];
   }
-  scratch.resize(n);
-  Match* from = matches.data();
-  Match* to = scratch.data();
-  const auto first_bits = std::bit_cast<std::uint64_t>(matches.front().second);
-  for (int b = 0; b < 8; ++b) {
+  std::uint64_t* from = words.data();
+  std::uint64_t* to = words_scratch.data();
+  const auto first_bits = static_cast<std::uint32_t>(words[0] >> 32);
+  for (int b = 0; b < 4; ++b) {
     auto& count = counts[b];
     if (count[(first_bits >> (8 * b)) & 0xff] == n) continue;  // every match has this byte
     std::uint32_t offset = 0;
@@ -84,18 +90,20 @@ void radix_sort_matches(std::vector<Match>& matches, std::vector<Match>& scratch
       offset += here;
     }
     for (std::size_t i = 0; i < n; ++i) {
-      const auto bits = std::bit_cast<std::uint64_t>(from[i].second);
+      const auto bits = static_cast<std::uint32_t>(from[i] >> 32);
       to[count[(bits >> (8 * b)) & 0xff]++] = from[i];
     }
     std::swap(from, to);
   }
-  if (from != matches.data()) std::copy_n(from, n, matches.data());
+  scratch.resize(n);
+  for (std::size_t i = 0; i < n; ++i) scratch[i] = matches[static_cast<std::uint32_t>(from[i])];
+  matches.swap(scratch);
   for (std::size_t i = 0; i < n;) {
     std::size_t j = i + 1;
-    while (j < n && matches[j].second == matches[i].second) ++j;
+    while (j < n && (from[j] >> 32) == (from[i] >> 32)) ++j;
     if (j - i > 1)
       std::sort(matches.begin() + static_cast<std::ptrdiff_t>(i), matches.begin() + static_cast<std::ptrdiff_t>(j),
-                [](const Match& a, const Match& c) noexcept { return a.first < c.first; });
+                closer);
     i = j;
   }
 }
@@ -239,6 +247,7 @@ struct NeighbourIndex::Impl {
   std::unique_ptr<Tree> tree;
   mutable std::vector<Match> matches;
   mutable std::vector<Match> scratch;  // the radix sort's other buffer
+  mutable std::vector<std::uint64_t> sort_words, sort_words_scratch;  // and its (float bits, position) words
 
   double coordinate(std::size_t i, int a) const noexcept { return soa[static_cast<std::size_t>(a) * stride + i]; }
   void set_coordinate(std::size_t i, int a, double value) noexcept {
@@ -445,7 +454,7 @@ struct NeighbourIndex::Impl {
   // `radius` marks a radius query's matches (see radix_sort_matches).
   void emit_sorted(std::vector<std::uint32_t>& out, bool radius = false) const {
     if (radius && matches.size() >= kRadixSortMin)
-      radix_sort_matches(matches, scratch);
+      radix_sort_matches(matches, scratch, sort_words, sort_words_scratch);
     else
       std::sort(matches.begin(), matches.end(), closer);
     out.clear();

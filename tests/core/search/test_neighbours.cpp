@@ -433,5 +433,49 @@ TEST(NeighbourIndexIncremental, EmptyStartSmallKAndRebuild) {
   EXPECT_EQ(out, std::vector<std::uint32_t>{5});
 }
 
+// A radius query's matches are ordered by a radix sort of their distances rounded to floats,
+// then each run of equal floats by the exact distance and the identifier. Distances closer than
+// a float resolves (squares of 0.5 (1 + k 1e-13)), each point twice under two identifiers, in a
+// storage order unrelated to the distance order, and far more than the radix sort's threshold:
+// every backend must return them in exact (distance, identifier) order.
+TEST(NeighbourIndex, RadiusMatchesCloserThanAFloatResolvesAreInExactOrder) {
+  constexpr int d = 3;
+  constexpr std::size_t kDistinct = 300;
+  std::vector<double> points;
+  std::vector<std::uint32_t> ids;
+  std::vector<std::pair<double, std::uint32_t>> expected;
+  for (std::size_t k = 0; k < kDistinct; ++k) {
+    const std::size_t spread = (k * 7919) % kDistinct;  // a permutation of 0..kDistinct-1
+    const double x = 0.5 * (1.0 + static_cast<double>(spread) * 1e-13);
+    for (int copy = 0; copy < 2; ++copy) {
+      const auto id = static_cast<std::uint32_t>((k * 104729 + static_cast<std::size_t>(copy) * 7) % 1000003);
+      points.insert(points.end(), {x, 0.0, 0.0});
+      ids.push_back(id);
+      expected.emplace_back(x * x, id);
+    }
+  }
+  // Points beyond the radius, which no backend may return.
+  for (std::size_t k = 0; k < 50; ++k) {
+    points.insert(points.end(), {0.0, 2.0 + static_cast<double>(k), 0.0});
+    ids.push_back(static_cast<std::uint32_t>(2000000 + k));
+  }
+  std::sort(expected.begin(), expected.end());
+  std::vector<std::uint32_t> expected_ids;
+  for (const auto& e : expected) expected_ids.push_back(e.second);
+  // The test is only worth something if floats merge most of these distances.
+  std::size_t distinct_floats = 1;
+  for (std::size_t i = 1; i < expected.size(); ++i)
+    distinct_floats += static_cast<float>(expected[i].first) != static_cast<float>(expected[i - 1].first);
+  ASSERT_LT(distinct_floats, kDistinct / 4);
+  const double query[d] = {0.0, 0.0, 0.0};
+  for (const NeighbourBackend backend : kBackends) {
+    NeighbourIndex index(backend);
+    index.build(points.data(), ids.data(), ids.size(), d);
+    std::vector<std::uint32_t> found;
+    index.radius_search(query, 1.0, found);
+    EXPECT_EQ(found, expected_ids) << name(backend);
+  }
+}
+
 }  // namespace
 }  // namespace ritstar
