@@ -4,7 +4,7 @@ cpu: "AMD EPYC"
 threads: 2
 host: "vm"
 started: "2026-12-21T11:14:41Z"
-peak_resident_kb: 16828
+peak_resident_kb: 17104
 campaign: "table4_benchmark"
 config: "/work/main/experiments/configs/table4_benchmark.yaml"
 report: benchmark
