@@ -4,7 +4,7 @@ cpu: "AMD EPYC"
 threads: 2
 host: "vm"
 started: "2026-12-21T11:04:52Z"
-peak_resident_kb: 15292
+peak_resident_kb: 15748
 campaign: "carm_no_prior_6d"
 config: "/work/main/experiments/configs/carm_no_prior_6d.yaml"
 report: carm

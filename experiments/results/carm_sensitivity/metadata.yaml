@@ -4,7 +4,7 @@ cpu: "AMD EPYC"
 threads: 2
 host: "vm"
 started: "2026-12-21T10:59:16Z"
-peak_resident_kb: 17420
+peak_resident_kb: 23032
 campaign: "carm_sensitivity"
 config: "/work/main/experiments/configs/carm_sensitivity.yaml"
 report: sweep
