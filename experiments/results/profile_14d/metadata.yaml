@@ -4,7 +4,7 @@ cpu: "AMD EPYC"
 threads: 2
 host: "vm"
 started: "2026-12-21T21:28:42Z"
-peak_resident_kb: 15196
+peak_resident_kb: 15308
 phase_times: run_clock
 campaign: "profile_14d"
 config: "/work/main/experiments/configs/profile_14d.yaml"
