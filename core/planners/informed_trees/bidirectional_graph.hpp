@@ -74,7 +74,7 @@ class RggExtension {
   virtual void on_batch(const BidirectionalGraph& graph) = 0;
   // `found` holds state i's r-disc neighbours from graph.index() (by distance, then id, i
   // itself included); the extension may replace them with other live states. The graph then
-  // takes the symmetric closure. With finds_ball(), found arrives empty instead, and the
+  // takes the symmetric closure (unless on_demand()). With finds_ball(), found arrives empty instead, and the
   // extension puts those r-disc neighbours (or its own) there itself.
   virtual void select_neighbours(const BidirectionalGraph& graph, std::uint32_t i, std::vector<std::uint32_t>& found) = 0;
   // True for an extension whose own, larger query yields the r-disc neighbours anyway: the graph
