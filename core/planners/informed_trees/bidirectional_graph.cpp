@@ -232,20 +232,14 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
       found.clear();
       const std::size_t take = std::min(k, own.size());
       for (std::size_t m = 0; m < take; ++m) found.push_back(own[m].second);
+    } else if (extended) {
+      extension_selection(i, found);
     } else {
-      if (extended && extension_->finds_ball()) {
-        found.clear();
-      } else {
-        index_.radius_search(query, radius, found);
-      }
-      if (extended) extension_->select_neighbours(*this, i, found);
+      index_.radius_search(query, radius, found);
     }
     ++counters_.neighbour_queries;
     auto& mine = own_sorted_[i];
-    for (const std::uint32_t j : found)
-      if (j != i) mine.push_back(j);
-    std::sort(mine.begin(), mine.end());
-    mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+    sorted_without(i, found, mine);
     // Symmetric closure: the reverse searches need predecessors and successors to agree. States
     // are visited in increasing id, so every reverse list is built sorted.
     for (const std::uint32_t j : mine) reverse_[j].push_back(i);
@@ -260,20 +254,31 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
   }
 }
 
+void BidirectionalGraph::extension_selection(std::uint32_t i, std::vector<std::uint32_t>& found) {
+  if (extension_->finds_ball())
+    found.clear();
+  else
+    index_.radius_search(coordinates(i), radius_, found);
+  extension_->select_neighbours(*this, i, found);
+}
+
+void BidirectionalGraph::sorted_without(std::uint32_t i, const std::vector<std::uint32_t>& found,
+                                        std::vector<std::uint32_t>& list) {
+  for (const std::uint32_t j : found)
+    if (j != i) list.push_back(j);
+  std::sort(list.begin(), list.end());
+  list.erase(std::unique(list.begin(), list.end()), list.end());
+}
+
 void BidirectionalGraph::select_neighbours_now(std::uint32_t i) {
   selected_in_[i] = neighbour_batch_;
   std::vector<std::uint32_t>& list = neighbours_[i];
   list.clear();
   if (!live(i)) return;
   ScopedTimer timer(counters_.time_neighbours_s);
-  on_demand_found_.clear();
-  if (!extension_->finds_ball()) index_.radius_search(coordinates(i), radius_, on_demand_found_);
-  extension_->select_neighbours(*this, i, on_demand_found_);
+  extension_selection(i, on_demand_found_);
   ++counters_.neighbour_queries;
-  for (const std::uint32_t j : on_demand_found_)
-    if (j != i) list.push_back(j);
-  std::sort(list.begin(), list.end());
-  list.erase(std::unique(list.begin(), list.end()), list.end());
+  sorted_without(i, on_demand_found_, list);
 }
 
 void BidirectionalGraph::add_batch() {

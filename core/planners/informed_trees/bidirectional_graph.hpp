@@ -222,6 +222,12 @@ class BidirectionalGraph : private RunContext {
     if (on_demand_ && selected_in_[i] != neighbour_batch_) select_neighbours_now(i);
   }
   void select_neighbours_now(std::uint32_t i);
+  // The extension's selection for state i into found: the r-disc query (radius_) unless the
+  // extension finds the ball itself, then RggExtension::select_neighbours.
+  void extension_selection(std::uint32_t i, std::vector<std::uint32_t>& found);
+  // Appends found's states but i to list, sorted and without repeats.
+  static void sorted_without(std::uint32_t i, const std::vector<std::uint32_t>& found,
+                             std::vector<std::uint32_t>& list);
   std::uint32_t add_state(const double* x, StateStatus status);
   void sample_batch();
   void prune();
@@ -322,6 +328,20 @@ inline const double* key_begin(const double& k) noexcept { return &k; }
 template <std::size_t N>
 const double* key_begin(const std::array<double, N>& k) noexcept {
   return k.data();
+}
+// A directed edge (u, v) as one map key.
+inline std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
+  return (static_cast<std::uint64_t>(u) << 32) | v;
+}
+// Removes one u from a target's list of queued sources (order not kept).
+inline void remove_source(std::vector<std::uint32_t>& sources, std::uint32_t u) noexcept {
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    if (sources[k] == u) {
+      sources[k] = sources.back();
+      sources.pop_back();
+      return;
+    }
+  }
 }
 }  // namespace edge_queue_detail
 
@@ -476,19 +496,9 @@ class EdgeQueue {
   void erase_version(std::uint32_t version, std::uint32_t u, std::uint32_t v) {
     is_current_[version] = 0;  // its heap item is stale now; the map keeps the entry (see current_)
     --count_;
-    if constexpr (!IndexTargets) return;
-    auto& in = incoming_[v];
-    for (std::size_t k = 0; k < in.size(); ++k) {
-      if (in[k] == u) {
-        in[k] = in.back();
-        in.pop_back();
-        break;
-      }
-    }
+    if constexpr (IndexTargets) edge_queue_detail::remove_source(incoming_[v], u);
   }
-  static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
-    return (static_cast<std::uint64_t>(u) << 32) | v;
-  }
+  static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept { return edge_queue_detail::directed(u, v); }
   void push(std::uint32_t version) {
     heap_.push_back(item(versions_[version], version));
     std::push_heap(heap_.begin(), heap_.end(), later());
@@ -537,21 +547,20 @@ class EdgeQueue {
 
 // EdgeQueue's order and interface for a search that re-keys most of its queued edges (AIT*'s
 // forward queue: every change of a state's LPA* estimate re-keys the edges into it), as an
-// indexed binary heap: an update re-sifts the edge's one heap item in place instead of pushing a
-// new version, so no stale versions reach the top. The pop order is the same total order over
-// the queued entries (Entry's), so a search pops the same edges from either queue. Each edge
-// keeps its slot (entry, heap position) from its first insertion to clear(): a pop leaves the
-// map entry, as EdgeQueue's does, and a re-insertion reuses the slot.
+// IndexedHeap (core/model/flat_hash.hpp): an update re-sifts the edge's one heap entry in place
+// instead of pushing a new version, so no stale versions reach the top. The pop order is the same
+// total order over the queued entries (Entry's), so a search pops the same edges from either
+// queue. Each edge keeps its slot (its heap position) from its first insertion to clear(): a pop
+// leaves the map entry, as EdgeQueue's does, and a re-insertion reuses the slot.
 template <class Key>
 class IndexedEdgeQueue {
  public:
   using Entry = typename EdgeQueue<Key>::Entry;
 
   void clear() {
-    for (const Item& it : heap_) incoming_[entries_[it.slot].v].clear();
+    for (const Queued& q : heap_.items()) incoming_[q.entry.v].clear();
     heap_.clear();
-    entries_.clear();
-    position_.clear();
+    heap_.handles().position.clear();
     slot_of_.clear();
   }
   void reserve_states(std::size_t n) {
@@ -559,52 +568,28 @@ class IndexedEdgeQueue {
   }
   bool empty() const noexcept { return heap_.empty(); }
   std::size_t size() const noexcept { return heap_.size(); }
-  const Entry& top() const noexcept { return entries_[heap_.front().slot]; }
+  const Entry& top() const noexcept { return heap_.top().entry; }
 
   // Returns true when the edge was not queued before.
   bool insert_or_update(std::uint32_t u, std::uint32_t v, const Key& key) {
-    const auto [found, fresh] = slot_of_.try_emplace(directed(u, v), static_cast<std::uint32_t>(entries_.size()));
-    const std::uint32_t slot = *found;
-    if (fresh) {
-      entries_.push_back(Entry{key, u, v});
-      position_.push_back(kNotQueued);
-    }
-    Entry& entry = entries_[slot];
-    const std::int32_t at = position_[slot];
+    std::vector<std::int32_t>& position = heap_.handles().position;
+    const auto [found, fresh] =
+        slot_of_.try_emplace(edge_queue_detail::directed(u, v), static_cast<std::uint32_t>(position.size()));
+    if (fresh) position.push_back(kNotQueued);
+    const Queued queued{Entry{key, u, v}, *found};
+    const std::int32_t at = position[queued.slot];
     if (at != kNotQueued) {
-      const bool earlier = Entry{key, u, v} < entry;
-      entry.key = key;
-      heap_[static_cast<std::size_t>(at)] = item(slot);
-      if (earlier)
-        sift_up(static_cast<std::size_t>(at));
-      else
-        sift_down(static_cast<std::size_t>(at));
+      heap_.replace(static_cast<std::size_t>(at), queued);
       return false;
     }
-    entry.key = key;
     incoming_[v].push_back(u);
-    heap_.push_back(item(slot));
-    sift_up(heap_.size() - 1);
+    heap_.push(queued);
     return true;
   }
   Entry pop() {
-    const std::uint32_t slot = heap_.front().slot;
-    const Entry e = entries_[slot];
-    position_[slot] = kNotQueued;
-    const Item last = heap_.back();
-    heap_.pop_back();
-    if (!heap_.empty()) {
-      heap_.front() = last;
-      sift_down(0);
-    }
-    auto& in = incoming_[e.v];
-    for (std::size_t k = 0; k < in.size(); ++k) {
-      if (in[k] == e.u) {
-        in[k] = in.back();
-        in.pop_back();
-        break;
-      }
-    }
+    const Entry e = heap_.top().entry;
+    heap_.erase_at(0);
+    edge_queue_detail::remove_source(incoming_[e.v], e.u);
     return e;
   }
   // The sources of the queued edges into v, as EdgeQueue::sources_into (valid while callers
@@ -613,64 +598,20 @@ class IndexedEdgeQueue {
 
  private:
   static constexpr std::int32_t kNotQueued = -1;
-  // The heap's items: the entry's first two keys (they decide almost every comparison) and its
-  // slot; equal or unordered first keys fall back to the entries' order.
-  static constexpr std::size_t kItemKeys = std::min<std::size_t>(2, sizeof(Key) / sizeof(double));
-  struct Item {
-    std::array<double, kItemKeys> keys;
+  // A queued edge and its slot: the slot (kept from the edge's first insertion to clear()) holds
+  // the edge's place in the heap, or kNotQueued.
+  struct Queued {
+    Entry entry;
     std::uint32_t slot;
+    bool operator<(const Queued& o) const noexcept { return entry < o.entry; }
   };
-  Item item(std::uint32_t slot) const noexcept {
-    Item it;
-    const double* k = edge_queue_detail::key_begin(entries_[slot].key);
-    for (std::size_t i = 0; i < kItemKeys; ++i) it.keys[i] = k[i];
-    it.slot = slot;
-    return it;
-  }
-  // Exactly entries_[a.slot] < entries_[b.slot].
-  bool before(const Item& a, const Item& b) const noexcept {
-    for (std::size_t k = 0; k < kItemKeys; ++k) {
-      if (a.keys[k] < b.keys[k]) return true;
-      if (b.keys[k] < a.keys[k]) return false;
-      if (!(a.keys[k] == b.keys[k])) break;  // unordered: Entry's own rule
-    }
-    return entries_[a.slot] < entries_[b.slot];
-  }
-  void place(std::size_t i, const Item& it) noexcept {
-    heap_[i] = it;
-    position_[it.slot] = static_cast<std::int32_t>(i);
-  }
-  void sift_up(std::size_t i) noexcept {
-    const Item it = heap_[i];
-    while (i > 0) {
-      const std::size_t parent = (i - 1) / 2;
-      if (!before(it, heap_[parent])) break;
-      place(i, heap_[parent]);
-      i = parent;
-    }
-    place(i, it);
-  }
-  void sift_down(std::size_t i) noexcept {
-    const Item it = heap_[i];
-    const std::size_t n = heap_.size();
-    for (;;) {
-      std::size_t child = 2 * i + 1;
-      if (child >= n) break;
-      if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
-      if (!before(heap_[child], it)) break;
-      place(i, heap_[child]);
-      i = child;
-    }
-    place(i, it);
-  }
-  static std::uint64_t directed(std::uint32_t u, std::uint32_t v) noexcept {
-    return (static_cast<std::uint64_t>(u) << 32) | v;
-  }
-
-  std::vector<Item> heap_;
-  std::vector<Entry> entries_;          // per slot: the edge and its latest key
-  std::vector<std::int32_t> position_;  // per slot: its place in heap_, or kNotQueued
-  FlatU64Map<std::uint32_t> slot_of_;   // directed edge -> its slot
+  struct Positions {
+    std::vector<std::int32_t> position;  // per slot
+    void set(const Queued& q, std::size_t i) { position[q.slot] = static_cast<std::int32_t>(i); }
+    void remove(const Queued& q) { position[q.slot] = kNotQueued; }
+  };
+  IndexedHeap<Queued, Positions> heap_;
+  FlatU64Map<std::uint32_t> slot_of_;  // directed edge -> its slot
   std::vector<std::vector<std::uint32_t>> incoming_;
 };
 
