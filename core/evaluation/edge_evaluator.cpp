@@ -258,13 +258,43 @@ void EdgeEvaluator::prepare_cost(const double* u, const double* v, double thresh
       mid[i] = 0.5 * (u[i] + v[i]);
     }
     MetricCache::EdgeBounds bounds;
-    const double eta = cache_->deflation(u, v, bound_segments_ > 0 ? &bounds : nullptr);
-    double q_start = 0.0, q_mid = 0.0, q_end = 0.0;
+    double eta = 0.0;
     bool rejected = false;
-    if (bound_segments_ > 0 && bounds.integrand_lower > 0.0) {
-      out.l1_certified = certified_bound(u, v, bounds, threshold);
-      rejected = out.l1_certified >= threshold;
+    if (pieces_before_box_ && bound_segments_ >= 2 && cache_->cell_bounds(u, v, bounds) &&
+        bounds.integrand_lower > 0.0) {
+      // The pieces' bound before the box centre's diag(M(q)) (issue 13): on Tiago it rejects
+      // most edges the whole box's bound would (and more), so the box centre is evaluated only
+      // for the edges that pass, where eta_e needs it. The same decisions as certified_bound()
+      // after deflation(), at every threshold up to `threshold`: the cells' whole-edge bound is
+      // at most the box's (each entry is), and without the centre as an anchor the staged
+      // pieces' value is only a lower value of the full sum, which does not depend on anchors
+      // and is at least the box's bound; an edge that passes gets certified_bound()'s value.
+      const double cells_whole = bound_weight_ * bounds.integrand_lower * (1.0 - 1e-12);
+      double pieces = -std::numeric_limits<double>::infinity();
+      const bool have_pieces =
+          cells_whole < threshold &&
+          cache_->segment_bound(u, v, bounds, bound_segments_, segment_weight_.data(), threshold, pieces);
+      if (cells_whole >= threshold) {
+        out.l1_certified = cells_whole;
+        rejected = true;
+      } else if (have_pieces && pieces >= threshold) {
+        out.l1_certified = pieces;
+        rejected = true;
+      } else {
+        // pieces, if any, is the full sum (a partial value is returned only at threshold).
+        eta = cache_->finish_deflation(u, v, bounds);
+        const double whole = bound_weight_ * bounds.integrand_lower * (1.0 - 1e-12);
+        out.l1_certified = whole >= threshold || !have_pieces ? whole : std::max(whole, pieces);
+        rejected = out.l1_certified >= threshold;
+      }
+    } else {
+      eta = cache_->deflation(u, v, bound_segments_ > 0 ? &bounds : nullptr);
+      if (bound_segments_ > 0 && bounds.integrand_lower > 0.0) {
+        out.l1_certified = certified_bound(u, v, bounds, threshold);
+        rejected = out.l1_certified >= threshold;
+      }
     }
+    double q_start = 0.0, q_mid = 0.0, q_end = 0.0;
     if (rejected) {
       // The certified bound decided: L1/L2's estimates are not needed.
     } else if (cache_->scale_is_exact()) {

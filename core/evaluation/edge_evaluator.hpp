@@ -118,6 +118,11 @@ class EdgeEvaluator {
   // rejected at, the counters and the time are not.
   void set_bound_segments(int segments) noexcept;
   int bound_segments() const noexcept { return bound_segments_; }
+  // With k >= 2 pieces and a directional cache, prepare_cost() tests the cells' bound and the
+  // pieces' before it evaluates diag(M(q)) at the edge's box centre, which only the edges that
+  // pass then need (for eta_e). The same decisions and counters either way; false keeps the
+  // order of deflation() then certified_bound(), for the tests and benchmarks that compare them.
+  void set_pieces_before_box(bool on) noexcept { pieces_before_box_ = on; }
 
   const MotionCheckSettings& motion_settings() const noexcept { return motion_; }
 
@@ -143,6 +148,7 @@ class EdgeEvaluator {
   const MetricCache* cache_ = nullptr;
   int dim_;
   int bound_segments_ = 0;
+  bool pieces_before_box_ = true;
   // The sum of the GL weights (in node order), and W_j of set_bound_segments.
   double bound_weight_ = 0.0;
   std::array<double, MetricCache::kMaxBoundSegments> segment_weight_{};

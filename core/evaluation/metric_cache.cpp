@@ -329,57 +329,15 @@ void MetricCache::crossed_entry_bounds(const double* u, const double* v, double*
 }
 
 double MetricCache::deflation(const double* u, const double* v, EdgeBounds* bounds) const noexcept {
+  if (directional_) {
+    EdgeBounds local;
+    EdgeBounds& edge = bounds != nullptr ? *bounds : local;
+    cell_bounds(u, v, edge);
+    return finish_deflation(u, v, edge);
+  }
   if (bounds != nullptr) {
     bounds->integrand_lower = 0.0;
     bounds->has_centre = false;
-  }
-  if (directional_) {
-    // Sec. IV-C's argument along Delta (CascadeDeflation::kDirectional): L_i and U_i bound
-    // s G_ii over every cell crossed, hence every integrand value of the edge and every cached
-    // estimate lies in [sum L_i Delta_i^2, sum U_i Delta_i^2]. The integrand's lower side may
-    // also use the bounds over the edge's own bounding box, much smaller than a res = 3 cell
-    // (the larger of the two lower bounds is a lower bound); the upper side may not, because the
-    // cached estimates interpolate node values at the cells' corners, outside that box.
-    constexpr int kMaxDim = 32;
-    double lower[kMaxDim], upper[kMaxDim];
-    double scale_lower;
-    crossed_entry_bounds(u, v, lower, upper, scale_lower);
-    if (bounds != nullptr) {
-      std::copy(lower, lower + dim_, bounds->cell_lower.begin());
-      bounds->scale_lower = scale_lower;
-    }
-    double box_lo[kMaxDim], box_hi[kMaxDim], box_lower[kMaxDim], box_upper[kMaxDim];
-    for (int i = 0; i < dim_; ++i) {
-      box_lo[i] = std::min(u[i], v[i]);
-      box_hi[i] = std::max(u[i], v[i]);
-    }
-    // diagonal_entry_bounds(box) as its two steps where the field has them, so that the centre's
-    // values are kept (the same bounds: the same centre, values and arithmetic).
-    double centre[kMaxDim], centre_values[kMaxDim];
-    for (int i = 0; i < dim_; ++i) centre[i] = 0.5 * (box_lo[i] + box_hi[i]);
-    const bool valued = base_->diagonal_values(centre, 1, centre_values) &&
-                        base_->diagonal_entry_bounds_around(centre_values, box_lo, box_hi, box_lower, box_upper);
-    if (valued && bounds != nullptr) {
-      bounds->has_centre = true;
-      std::copy(centre, centre + dim_, bounds->centre.begin());
-      std::copy(centre_values, centre_values + dim_, bounds->centre_values.begin());
-    }
-    if (valued || base_->diagonal_entry_bounds(box_lo, box_hi, box_lower, box_upper))
-      for (int i = 0; i < dim_; ++i) lower[i] = std::max(lower[i], scale_lower * box_lower[i]);
-    // Delta is scaled to a largest component of 1 first: the ratio does not depend on its
-    // length, and the squares of a very short edge's components would otherwise underflow.
-    double longest = 0.0;
-    for (int i = 0; i < dim_; ++i) longest = std::max(longest, std::abs(v[i] - u[i]));
-    if (!(longest > 0.0)) return 1.0;  // a zero-length edge: every estimate is exactly 0
-    double low = 0.0, high = 0.0;
-    for (int i = 0; i < dim_; ++i) {
-      const double scaled = (v[i] - u[i]) / longest;
-      low += lower[i] * scaled * scaled;
-      high += upper[i] * scaled * scaled;
-    }
-    if (bounds != nullptr && low > 0.0) bounds->integrand_lower = std::sqrt(low) * longest;
-    if (!(low > 0.0) || !(high > 0.0)) return std::numeric_limits<double>::infinity();
-    return std::sqrt(high / low);
   }
   double b_min = std::numeric_limits<double>::infinity();
   double b_max = 0.0;
@@ -389,6 +347,78 @@ double MetricCache::deflation(const double* u, const double* v, EdgeBounds* boun
   });
   if (!(b_min > 0.0)) return std::numeric_limits<double>::infinity();
   return std::sqrt(b_max / b_min);
+}
+
+namespace {
+// sqrt(sum_i lower_i Delta_i^2) with Delta scaled to a largest component of 1 first (the squares
+// of a very short edge's components would otherwise underflow); 0 when the sum is not positive
+// or the edge has zero length. `high` gets the same sum over `upper` (may be null).
+double directional_sum(const double* u, const double* v, int dim, const double* lower, const double* upper,
+                       double* low_out, double* high_out) noexcept {
+  double longest = 0.0;
+  for (int i = 0; i < dim; ++i) longest = std::max(longest, std::abs(v[i] - u[i]));
+  double low = 0.0, high = 0.0;
+  if (longest > 0.0) {
+    for (int i = 0; i < dim; ++i) {
+      const double scaled = (v[i] - u[i]) / longest;
+      low += lower[i] * scaled * scaled;
+      if (upper != nullptr) high += upper[i] * scaled * scaled;
+    }
+  }
+  if (low_out != nullptr) *low_out = low;
+  if (high_out != nullptr) *high_out = high;
+  return longest;
+}
+}  // namespace
+
+bool MetricCache::cell_bounds(const double* u, const double* v, EdgeBounds& bounds) const noexcept {
+  bounds.integrand_lower = 0.0;
+  bounds.has_centre = false;
+  if (!directional_) return false;
+  crossed_entry_bounds(u, v, bounds.cell_lower.data(), bounds.cell_upper.data(), bounds.scale_lower);
+  double low = 0.0;
+  const double longest = directional_sum(u, v, dim_, bounds.cell_lower.data(), nullptr, &low, nullptr);
+  if (longest > 0.0 && low > 0.0) bounds.integrand_lower = std::sqrt(low) * longest;
+  return true;
+}
+
+double MetricCache::finish_deflation(const double* u, const double* v, EdgeBounds& bounds) const noexcept {
+  // Sec. IV-C's argument along Delta (CascadeDeflation::kDirectional): L_i and U_i bound
+  // s G_ii over every cell crossed, hence every integrand value of the edge and every cached
+  // estimate lies in [sum L_i Delta_i^2, sum U_i Delta_i^2]. The integrand's lower side may
+  // also use the bounds over the edge's own bounding box, much smaller than a res = 3 cell
+  // (the larger of the two lower bounds is a lower bound); the upper side may not, because the
+  // cached estimates interpolate node values at the cells' corners, outside that box.
+  constexpr int kMaxDim = 32;
+  double lower[kMaxDim];
+  std::copy(bounds.cell_lower.begin(), bounds.cell_lower.begin() + dim_, lower);
+  const double scale_lower = bounds.scale_lower;
+  bounds.integrand_lower = 0.0;
+  bounds.has_centre = false;
+  double box_lo[kMaxDim], box_hi[kMaxDim], box_lower[kMaxDim], box_upper[kMaxDim];
+  for (int i = 0; i < dim_; ++i) {
+    box_lo[i] = std::min(u[i], v[i]);
+    box_hi[i] = std::max(u[i], v[i]);
+  }
+  // diagonal_entry_bounds(box) as its two steps where the field has them, so that the centre's
+  // values are kept (the same bounds: the same centre, values and arithmetic).
+  double centre[kMaxDim], centre_values[kMaxDim];
+  for (int i = 0; i < dim_; ++i) centre[i] = 0.5 * (box_lo[i] + box_hi[i]);
+  const bool valued = base_->diagonal_values(centre, 1, centre_values) &&
+                      base_->diagonal_entry_bounds_around(centre_values, box_lo, box_hi, box_lower, box_upper);
+  if (valued) {
+    bounds.has_centre = true;
+    std::copy(centre, centre + dim_, bounds.centre.begin());
+    std::copy(centre_values, centre_values + dim_, bounds.centre_values.begin());
+  }
+  if (valued || base_->diagonal_entry_bounds(box_lo, box_hi, box_lower, box_upper))
+    for (int i = 0; i < dim_; ++i) lower[i] = std::max(lower[i], scale_lower * box_lower[i]);
+  double low = 0.0, high = 0.0;
+  const double longest = directional_sum(u, v, dim_, lower, bounds.cell_upper.data(), &low, &high);
+  if (!(longest > 0.0)) return 1.0;  // a zero-length edge: every estimate is exactly 0
+  if (low > 0.0) bounds.integrand_lower = std::sqrt(low) * longest;
+  if (!(low > 0.0) || !(high > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::sqrt(high / low);
 }
 
 void MetricCache::segment_boxes(const double* u, const double* v, int segments, double* lo, double* hi) const noexcept {

@@ -88,6 +88,7 @@ class MetricCache {
     double integrand_lower = 0.0;
     // The entry bounds over the cells the edge crosses, and their lowest CARM scale.
     std::array<double, 32> cell_lower{};
+    std::array<double, 32> cell_upper{};
     double scale_lower = 1.0;
     // G_ii at the centre of the edge's bounding box (its midpoint up to rounding), which the
     // box's own bounds came from, when the field gives values (MetricField::diagonal_values): an
@@ -98,6 +99,15 @@ class MetricCache {
   };
   // With bounds non-null, a directional cache also fills it.
   double deflation(const double* u, const double* v, EdgeBounds* bounds = nullptr) const noexcept;
+  // deflation() of a directional cache in its two steps, for a caller that may not need the
+  // second (EdgeEvaluator::prepare_cost: the pieces' bound rejects most of a manipulator's edges
+  // without the box centre's diag(M(q))). cell_bounds() walks the cells: bounds.cell_lower,
+  // cell_upper and scale_lower, and integrand_lower from the cells alone (at most what
+  // deflation() gives, rounding included, since each entry is); has_centre false. Returns false
+  // (leaving integrand_lower 0) for other caches. finish_deflation() then adds the edge's box
+  // and returns eta_e: bounds and the value are then deflation()'s, bit for bit.
+  bool cell_bounds(const double* u, const double* v, EdgeBounds& bounds) const noexcept;
+  double finish_deflation(const double* u, const double* v, EdgeBounds& bounds) const noexcept;
 
   // The same certified lower bound for each of `segments` equal pieces of the edge (piece j runs
   // from u + (j/k) Delta to u + ((j+1)/k) Delta), with the entry bounds taken over the piece's own

@@ -374,6 +374,100 @@ TEST_P(ManipulatorEnvironment, StagedPieceBoundDecidesAsTheFullSum) {
   EXPECT_GT(early, 0);
 }
 
+// deflation() in its two steps (cell_bounds, then finish_deflation) gives deflation()'s eta_e
+// and bounds bit for bit, and the cells' integrand bound alone is at most the box's.
+TEST_P(ManipulatorEnvironment, DeflationInTwoStepsIsDeflation) {
+  auto env = load_builtin_environment(GetParam().name);
+  const Problem& p = env->problem;
+  const int d = p.dim();
+  const MetricCache cache = directional_cache(p);
+  RandomStream rng(17, StreamId::kTesting);
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; };
+  for (int e = 0; e < 40; ++e) {
+    VectorX u(d), v(d);
+    random_edge(p, rng, e % 2 == 0 ? 0.3 : 1.5, u, v);
+    if (e == 0) v = u;  // a zero-length edge
+    MetricCache::EdgeBounds whole, steps;
+    const double eta = cache.deflation(u.data(), v.data(), &whole);
+    ASSERT_TRUE(cache.cell_bounds(u.data(), v.data(), steps));
+    const double cells_only = steps.integrand_lower;
+    EXPECT_FALSE(steps.has_centre);
+    EXPECT_LE(cells_only, whole.integrand_lower) << "edge " << e;
+    EXPECT_TRUE(same(cache.finish_deflation(u.data(), v.data(), steps), eta)) << "edge " << e;
+    EXPECT_TRUE(same(steps.integrand_lower, whole.integrand_lower)) << "edge " << e;
+    EXPECT_TRUE(same(steps.scale_lower, whole.scale_lower));
+    EXPECT_EQ(steps.has_centre, whole.has_centre);
+    for (int i = 0; i < d; ++i) {
+      EXPECT_TRUE(same(steps.cell_lower[i], whole.cell_lower[i]));
+      EXPECT_TRUE(same(steps.centre[i], whole.centre[i]));
+      EXPECT_TRUE(same(steps.centre_values[i], whole.centre_values[i]));
+    }
+  }
+}
+
+// prepare_cost() with the pieces' bound before the box centre's diag(M(q)) (the default) decides
+// every edge as the order deflation() then certified_bound() does, at the prepared threshold and
+// below it (decide() at lower thresholds, as BIT*'s look-ahead does): the same outcome, cost and
+// counters. Thresholds around the exact cost and around the whole box's bound, on short and long
+// random edges; both orders are seen to decide some edges (the early one with a different bound
+// value) and to pass others.
+TEST_P(ManipulatorEnvironment, PiecesBeforeTheBoxDecideAsTheBoxFirst) {
+  auto env = load_builtin_environment(GetParam().name);
+  const Problem& p = env->problem;
+  const int d = p.dim();
+  const MetricCache cache = directional_cache(p);
+  EdgeEvaluator pieces_first(*p.metric, *p.validity, MotionCheckSettings{}, 10);
+  EdgeEvaluator box_first(*p.metric, *p.validity, MotionCheckSettings{}, 10);
+  for (EdgeEvaluator* evaluator : {&pieces_first, &box_first}) {
+    evaluator->set_cache(&cache);
+    evaluator->set_bound_segments(8);
+  }
+  box_first.set_pieces_before_box(false);
+  RandomStream rng(18, StreamId::kTesting);
+  Counters scratch;
+  int decided_early = 0, passed = 0;
+  for (int e = 0; e < 40; ++e) {
+    VectorX u(d), v(d);
+    random_edge(p, rng, e % 2 == 0 ? 0.3 : 1.5, u, v);
+    const double exact = pieces_first.exact_cost(u.data(), v.data(), scratch);
+    MetricCache::EdgeBounds bounds;
+    cache.deflation(u.data(), v.data(), &bounds);
+    std::vector<double> thresholds;
+    for (double f : {0.2, 0.5, 0.8, 0.95, 0.999, 1.001, 1.5}) thresholds.push_back(f * exact);
+    for (double f : {1.0 - 1e-12, 1.0, 1.0 + 1e-12, 1.1, 1.5}) thresholds.push_back(f * bounds.integrand_lower);
+    for (const double threshold : thresholds) {
+      PreparedEdge a, b;
+      pieces_first.prepare_cost(u.data(), v.data(), threshold, true, a);
+      box_first.prepare_cost(u.data(), v.data(), threshold, true, b);
+      decided_early += a.l1_certified != b.l1_certified;
+      passed += a.l3_known;
+      // decide() reads the motion check of an edge that reaches it.
+      const double* up = u.data();
+      const double* vp = v.data();
+      PreparedEdge* ap = &a;
+      PreparedEdge* bp = &b;
+      if (a.needs_collision) pieces_first.prepare_collisions(&up, &vp, &ap, 1);
+      if (b.needs_collision) box_first.prepare_collisions(&up, &vp, &bp, 1);
+      for (double f : {1.0, 0.97, 0.6}) {
+        const double t = f * threshold;
+        Counters ca, cb;
+        const EdgeEvaluation ra = pieces_first.decide(a, t, nullptr, ca);
+        const EdgeEvaluation rb = box_first.decide(b, t, nullptr, cb);
+        EXPECT_EQ(ra.outcome, rb.outcome) << "edge " << e << " threshold " << threshold << " x" << f;
+        EXPECT_EQ(ra.cost, rb.cost) << "edge " << e;
+        EXPECT_EQ(ra.cost_is_lower_bound, rb.cost_is_lower_bound);
+        EXPECT_EQ(ca.rejected_l1, cb.rejected_l1) << "edge " << e;
+        EXPECT_EQ(ca.rejected_by_bound, cb.rejected_by_bound) << "edge " << e;
+        EXPECT_EQ(ca.rejected_l2, cb.rejected_l2) << "edge " << e;
+        EXPECT_EQ(ca.rejected_l3, cb.rejected_l3) << "edge " << e;
+        EXPECT_EQ(ca.collision_checks, cb.collision_checks) << "edge " << e;
+      }
+    }
+  }
+  EXPECT_GT(decided_early, 0);
+  EXPECT_GT(passed, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, ManipulatorEnvironment, ::testing::ValuesIn(kManipulatorScenes),
                          [](const auto& info) { return std::string(info.param.name); });
 
