@@ -104,10 +104,8 @@ void BidirectionalGraph::update_index() {
 void BidirectionalGraph::rebuild_neighbours(bool complete) {
   ScopedTimer timer(counters_.time_neighbours_s);
   std::vector<std::uint32_t> ids;
-  for (std::uint32_t i = 0; i < size(); ++i) {
-    neighbours_[i].clear();
+  for (std::uint32_t i = 0; i < size(); ++i)
     if (live(i)) ids.push_back(i);
-  }
   // n, the number of states the RGG's k and radius scale with, differs between the planners, and
   // each follows its own authors' implementation: OMPL's AIT* (aitstar::ImplicitGraph::addSamples)
   // counts the sampled states in the informed set without the start and goal states, which are no
@@ -166,6 +164,11 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
   if (extended) extension_->on_batch(*this);
   ++neighbour_batch_;
   on_demand_ = extended && extension_->on_demand();
+  if (incremental) {
+    update_nearest_closure(ids, k, query_k, fresh_index, fresh_count);
+    return;
+  }
+  for (std::uint32_t i = 0; i < size(); ++i) neighbours_[i].clear();
   if (on_demand_) {
     // The lists are selected on first use (select_neighbours_now); knn_ is the k-nearest
     // model's, which this is not.
@@ -178,12 +181,14 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
   knn_.resize(size());
   own_sorted_.resize(size());
   reverse_.resize(size());
+  taken_.assign(size(), 0);
+  listed_.assign(size(), 0);
   for (const std::uint32_t i : ids) {
     own_sorted_[i].clear();
     reverse_[i].clear();
+    listed_[i] = 1;
   }
   std::vector<std::uint32_t> found;
-  std::vector<std::pair<double, std::uint32_t>> closer, merged;
   const auto with_distances = [&](std::uint32_t i, const std::vector<std::uint32_t>& list,
                                   std::vector<std::pair<double, std::uint32_t>>& out) {
     out.clear();
@@ -200,37 +205,13 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
     if (connect_all) {
       found = ids;
     } else if (nearest) {
-      bool reuse = incremental && i < knn_first_new_;
-      if (reuse) {
-        std::erase_if(own, [&](const std::pair<double, std::uint32_t>& entry) { return !live(entry.second); });
-        // i itself (distance 0) is live and listed, so the list has a last entry.
-        const double last = own.back().first;
-        if (fresh_count > 0) {
-          // The new states strictly before the last entry; one at its distance comes after it,
-          // since the new states' ids are larger. The query's radius is a margin wider than
-          // sqrt(last); the exact squared distance decides.
-          fresh_index.radius_search_unordered(query, std::sqrt(last) * (1.0 + 1e-9) + 1e-300, found);
-          closer.clear();
-          for (const std::uint32_t j : found) {
-            const double dist = squared_distance(query, coordinates(j), d_);
-            if (dist < last) closer.emplace_back(dist, j);
-          }
-          if (!closer.empty()) {
-            std::sort(closer.begin(), closer.end());
-            merged.clear();
-            std::merge(own.begin(), own.end(), closer.begin(), closer.end(), std::back_inserter(merged));
-            if (merged.size() > query_k) merged.resize(query_k);
-            own.swap(merged);
-          }
-        }
-        reuse = own.size() >= k || own.size() == ids.size();
-      }
-      if (!reuse) {
-        index_.knn_search(query, query_k, found);
-        with_distances(i, found, own);
-      }
+      // The first k-nearest graph after a complete one: every list is queried
+      // (update_nearest_closure keeps them from then on).
+      index_.knn_search(query, query_k, found);
+      with_distances(i, found, own);
       found.clear();
       const std::size_t take = std::min(k, own.size());
+      taken_[i] = static_cast<std::uint32_t>(take);
       for (std::size_t m = 0; m < take; ++m) found.push_back(own[m].second);
     } else if (extended) {
       extension_selection(i, found);
@@ -249,6 +230,140 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
   knn_first_new_ = size();
   for (const std::uint32_t i : ids) {
     auto& list = neighbours_[i];
+    std::set_union(own_sorted_[i].begin(), own_sorted_[i].end(), reverse_[i].begin(), reverse_[i].end(),
+                   std::back_inserter(list));
+  }
+}
+
+void BidirectionalGraph::update_nearest_closure(const std::vector<std::uint32_t>& ids, std::size_t k,
+                                                std::size_t query_k, const NeighbourIndex& fresh_index,
+                                                std::size_t fresh_count) {
+  // The kept k-nearest lists of the last batch, brought up to date, and the symmetric closure
+  // changed only where they changed: late in a run a batch's hundred new states enter about a
+  // third of the lists, and the closure of every list (sort, transpose, union) was most of the
+  // neighbour time of AIT* and EIT*. Each list's prefix of k is compared with the last one by the
+  // first position its kept list changed at (a dead state dropped, a new state merged in, a new
+  // query), and only a changed one is sorted again and its difference applied to the reverse
+  // lists; the states whose own or reverse list changed take the union again. The lists are
+  // those of the full rebuild, which every batch of the test KeptNearestListsEqualAFullQueryEveryBatch
+  // compares with a brute-force closure.
+  const std::size_t n = size();
+  knn_.resize(n);
+  own_sorted_.resize(n);
+  reverse_.resize(n);
+  taken_.resize(n, 0);
+  listed_.resize(n, 0);
+  closure_dirty_.assign(n, 0);
+  const auto erase_from = [](std::vector<std::uint32_t>& list, std::uint32_t x) {
+    const auto at = std::lower_bound(list.begin(), list.end(), x);
+    if (at != list.end() && *at == x) list.erase(at);
+  };
+  const auto insert_into = [](std::vector<std::uint32_t>& list, std::uint32_t x) {
+    const auto at = std::lower_bound(list.begin(), list.end(), x);
+    if (at == list.end() || *at != x) list.insert(at, x);
+  };
+  // The states that died since the last batch leave the reverse lists of the states they listed.
+  std::size_t deaths = 0;
+  for (std::uint32_t i = 0; i < knn_first_new_; ++i) {
+    if (!listed_[i] || live(i)) continue;
+    ++deaths;
+    for (const std::uint32_t j : own_sorted_[i])
+      if (live(j)) {
+        erase_from(reverse_[j], i);
+        closure_dirty_[j] = 1;
+      }
+    own_sorted_[i].clear();
+    reverse_[i].clear();
+    neighbours_[i].clear();
+    listed_[i] = 0;
+  }
+  std::vector<std::uint32_t> found, sorted;
+  std::vector<std::pair<double, std::uint32_t>> closer, merged;
+  for (std::size_t at = 0; at < ids.size(); ++at) {
+    if ((at & 255u) == 255u && time_up()) return;  // the run ends at once (rebuild_neighbours)
+    const std::uint32_t i = ids[at];
+    const double* query = coordinates(i);
+    auto& own = knn_[i];
+    // The first position of own that differs from the last batch's list (own.size(): none).
+    std::size_t first_change = 0;
+    bool reuse = i < knn_first_new_;
+    if (reuse) {
+      // Only a state listed at the last rebuild can have died since (the lists hold live states
+      // then), so without deaths no list is scanned for them (a cache miss per entry).
+      const auto dead = deaths == 0
+                            ? own.end()
+                            : std::find_if(own.begin(), own.end(),
+                                           [&](const std::pair<double, std::uint32_t>& e) { return !live(e.second); });
+      first_change = static_cast<std::size_t>(dead - own.begin());
+      if (dead != own.end())
+        own.erase(
+            std::remove_if(dead, own.end(), [&](const std::pair<double, std::uint32_t>& e) { return !live(e.second); }),
+            own.end());
+      const double last = own.back().first;
+      if (fresh_count > 0) {
+        // As rebuild_neighbours: the new states strictly before the last entry.
+        fresh_index.radius_search_unordered(query, std::sqrt(last) * (1.0 + 1e-9) + 1e-300, found);
+        closer.clear();
+        for (const std::uint32_t j : found) {
+          const double dist = squared_distance(query, coordinates(j), d_);
+          if (dist < last) closer.emplace_back(dist, j);
+        }
+        if (!closer.empty()) {
+          std::sort(closer.begin(), closer.end());
+          first_change = std::min(
+              first_change,
+              static_cast<std::size_t>(std::lower_bound(own.begin(), own.end(), closer.front()) - own.begin()));
+          merged.clear();
+          std::merge(own.begin(), own.end(), closer.begin(), closer.end(), std::back_inserter(merged));
+          if (merged.size() > query_k) merged.resize(query_k);
+          own.swap(merged);
+        }
+      }
+      reuse = own.size() >= k || own.size() == ids.size();
+    }
+    if (!reuse) {
+      index_.knn_search(query, query_k, found);
+      own.clear();
+      for (const std::uint32_t j : found) own.emplace_back(squared_distance(query, coordinates(j), d_), j);
+      first_change = 0;
+    }
+    ++counters_.neighbour_queries;
+    const std::size_t take = std::min(k, own.size());
+    const bool changed = first_change < take || take != taken_[i] || !listed_[i];
+    taken_[i] = static_cast<std::uint32_t>(take);
+    listed_[i] = 1;
+    if (!changed) continue;
+    found.clear();
+    for (std::size_t m = 0; m < take; ++m) found.push_back(own[m].second);
+    sorted.clear();
+    sorted_without(i, found, sorted);
+    // The difference of the old and new sorted lists, applied to the reverse lists.
+    const auto& old = own_sorted_[i];
+    std::size_t a = 0, b = 0;
+    while (a < old.size() || b < sorted.size()) {
+      if (b == sorted.size() || (a < old.size() && old[a] < sorted[b])) {
+        const std::uint32_t j = old[a++];
+        if (live(j)) {
+          erase_from(reverse_[j], i);
+          closure_dirty_[j] = 1;
+        }
+      } else if (a == old.size() || sorted[b] < old[a]) {
+        const std::uint32_t j = sorted[b++];
+        insert_into(reverse_[j], i);
+        closure_dirty_[j] = 1;
+      } else {
+        ++a;
+        ++b;
+      }
+    }
+    own_sorted_[i].swap(sorted);
+    closure_dirty_[i] = 1;
+  }
+  knn_first_new_ = size();
+  for (const std::uint32_t i : ids) {
+    if (!closure_dirty_[i]) continue;
+    auto& list = neighbours_[i];
+    list.clear();
     std::set_union(own_sorted_[i].begin(), own_sorted_[i].end(), reverse_[i].begin(), reverse_[i].end(),
                    std::back_inserter(list));
   }

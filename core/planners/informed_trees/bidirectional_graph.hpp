@@ -232,6 +232,9 @@ class BidirectionalGraph : private RunContext {
   void sample_batch();
   void prune();
   void rebuild_neighbours(bool complete);
+  // rebuild_neighbours' k-nearest update from the kept lists (knn_kept_): the same lists.
+  void update_nearest_closure(const std::vector<std::uint32_t>& ids, std::size_t k, std::size_t query_k,
+                              const NeighbourIndex& fresh_index, std::size_t fresh_count);
   void update_index();
 
   RggSettings rgg_;
@@ -258,8 +261,13 @@ class BidirectionalGraph : private RunContext {
   std::vector<std::vector<std::pair<double, std::uint32_t>>> knn_;
   bool knn_kept_ = false;
   std::uint32_t knn_first_new_ = 0;
-  // Per-batch scratch of rebuild_neighbours, kept for its capacity.
+  // Each live state's own list of the last rebuild (sorted ids, itself excluded) and the states
+  // whose own lists hold it (sorted), whose union is neighbours_; kept from batch to batch for the
+  // k-nearest model's incremental closure (update_nearest_closure), with the prefix length each
+  // list took, whether the state had lists at the last rebuild, and the states whose union is due.
   std::vector<std::vector<std::uint32_t>> own_sorted_, reverse_;
+  std::vector<std::uint32_t> taken_;
+  std::vector<std::uint8_t> listed_, closure_dirty_;
   double radius_ = 0.0;  // the batch's r-disc radius (infinite for k-nearest or a complete graph)
   // On-demand selection (RggExtension::on_demand): whether this batch's lists are selected on
   // first use, the number of the current rebuild, and per state the rebuild it was selected in.
