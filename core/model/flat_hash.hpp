@@ -99,10 +99,12 @@ class FlatU64Map {
   std::size_t mask_ = 0;
 };
 
-// A binary min-heap of Entry (ordered by Entry::operator<, which must be a strict total order so
+// A d-ary min-heap of Entry (ordered by Entry::operator<, which must be a strict total order so
 // that the pop sequence does not depend on the heap's layout) whose entries can be found, re-keyed
-// and removed: Handles records each entry's position (set(entry, index), remove(entry)).
-template <class Entry, class Handles>
+// and removed: Handles records each entry's position (set(entry, index), remove(entry)). Four
+// children a node: half the levels of a binary heap, and the children side by side in memory,
+// so a pop's sift-down touches fewer cache lines (AIT*'s queues, issue 13).
+template <class Entry, class Handles, std::size_t kArity = 4>
 class IndexedHeap {
  public:
   bool empty() const noexcept { return items_.empty(); }
@@ -130,7 +132,8 @@ class IndexedHeap {
     if (i != last) {
       items_[i] = items_[last];
       items_.pop_back();
-      if (i > 0 && items_[i] < items_[(i - 1) / 2]) sift_up(i);
+      if (i > 0 && items_[i] < items_[(i - 1) / kArity])
+        sift_up(i);
       else sift_down(i);
     } else {
       items_.pop_back();
@@ -149,7 +152,7 @@ class IndexedHeap {
   void sift_up(std::size_t i) {
     const Entry e = items_[i];
     while (i > 0) {
-      const std::size_t parent = (i - 1) / 2;
+      const std::size_t parent = (i - 1) / kArity;
       if (!(e < items_[parent])) break;
       place(i, items_[parent]);
       i = parent;
@@ -160,9 +163,12 @@ class IndexedHeap {
     const Entry e = items_[i];
     const std::size_t n = items_.size();
     for (;;) {
-      std::size_t child = 2 * i + 1;
-      if (child >= n) break;
-      if (child + 1 < n && items_[child + 1] < items_[child]) ++child;
+      const std::size_t first = kArity * i + 1;
+      if (first >= n) break;
+      std::size_t child = first;
+      const std::size_t end = std::min(first + kArity, n);
+      for (std::size_t c = first + 1; c < end; ++c)
+        if (items_[c] < items_[child]) child = c;
       if (!(items_[child] < e)) break;
       place(i, items_[child]);
       i = child;

@@ -178,6 +178,71 @@ TEST(EdgeQueue, MatchesAnOrderedModelThroughPopsReinsertionsAndCompactions) {
 // edges, with few key values so that ties fall back to the entry order, they must agree on the
 // top, the size and the sources of the queued edges into each target after every step, and a
 // plain ordered model on what is queued; also across clear().
+// The indexed heap under AIT*'s queues (core/model/flat_hash.hpp) against an ordered model:
+// pushes, re-keys both ways, removals at any position (AIT*'s requeue of a consistent vertex)
+// and pops, at two, three and four children a node; ties in the key fall back to the id, so the
+// order is total and every arity pops the same sequence.
+template <std::size_t kArity>
+std::vector<std::uint32_t> indexed_heap_pops() {
+  struct Item {
+    double key;
+    std::uint32_t id;
+    bool operator<(const Item& o) const noexcept { return key != o.key ? key < o.key : id < o.id; }
+  };
+  struct Where {
+    std::vector<std::int32_t> position = std::vector<std::int32_t>(64, -1);
+    void set(const Item& e, std::size_t i) { position[e.id] = static_cast<std::int32_t>(i); }
+    void remove(const Item& e) { position[e.id] = -1; }
+  };
+  IndexedHeap<Item, Where, kArity> heap;
+  std::map<std::uint32_t, double> model;  // id -> key
+  std::vector<std::uint32_t> popped;
+  SplitMix64 next{4242};
+  for (int step = 0; step < 20000; ++step) {
+    const auto id = static_cast<std::uint32_t>(next() % 64);
+    const double key = static_cast<double>(next() % 16);  // many ties
+    const std::int32_t at = heap.handles().position[id];
+    switch (next() % 4) {
+      case 0:
+      case 1:
+        if (at >= 0)
+          heap.replace(static_cast<std::size_t>(at), Item{key, id});
+        else
+          heap.push(Item{key, id});
+        model[id] = key;
+        break;
+      case 2:
+        if (at >= 0) {
+          heap.erase_at(static_cast<std::size_t>(at));
+          model.erase(id);
+        }
+        break;
+      default:
+        if (!heap.empty()) {
+          auto best = model.begin();
+          for (auto it = model.begin(); it != model.end(); ++it)
+            if (Item{it->second, it->first} < Item{best->second, best->first}) best = it;
+          EXPECT_EQ(heap.top().id, best->first) << "step " << step;
+          EXPECT_EQ(heap.top().key, best->second) << "step " << step;
+          popped.push_back(heap.top().id);
+          heap.erase_at(0);
+          model.erase(best);
+        }
+    }
+    EXPECT_EQ(heap.size(), model.size());
+    for (std::size_t i = 0; i < heap.size(); ++i)
+      EXPECT_EQ(heap.handles().position[heap.at(i).id], static_cast<std::int32_t>(i));
+  }
+  return popped;
+}
+
+TEST(IndexedHeap, EveryArityPopsTheOrderedModelsSequence) {
+  const std::vector<std::uint32_t> binary = indexed_heap_pops<2>();
+  EXPECT_GT(binary.size(), 3000u);
+  EXPECT_EQ(indexed_heap_pops<3>(), binary);
+  EXPECT_EQ(indexed_heap_pops<4>(), binary);
+}
+
 TEST(IndexedEdgeQueue, PopsWhatTheLazyQueueAndAnOrderedModelPop) {
   using Key = std::array<double, 3>;
   EdgeQueue<Key> lazy;
