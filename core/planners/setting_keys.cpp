@@ -366,6 +366,10 @@ void apply_setting(PlannerSettings& settings, const std::string& key, const std:
   find_entry(key).set(settings, key, value);
 }
 
+bool setting_applies(const std::string& key, PlannerFamily family) {
+  return applies(find_entry(key), family);
+}
+
 std::string setting_value(const PlannerSettings& settings, const std::string& key) {
   return find_entry(key).get(settings);
 }

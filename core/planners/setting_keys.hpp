@@ -27,8 +27,12 @@ std::vector<SettingDescription> setting_descriptions(PlannerFamily family);
 
 // Applies one key = value; throws InputError("--set key", ...) for an unknown key or bad value.
 // A known key that does not apply to the family is accepted and has no effect (one --set list
-// serves a campaign over several planners).
+// serves a campaign over several planners); the command line refuses a key that applies to none
+// of a run's planners (experiments/app/planners.hpp, check_settings_apply).
 void apply_setting(PlannerSettings& settings, const std::string& key, const std::string& value);
+// Whether `key` applies to the family (its aggregate is one the family reads, and the family does
+// not fix it); throws InputError("--set key", ...) for an unknown key.
+bool setting_applies(const std::string& key, PlannerFamily family);
 // The value of one key as text, in the form settings_to_key_values writes it; throws
 // InputError("--set key", ...) for an unknown key.
 std::string setting_value(const PlannerSettings& settings, const std::string& key);

@@ -47,6 +47,21 @@ KeyValues metric_overrides(const KeyValues& overrides) {
   return out;
 }
 
+void check_settings_apply(const KeyValues& overrides, const std::vector<const PlannerSpec*>& planners) {
+  for (const auto& [key, value] : overrides) {
+    if (key.rfind("metric.", 0) == 0) continue;
+    bool used = false;
+    for (const PlannerSpec* p : planners) used = used || setting_applies(key, p->family);
+    if (used) continue;
+    std::string run, readers;
+    for (const PlannerSpec* p : planners) run += (run.empty() ? "" : ", ") + p->name;
+    for (const PlannerSpec& p : planner_specs())
+      if (setting_applies(key, p.family)) readers += (readers.empty() ? "" : ", ") + p.name;
+    throw InputError("--set " + key, "applies to none of the planners of this run (" + run + ")" +
+                                         (readers.empty() ? std::string() : "; it is a setting of " + readers));
+  }
+}
+
 PlannerSettings resolve_settings(const PlannerSpec& planner, const Environment& env, const KeyValues& overrides) {
   PlannerSettings settings = planner.defaults;
   for (std::size_t i = 0; i < env.planner_settings.size(); ++i) {

@@ -24,6 +24,12 @@ const PlannerSpec& find_planner(const std::string& name);
 // Splits "key=value" strings; throws InputError("--set", ...) when there is no '='.
 KeyValues parse_assignments(const std::vector<std::string>& items);
 
+// Refuses a key of `overrides` (metric.* aside, the environment's) that applies to none of
+// `planners`: a value that would change nothing is a mistake, such as a key of another planner
+// family (`--planner eit --set apt.on_demand_neighbours=true`). InputError("--set key", ...)
+// names the planners it would apply to. Unknown keys are refused as apply_setting refuses them.
+void check_settings_apply(const KeyValues& overrides, const std::vector<const PlannerSpec*>& planners);
+
 // The settings of `planner` on `env`: the planner's defaults, then the environment file's
 // planner defaults, then the overrides (each "key=value"; metric.* keys are the environment's
 // and skipped here). Validated.

@@ -232,6 +232,10 @@ ResolvedCampaign resolve(const CampaignSpec& spec) {
   const KeyValues common = parse_assignments(spec.set);
   check_budget(spec.time_limit_s, spec.max_batches);
   for (const auto& v : spec.variants) r.planners.push_back(&find_planner(v.planner));
+  // Every key must change something: a common one for some planner, a variant's own for its own.
+  check_settings_apply(common, r.planners);
+  for (std::size_t v = 0; v < spec.variants.size(); ++v)
+    check_settings_apply(parse_assignments(spec.variants[v].set), {r.planners[v]});
   std::vector<std::string> env_names(spec.envs.size());
   r.envs.resize(spec.envs.size());
   r.settings.resize(spec.envs.size());
@@ -583,8 +587,9 @@ TrialRecord run_plan(const RunOptions& options, std::ostream& log) {
   if (options.planners.size() != 1) throw InputError("--planner", "name exactly one planner");
   const KeyValues overrides = parse_assignments(options.set);
   check_budget(options.time_limit_s, options.max_batches);
-  auto env = load_environment(options.envs[0], metric_overrides(overrides));
   const PlannerSpec& spec = find_planner(options.planners[0]);
+  check_settings_apply(overrides, {&spec});
+  auto env = load_environment(options.envs[0], metric_overrides(overrides));
   PlannerSettings settings = with_budget(resolve_settings(spec, *env, overrides), options.time_limit_s, options.max_batches);
   std::optional<SnapshotRecorder> recorder;
   if (options.snapshots_every > 0) {

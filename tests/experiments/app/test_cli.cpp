@@ -162,6 +162,27 @@ TEST_F(Cli, BadSettingsEnvironmentsAndPlanners) {
                   "refine.optimize_tolerance");
 }
 
+// A key that applies to none of the run's planners would change nothing: refused, naming the
+// planners it is a setting of. One that applies to some planner of a campaign is accepted.
+TEST_F(Cli, KeysOfNoPlannerOfTheRunAreRefused) {
+  expect_rejected(
+      "plan --env random_world_2d --planner eit --max-batches 1 --set apt.on_demand_neighbours=true",
+      "apt.on_demand_neighbours: applies to none of the planners of this run (eit); it is a setting of apt");
+  expect_rejected("plan --env random_world_2d --planner rit --max-batches 1 --set ait.repair_reverse_search=false",
+                  "ait.repair_reverse_search");
+  expect_rejected(
+      "bench --envs random_world_2d --planners rit,bit --trials 1 --max-batches 1 --set eit.use_k_nearest=false",
+      "(rit, bit)");
+  // APT* fixes EIT*'s k-nearest switch (its graph is the r-disc one).
+  expect_rejected("plan --env random_world_2d --planner apt --max-batches 1 --set eit.use_k_nearest=true",
+                  "eit.use_k_nearest");
+  const Outcome o =
+      run("bench --envs random_world_2d --planners rit,ait --trials 1 --max-batches 1 --no-progress "
+          "--set ait.repair_reverse_search=false --out " +
+          (dir_ / "mixed").string());
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+}
+
 TEST_F(Cli, PlanWritesPathAndTrace) {
   const std::string out_dir = (dir_ / "plan").string();
   const Outcome o = run("plan --env diagonal_3d --planner rit --seed 3 --max-batches 20 --out " + out_dir);
