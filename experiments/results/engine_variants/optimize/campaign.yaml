@@ -1,5 +1,5 @@
 campaign: "engine_variants"
-config: "/work/main/experiments/configs/engine_variants.yaml"
+config: "experiments/configs/engine_variants.yaml"
 report: benchmark
 quick: false
 trials: 50
@@ -59,6 +59,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -106,6 +107,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -153,6 +155,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -202,6 +205,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -249,6 +253,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -296,6 +301,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -345,6 +351,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -392,6 +399,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -439,6 +447,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -488,6 +497,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -535,6 +545,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -582,6 +593,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100

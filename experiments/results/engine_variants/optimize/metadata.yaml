@@ -1,12 +1,13 @@
-program: "ritstar 0.1.0 (git 0bcca76)"
+program: "ritstar 0.1.0 (git 4c912d3)"
 build: "Release  -O3 -DNDEBUG parallel=tbb"
 cpu: "AMD EPYC"
 threads: 2
 host: "vm"
-started: "2026-12-21T11:26:19Z"
-peak_resident_kb: 15596
+started: "2026-12-22T03:20:25Z"
+peak_resident_kb: 16436
+phase_times: run_clock
 campaign: "engine_variants"
-config: "/work/main/experiments/configs/engine_variants.yaml"
+config: "experiments/configs/engine_variants.yaml"
 report: benchmark
 quick: false
 trials: 50
@@ -66,6 +67,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -113,6 +115,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -160,6 +163,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -209,6 +213,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -256,6 +261,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -303,6 +309,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -352,6 +359,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -399,6 +407,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -446,6 +455,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -495,6 +505,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -542,6 +553,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
@@ -589,6 +601,7 @@ variants:
       refine.optimize_tolerance: 1e-07
       refine.optimize_max_sweeps: 400
       refine.optimize_levels: 4
+      refine.optimize_max_segment_costs: 0
       refine.optimize_max_segment: 0.05
       refine.hand_back: true
       refine.hand_back_max: 100
