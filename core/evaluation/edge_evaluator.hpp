@@ -121,7 +121,8 @@ class EdgeEvaluator {
   // With k >= 2 pieces and a directional cache, prepare_cost() tests the cells' bound and the
   // pieces' before it evaluates diag(M(q)) at the edge's box centre, which only the edges that
   // pass then need (for eta_e). The same decisions and counters either way; false keeps the
-  // order of deflation() then certified_bound(), for the tests and benchmarks that compare them.
+  // order of deflation() then certified_bound(), for the test that compares the two
+  // (ManipulatorEnvironment.PiecesBeforeTheBoxDecideAsTheBoxFirst). Not a planner setting.
   void set_pieces_before_box(bool on) noexcept { pieces_before_box_ = on; }
 
   const MotionCheckSettings& motion_settings() const noexcept { return motion_; }

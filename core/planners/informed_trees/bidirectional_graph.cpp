@@ -137,35 +137,16 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
   if (indexed_ == 0) index_.build(nullptr, nullptr, 0, d_);
   update_index();
   const bool nearest = !connect_all && rgg_.use_k_nearest;
-  // The k nearest of a state are the first k of its list (knn_), kept from batch to batch
-  // instead of queried again (every state is re-queried each batch, whereas OMPL asks lazily
-  // and caches per batch; the queries were most of AIT*'s time). A list stays a prefix of the
-  // distance order when states die (they are dropped from it) and when this batch's new states
-  // that come before its last entry are merged in (the others come after it). Only a list left
-  // with fewer than k states is queried again, for k + k/2, so that the slowly growing k and
-  // the pruned states do not force a query every batch. Ties break by (squared distance, id)
-  // on both paths, the index's order, so the lists are the full query's.
+  // The k-nearest lists are kept from batch to batch after the first k-nearest graph
+  // (update_nearest_closure).
   const bool incremental = nearest && knn_kept_;
-  NeighbourIndex fresh_index;
-  std::size_t fresh_count = 0;
-  if (incremental) {
-    std::vector<double> fresh_points;
-    std::vector<std::uint32_t> fresh;
-    for (const std::uint32_t i : ids) {
-      if (i < knn_first_new_) continue;
-      fresh.push_back(i);
-      fresh_points.insert(fresh_points.end(), coordinates(i), coordinates(i) + d_);
-    }
-    fresh_count = fresh.size();
-    fresh_index.build(fresh_points.data(), fresh.data(), fresh.size(), d_);
-  }
   const std::size_t query_k = k + k / 2;
   const bool extended = extension_ && !connect_all && !rgg_.use_k_nearest;
   if (extended) extension_->on_batch(*this);
   ++neighbour_batch_;
   on_demand_ = extended && extension_->on_demand();
   if (incremental) {
-    update_nearest_closure(ids, k, query_k, fresh_index, fresh_count);
+    update_nearest_closure(ids, k, query_k);
     return;
   }
   for (std::uint32_t i = 0; i < size(); ++i) neighbours_[i].clear();
@@ -189,11 +170,6 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
     listed_[i] = 1;
   }
   std::vector<std::uint32_t> found;
-  const auto with_distances = [&](std::uint32_t i, const std::vector<std::uint32_t>& list,
-                                  std::vector<std::pair<double, std::uint32_t>>& out) {
-    out.clear();
-    for (const std::uint32_t j : list) out.emplace_back(squared_distance(coordinates(i), coordinates(j), d_), j);
-  };
   for (std::size_t at = 0; at < ids.size(); ++at) {
     // The budget every 256 states (issue 14): a batch's set-up over 10^5 states outlasts a
     // short limit. Given up, the lists are incomplete, and the run ends at once
@@ -207,8 +183,7 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
     } else if (nearest) {
       // The first k-nearest graph after a complete one: every list is queried
       // (update_nearest_closure keeps them from then on).
-      index_.knn_search(query, query_k, found);
-      with_distances(i, found, own);
+      nearest_query(i, query_k, found, own);
       found.clear();
       const std::size_t take = std::min(k, own.size());
       taken_[i] = static_cast<std::uint32_t>(take);
@@ -235,9 +210,37 @@ void BidirectionalGraph::rebuild_neighbours(bool complete) {
   }
 }
 
+void BidirectionalGraph::nearest_query(std::uint32_t i, std::size_t count, std::vector<std::uint32_t>& found,
+                                       std::vector<std::pair<double, std::uint32_t>>& out) const {
+  index_.knn_search(coordinates(i), count, found);
+  out.clear();
+  for (const std::uint32_t j : found) out.emplace_back(squared_distance(coordinates(i), coordinates(j), d_), j);
+}
+
 void BidirectionalGraph::update_nearest_closure(const std::vector<std::uint32_t>& ids, std::size_t k,
-                                                std::size_t query_k, const NeighbourIndex& fresh_index,
-                                                std::size_t fresh_count) {
+                                                std::size_t query_k) {
+  // The k nearest of a state are the first k of its list (knn_), kept from batch to batch
+  // instead of queried again for every state each batch (OMPL asks lazily and caches per batch;
+  // the queries were most of AIT*'s time). A list stays a prefix of the
+  // distance order when states die (they are dropped from it) and when this batch's new states
+  // that come before its last entry are merged in (the others come after it). Only a list left
+  // with fewer than k states is queried again, for k + k/2, so that the slowly growing k and
+  // the pruned states do not force a query every batch. Ties break by (squared distance, id)
+  // on both paths, the index's order, so the lists are the full query's.
+  //
+  // This batch's new states, in an index of their own for the merges.
+  NeighbourIndex fresh_index;
+  {
+    std::vector<double> fresh_points;
+    std::vector<std::uint32_t> fresh;
+    for (const std::uint32_t i : ids) {
+      if (i < knn_first_new_) continue;
+      fresh.push_back(i);
+      fresh_points.insert(fresh_points.end(), coordinates(i), coordinates(i) + d_);
+    }
+    fresh_index.build(fresh_points.data(), fresh.data(), fresh.size(), d_);
+  }
+  const bool any_fresh = fresh_index.size() > 0;
   // The kept k-nearest lists of the last batch, brought up to date, and the symmetric closure
   // changed only where they changed: late in a run a batch's hundred new states enter about a
   // third of the lists, and the closure of every list (sort, transpose, union) was most of the
@@ -300,8 +303,10 @@ void BidirectionalGraph::update_nearest_closure(const std::vector<std::uint32_t>
             std::remove_if(dead, own.end(), [&](const std::pair<double, std::uint32_t>& e) { return !live(e.second); }),
             own.end());
       const double last = own.back().first;
-      if (fresh_count > 0) {
-        // As rebuild_neighbours: the new states strictly before the last entry.
+      if (any_fresh) {
+        // The new states strictly before the last entry; one at its distance comes after it,
+        // since the new states' ids are larger. The query's radius is a margin wider than
+        // sqrt(last); the exact squared distance decides.
         fresh_index.radius_search_unordered(query, std::sqrt(last) * (1.0 + 1e-9) + 1e-300, found);
         closer.clear();
         for (const std::uint32_t j : found) {
@@ -322,9 +327,7 @@ void BidirectionalGraph::update_nearest_closure(const std::vector<std::uint32_t>
       reuse = own.size() >= k || own.size() == ids.size();
     }
     if (!reuse) {
-      index_.knn_search(query, query_k, found);
-      own.clear();
-      for (const std::uint32_t j : found) own.emplace_back(squared_distance(query, coordinates(j), d_), j);
+      nearest_query(i, query_k, found, own);
       first_change = 0;
     }
     ++counters_.neighbour_queries;

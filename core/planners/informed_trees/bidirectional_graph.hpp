@@ -233,8 +233,11 @@ class BidirectionalGraph : private RunContext {
   void prune();
   void rebuild_neighbours(bool complete);
   // rebuild_neighbours' k-nearest update from the kept lists (knn_kept_): the same lists.
-  void update_nearest_closure(const std::vector<std::uint32_t>& ids, std::size_t k, std::size_t query_k,
-                              const NeighbourIndex& fresh_index, std::size_t fresh_count);
+  void update_nearest_closure(const std::vector<std::uint32_t>& ids, std::size_t k, std::size_t query_k);
+  // The `count` nearest live states of state i into found, and with their squared distances
+  // (in the index's order: squared distance, then id) into out.
+  void nearest_query(std::uint32_t i, std::size_t count, std::vector<std::uint32_t>& found,
+                     std::vector<std::pair<double, std::uint32_t>>& out) const;
   void update_index();
 
   RggSettings rgg_;
