@@ -157,6 +157,9 @@ set_tests_properties(ConfigsQuick PROPERTIES ENVIRONMENT "RITSTAR_DATA_DIR=${RIT
 # known answers, and the committed table regenerated from the committed results.
 add_test(NAME ResultsClaimsStatistics
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/app/test_results_claims.py)
+# issue 13's time per valid sample against BIT* (bench/README.md), on a hand-made trials.csv.
+add_test(NAME TimePerSampleKnownAnswers
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/experiments/app/test_time_per_sample.py)
 add_test(NAME ResultsTableMatchesCommittedResults
          COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/results-claims.py --check ${PROJECT_SOURCE_DIR}/experiments/RESULTS.md)
 
